@@ -1,17 +1,14 @@
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+# ocplab::cli: the command line (RunCli), a client of the library like any other; the
+# `ocplab` program adds the papers' problems and reproductions to it.
+ocplab_library(cli
+  SOURCES cli.cc reproduce_command.cc validate_command.cc
+  PUBLIC ocplab::bench ocplab::problems
+  PRIVATE CLI11::CLI11)
+ocplab_install_headers()
 
-# The solve pipeline and its reports, shared by the commands and the reproductions.
-add_library(ocplab_app STATIC solve_pipeline.cc mesh_refinement.cc solve_report.cc validate_command.cc bench_command.cc)
-target_link_libraries(ocplab_app
-  PUBLIC ocplab::problems ocplab::transcriptions ocplab::solvers nlohmann_json::nlohmann_json
-  PRIVATE ocplab_warnings)
-
-add_subdirectory(reproduce)
-
-# The command line, dispatching to the commands above and to the reproductions.
-add_library(ocplab_cli STATIC cli.cc reproduce_command.cc)
-target_link_libraries(ocplab_cli PUBLIC ocplab_app ocplab_reproduce PRIVATE CLI11::CLI11 ocplab_warnings)
-
-add_executable(ocplab main.cc)
-target_link_libraries(ocplab PRIVATE ocplab_cli ocplab_warnings)
+if(OCPLAB_BUILD_PAPERS)
+  add_executable(ocplab main.cc)
+  target_link_libraries(ocplab PRIVATE ocplab::cli ocplab::papers)
+  ocplab_compile_options(ocplab)
+  install(TARGETS ocplab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,25 +1,27 @@
-#include "app/cli.h"
+#include "ocplab/app/cli.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
+#include <iostream>
 
-#include "app/bench_command.h"
-#include "app/reproduce_command.h"
-#include "app/solve_pipeline.h"
-#include "app/solve_report.h"
-#include "app/validate_command.h"
-#include "core/error.h"
-#include "problems/registry.h"
-#include "solvers/registry.h"
-#include "transcriptions/registry.h"
+#include "ocplab/app/reproduce_command.h"
+#include "ocplab/app/validate_command.h"
+#include "ocplab/benchmarks/bench_matrix.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/validation/validation_problems.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/solve/solve_report.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
-namespace ocplab::app {
+namespace ocplab {
+namespace cli {
 namespace {
 
-void PrintList(std::ostream& out) {
+void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
   out << "problems:\n";
-  for (const auto& entry : problems::AllProblems()) {
+  for (const auto& entry : catalogue.problems.entries()) {
     out << "  " << entry.name << "  -  " << entry.description << "\n";
     for (const auto& spec : entry.parameters) {
       out << "      " << spec.name << " = "
@@ -41,27 +43,68 @@ void CheckNodes(int nodes) {
   }
 }
 
-int RunSolve(const SolveRequest& request, bool json, const std::string& out_directory,
-             std::ostream& out) {
-  const SolveOutcome outcome = Solve(request);
+/// `ocplab solve`'s names and numbers, before they become a problem and SolveOptions.
+struct SolveCommand {
+  std::string problem;
+  std::vector<std::string> assignments;  ///< "name=value" parameter settings.
+  std::string transcription = "hermite-simpson";
+  int nodes = 100;
+  int segments = 1;
+  std::string solver = "ipopt";
+  std::string warm_start;
+};
+
+int RunSolve(const CliCatalogue& catalogue, const SolveCommand& command, SolveOptions options,
+             bool json, const std::string& out_directory, std::ostream& out) {
+  const ProblemEntry& entry = catalogue.problems.Find(command.problem);
+  std::shared_ptr<const Problem> problem = entry.Make(command.assignments);
+  options.transcription = transcriptions::MakeTranscription(command.transcription);
+  options.nodes = command.nodes;
+  options.segments = command.segments;
+  options.solver = solvers::MakeSolver(command.solver);
+  if (!command.warm_start.empty() && command.warm_start != "ceres") {
+    throw InvalidInput("--warm-start", command.warm_start, "ceres (or omit)");
+  }
+  options.feasibility_warm_start = command.warm_start == "ceres";
+  const SolveResult outcome = Solve(std::move(problem), options);
   if (!out_directory.empty()) WriteOutputs(outcome, out_directory);
   if (json) {
     out << ToJson(outcome).dump(2) << "\n";
   } else {
     PrintSummary(outcome, out);
   }
-  return solvers::IsSuccess(outcome.result.status) ? kExitSuccess : kExitSolverFailure;
+  return solvers::IsSuccess(outcome.status()) ? kExitSuccess : kExitSolverFailure;
 }
 
 }  // namespace
+}  // namespace cli
 
-int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+CliCatalogue DefaultCatalogue(const ProblemRegistry& extra) {
+  CliCatalogue catalogue;
+  catalogue.problems = problems::ValidationProblems();
+  catalogue.problems.Add(RegisteredProblems());
+  catalogue.problems.Add(extra);
+  return catalogue;
+}
+
+int RunCli(int argc, char** argv, const ProblemRegistry& extra_problems) {
+  return RunCli(argc, argv, DefaultCatalogue(extra_problems));
+}
+
+int RunCli(int argc, char** argv, const CliCatalogue& catalogue) {
+  return RunCli(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr, catalogue);
+}
+
+int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err,
+           const CliCatalogue& catalogue) {
+  using namespace cli;
   CLI::App cli{"ocplab: optimal-control problems, transcriptions and NLP solvers"};
   cli.require_subcommand(1);
   cli.add_subcommand("list", "list problems (with parameters), transcriptions and solvers");
 
   CLI::App* solve = cli.add_subcommand("solve", "transcribe and solve a problem");
-  SolveRequest request;
+  SolveCommand request;
+  SolveOptions solve_options;
   std::string hessian = "exact";
   bool json = false;
   std::string out_directory;
@@ -75,16 +118,16 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
   solve->add_option("--segments", request.segments, "intervals of lgl and lgr")
       ->capture_default_str();
   solve->add_option("--solver", request.solver, "NLP solver name")->capture_default_str();
-  solve->add_option("--tol", request.options.tolerance, "optimality tolerance")
+  solve->add_option("--tol", solve_options.solver_options.tolerance, "optimality tolerance")
       ->capture_default_str();
-  solve->add_option("--max-iter", request.options.max_iterations, "iteration limit")
+  solve->add_option("--max-iter", solve_options.solver_options.max_iterations, "iteration limit")
       ->capture_default_str();
-  solve->add_option("--max-seconds", request.options.max_seconds, "time limit of the solve")
+  solve->add_option("--max-seconds", solve_options.solver_options.max_seconds, "time limit of the solve")
       ->capture_default_str();
   solve->add_option("--set", request.assignments, "problem parameter NAME=VALUE (repeatable)");
   solve->add_option("--hessian", hessian, "exact or limited-memory (quasi-Newton)")
       ->capture_default_str();
-  solve->add_option("--verbose", request.options.verbosity, "solver output level, 0 to 12")
+  solve->add_option("--verbose", solve_options.solver_options.verbosity, "solver output level, 0 to 12")
       ->capture_default_str();
   solve->add_option("--warm-start", request.warm_start,
                     "ceres: start the solver at a feasible point found by Ceres");
@@ -112,7 +155,7 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
 
   CLI::App* bench = cli.add_subcommand(
       "bench", "compare problems x transcriptions x solvers x mesh sizes: median times, errors");
-  BenchRequest timing;
+  bench::BenchRequest timing;
   std::string bench_problem;
   std::string bench_hessian = "exact";
   bench->add_option("problem", bench_problem, "one problem (or use --problems)");
@@ -151,7 +194,7 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
       cli.add_subcommand("reproduce", "reproduce a paper's tables (or all papers) beside ours");
   ReproduceRequest paper;
   std::string papers;
-  for (const auto& name : ReproducedPapers()) papers += name + ", ";
+  for (const auto& entry : catalogue.papers) papers += entry.name + ", ";
   reproduce->add_option("paper", paper.paper, papers + "or all")->required();
   reproduce->add_flag("--json", paper.json, "print JSON instead of the tables");
   reproduce->add_option("--out", paper.out_directory, "write tables (CSV, Markdown) and figures");
@@ -181,7 +224,7 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
 
   try {
     if (cli.got_subcommand("list")) {
-      PrintList(out);
+      PrintList(catalogue, out);
       return kExitSuccess;
     }
     if (cli.got_subcommand("bench")) {
@@ -190,12 +233,12 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
         throw InvalidInput("--hessian", bench_hessian, "one of: exact, limited-memory");
       }
       timing.options.exact_hessian = bench_hessian == "exact";
-      return RunBench(timing, out, err);
+      return bench::RunBench(catalogue.problems, timing, out, err);
     }
-    if (cli.got_subcommand("reproduce")) return RunReproduce(paper, out, err);
+    if (cli.got_subcommand("reproduce")) return RunReproduce(catalogue.papers, paper, out, err);
     if (cli.got_subcommand("validate")) {
       CheckNodes(check.nodes);
-      return RunValidate(check, out);
+      return RunValidate(catalogue.problems, check, out);
     }
     CheckNodes(request.nodes);
     if (request.segments < 1 || request.segments > 10000) {
@@ -204,12 +247,12 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
     if (hessian != "exact" && hessian != "limited-memory") {
       throw InvalidInput("--hessian", hessian, "one of: exact, limited-memory");
     }
-    request.options.exact_hessian = hessian == "exact";
+    solve_options.solver_options.exact_hessian = hessian == "exact";
     if (mesh_tol->count() > 0 || mesh_iterations->count() > 0) {
       refinement.Validate();
-      request.refinement = refinement;
+      solve_options.refinement = refinement;
     }
-    return RunSolve(request, json, out_directory, out);
+    return RunSolve(catalogue, request, solve_options, json, out_directory, out);
   } catch (const InvalidInput& e) {
     err << "error: " << e.what() << "\n";
     return kExitBadInput;
@@ -219,4 +262,4 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
   }
 }
 
-}  // namespace ocplab::app
+}  // namespace ocplab

@@ -1,9 +1,11 @@
-// Entry point of the `ocplab` command; everything else is in app/cli.cc.
-#include <iostream>
-
-#include "app/cli.h"
+// The `ocplab` program: the command line over the validation problems and the four papers'
+// problems and reproductions, registered through the same public path as anyone's.
+#include "ocplab/app/cli.h"
+#include "ocplab/papers/paper_problems.h"
+#include "ocplab/papers/paper_registry.h"
 
 int main(int argc, char** argv) {
-  return ocplab::app::RunCli(std::vector<std::string>(argv + 1, argv + argc), std::cout,
-                             std::cerr);
+  ocplab::CliCatalogue catalogue = ocplab::DefaultCatalogue(ocplab::papers::PaperProblems());
+  catalogue.papers = ocplab::papers::Papers();
+  return ocplab::RunCli(argc, argv, catalogue);
 }

@@ -1,50 +1,46 @@
-#include "app/reproduce_command.h"
+#include "ocplab/app/reproduce_command.h"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/reproduce/paper_registry.h"
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
-namespace ocplab::app {
+namespace ocplab::cli {
 
-std::vector<std::string> ReproducedPapers() {
-  std::vector<std::string> names;
-  for (const auto& entry : Papers()) names.push_back(entry.name);
-  return names;
-}
-
-int RunReproduce(const ReproduceRequest& request, std::ostream& out, std::ostream& progress) {
-  std::vector<const PaperEntry*> selected;
-  for (const auto& entry : Papers()) {
+int RunReproduce(const std::vector<bench::PaperEntry>& papers, const ReproduceRequest& request,
+                 std::ostream& out, std::ostream& progress) {
+  std::vector<const bench::PaperEntry*> selected;
+  for (const auto& entry : papers) {
     if (request.paper == "all" || request.paper == entry.name) selected.push_back(&entry);
   }
   if (selected.empty()) {
     std::string allowed = "all";
-    for (const auto& name : ReproducedPapers()) allowed += ", " + name;
-    throw InvalidInput("paper", request.paper, "one of: " + allowed);
+    for (const auto& entry : papers) allowed += ", " + entry.name;
+    throw InvalidInput("paper", request.paper,
+                       papers.empty() ? "none: this program reproduces no paper"
+                                      : "one of: " + allowed);
   }
   nlohmann::json reproductions = nlohmann::json::array();
   std::ostringstream summary;
-  for (const PaperEntry* entry : selected) {
-    PaperRunOptions options;
+  for (const bench::PaperEntry* entry : selected) {
+    bench::PaperRunOptions options;
     options.progress = &progress;
     if (!request.out_directory.empty()) {
       options.out_directory = (std::filesystem::path(request.out_directory) / entry->name).string();
     }
     progress << entry->name << "\n";
-    const PaperReproduction reproduction = entry->reproduce(options);
+    const bench::PaperReproduction reproduction = entry->reproduce(options);
     if (!options.out_directory.empty()) {
-      WriteRowTables(reproduction, options.out_directory, "tables");
+      bench::WriteRowTables(reproduction, options.out_directory, "tables");
     }
     if (request.json) {
-      reproductions.push_back(ToJson(reproduction));
+      reproductions.push_back(bench::ToJson(reproduction));
     } else {
-      PrintReproduction(reproduction, out);
+      bench::PrintReproduction(reproduction, out);
       out << "\n";
     }
-    summary << SummaryLine(reproduction) << "\n";
+    summary << bench::SummaryLine(reproduction) << "\n";
   }
   if (request.json) {
     out << (reproductions.size() == 1 ? reproductions.front()
@@ -57,4 +53,4 @@ int RunReproduce(const ReproduceRequest& request, std::ostream& out, std::ostrea
   return 0;
 }
 
-}  // namespace ocplab::app
+}  // namespace ocplab::cli

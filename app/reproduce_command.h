@@ -6,18 +6,19 @@
 #include <string>
 #include <vector>
 
-namespace ocplab::app {
+#include "ocplab/benchmarks/paper_reproduction.h"
+
+namespace ocplab::cli {
 
 struct ReproduceRequest {
-  std::string paper;          ///< A name of ReproducedPapers() or "all".
+  std::string paper;          ///< A paper's name or "all".
   bool json = false;
   std::string out_directory;  ///< Empty: write nothing; else tables and figures per paper.
 };
 
-/// Papers implemented so far, in order.
-std::vector<std::string> ReproducedPapers();
+/// Runs `request.paper` (or every paper) of `papers`; throws InvalidInput for an unknown
+/// paper; progress lines go to `progress`.
+int RunReproduce(const std::vector<bench::PaperEntry>& papers, const ReproduceRequest& request,
+                 std::ostream& out, std::ostream& progress);
 
-/// Throws InvalidInput for an unknown paper; progress lines go to `progress`.
-int RunReproduce(const ReproduceRequest& request, std::ostream& out, std::ostream& progress);
-
-}  // namespace ocplab::app
+}  // namespace ocplab::cli

@@ -1,4 +1,4 @@
-#include "app/validate_command.h"
+#include "ocplab/app/validate_command.h"
 
 #include <cmath>
 #include <filesystem>
@@ -6,38 +6,42 @@
 #include <iomanip>
 #include <sstream>
 
-#include "app/solve_report.h"
-#include "problems/registry.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/solve/solve_report.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
-namespace ocplab::app {
+namespace ocplab::cli {
 
-int RunValidate(const ValidateRequest& request, std::ostream& out) {
+int RunValidate(const ProblemRegistry& registry, const ValidateRequest& request,
+                std::ostream& out) {
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription(request.transcription);
+  options.nodes = request.nodes;
+  options.solver = solvers::MakeSolver(request.solver);
+  options.solver_options = request.options;
+  options.Validate();
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream table;
   table << "| problem | status | objective | reference | relative error | verification error "
            "| time (s) | reference source |\n|---|---|---|---|---|---|---|---|\n";
   bool all_succeeded = true;
-  for (const auto& entry : problems::AllProblems()) {
-    SolveRequest solve;
-    solve.problem = entry.name;
-    solve.transcription = request.transcription;
-    solve.nodes = request.nodes;
-    solve.solver = request.solver;
-    solve.options = request.options;
-    const SolveOutcome outcome = Solve(solve);
-    if (!outcome.problem->setup().reference) continue;
+  for (const auto& entry : registry.entries()) {
+    std::shared_ptr<const Problem> problem = entry.Make();
+    if (!problem->setup().reference) continue;  // nothing to validate against
+    const SolveResult outcome = Solve(std::move(problem), options);
     const nlohmann::json json = ToJson(outcome);
     rows.push_back(json);
-    all_succeeded = all_succeeded && solvers::IsSuccess(outcome.result.status);
+    all_succeeded = all_succeeded && solvers::IsSuccess(outcome.status());
     if (!request.out_directory.empty()) {
       WriteOutputs(outcome, (std::filesystem::path(request.out_directory) / entry.name).string());
     }
-    const Reference& reference = *outcome.problem->setup().reference;
+    const Reference& reference = *outcome.problem().setup().reference;
     table << std::setprecision(10) << "| " << entry.name << " | " << json["status"].get<std::string>()
-          << " | " << outcome.result.objective << " | " << reference.objective << " | "
+          << " | " << outcome.objective() << " | " << reference.objective << " | "
           << std::setprecision(2) << std::scientific
           << json["reference"]["relative_error"].get<double>() << " | "
-          << outcome.verification.max_relative_state_error << " | " << std::defaultfloat
+          << outcome.verification().max_relative_state_error << " | " << std::defaultfloat
           << std::setprecision(3) << json["time_s"]["total"].get<double>() << " | "
           << reference.source << " |\n";
   }
@@ -56,4 +60,4 @@ int RunValidate(const ValidateRequest& request, std::ostream& out) {
   return all_succeeded ? 0 : 1;
 }
 
-}  // namespace ocplab::app
+}  // namespace ocplab::cli

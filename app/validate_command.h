@@ -1,14 +1,15 @@
 // `ocplab validate`: every problem with a known optimum solved with one transcription and
 // solver, the objective printed beside the reference with the relative error and the
-// verification of the solution.  The main job until paper problems exist.
+// verification of the solution.
 #pragma once
 
 #include <ostream>
 #include <string>
 
-#include "app/solve_pipeline.h"
+#include "ocplab/core/problem_registry.h"
+#include "ocplab/solvers/solver.h"
 
-namespace ocplab::app {
+namespace ocplab::cli {
 
 struct ValidateRequest {
   std::string transcription = "hermite-simpson";
@@ -19,7 +20,9 @@ struct ValidateRequest {
   std::string out_directory;  ///< Empty: write nothing.
 };
 
-/// Returns the exit code: 0 when every solve succeeded, 1 otherwise.
-int RunValidate(const ValidateRequest& request, std::ostream& out);
+/// Solves every problem of `registry` that has a reference.  Returns the exit code: 0 when
+/// every solve succeeded, 1 otherwise.
+int RunValidate(const ProblemRegistry& registry, const ValidateRequest& request,
+                std::ostream& out);
 
-}  // namespace ocplab::app
+}  // namespace ocplab::cli

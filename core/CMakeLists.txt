@@ -1,16 +1,11 @@
-add_library(ocplab_core STATIC
-  error.cc
-  finite_difference.cc
-  lagrange_interpolation.cc
-  nlp.cc
-  parameters.cc
-  phase_setup.cc
-  problem.cc
-  sparse_assembly.cc
-  trajectory.cc
-  verification.cc)
-add_library(ocplab::core ALIAS ocplab_core)
-target_include_directories(ocplab_core PUBLIC ${PROJECT_SOURCE_DIR})
-# ceres/jet.h is header-only: the include path, not the Ceres library.
-target_include_directories(ocplab_core SYSTEM PUBLIC ${CERES_INCLUDE_DIRS})
-target_link_libraries(ocplab_core PUBLIC Eigen3::Eigen Boost::boost PRIVATE ocplab_warnings)
+# ocplab::core: problem and NLP interfaces, automatic differentiation, parameters,
+# trajectories, verification, the problem registry.  ceres/jet.h is used header-only: core
+# takes Ceres' include directories, not its library.
+ocplab_library(core
+  SOURCES error.cc finite_difference.cc lagrange_interpolation.cc nlp.cc parameters.cc
+          phase_setup.cc problem.cc problem_registry.cc sparse_assembly.cc trajectory.cc
+          verification.cc
+  PUBLIC Eigen3::Eigen Boost::boost)
+target_include_directories(ocplab_core SYSTEM PUBLIC
+  $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+ocplab_install_headers()

@@ -18,9 +18,9 @@
 #include <string>
 #include <utility>
 
-#include "core/dual_numbers.h"
-#include "core/model.h"
-#include "core/problem.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/problem.h"
 
 namespace ocplab {
 

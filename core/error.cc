@@ -1,4 +1,4 @@
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 #include <cstdio>
 

@@ -1,11 +1,11 @@
-#include "core/finite_difference.h"
+#include "ocplab/core/finite_difference.h"
 
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 #include <utility>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {

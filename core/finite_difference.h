@@ -42,8 +42,8 @@
 #include <span>
 #include <vector>
 
-#include "core/nlp.h"
-#include "core/problem.h"
+#include "ocplab/core/nlp.h"
+#include "ocplab/core/problem.h"
 
 namespace ocplab {
 

@@ -1,9 +1,9 @@
-#include "core/lagrange_interpolation.h"
+#include "ocplab/core/lagrange_interpolation.h"
 
 #include <cmath>
 #include <string>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 

@@ -4,12 +4,13 @@
 //
 // Required members:
 //   static constexpr Dimensions kDimensions;
-//   static std::vector<ParameterSpec> Parameters();
-//   explicit Model(const ParameterValues&);            // validated values
 //   PhaseSetup Setup() const;                          // bounds, guess, scales, reference
 //   template <typename T> void Dynamics(const T& t, std::span<const T> x,
 //       std::span<const T> u, std::span<const T> p, std::span<T> xdot) const;
 // Optional members (absent means zero / none):
+//   static std::vector<ParameterSpec> Parameters();    // named, range-checked parameters
+//   explicit Model(const ParameterValues&);            // built from validated values
+//                                                     // (else default-constructed)
 //   template <typename T> T RunningCost(const T& t, x, u, p) const;              // L
 //   static constexpr int kRunningResiduals;  with                                  // m
 //   template <typename T> void RunningResiduals(const T& t, x, u, p, std::span<T> r) const;
@@ -28,21 +29,39 @@
 #include <span>
 #include <vector>
 
-#include "core/parameters.h"
-#include "core/phase_setup.h"
-#include "core/problem.h"
+#include "ocplab/core/parameters.h"
+#include "ocplab/core/phase_setup.h"
+#include "ocplab/core/problem.h"
 
 namespace ocplab {
 
 template <typename M>
-concept Model = requires(const M& model, const ParameterValues& values, double t,
-                         std::span<const double> in, std::span<double> out) {
+concept Model = requires(const M& model, double t, std::span<const double> in,
+                         std::span<double> out) {
   { M::kDimensions } -> std::convertible_to<Dimensions>;
-  { M::Parameters() } -> std::convertible_to<std::vector<ParameterSpec>>;
   { model.Setup() } -> std::convertible_to<PhaseSetup>;
   model.Dynamics(t, in, in, in, out);
-  M(values);
-};
+} && (std::constructible_from<M, const ParameterValues&> || std::default_initializable<M>);
+
+/// M::Parameters(), or none when M declares no parameters.
+template <typename M>
+std::vector<ParameterSpec> ModelParameters() {
+  if constexpr (requires { { M::Parameters() } -> std::convertible_to<std::vector<ParameterSpec>>; }) {
+    return M::Parameters();
+  } else {
+    return {};
+  }
+}
+
+/// M(values), or M{} for a model without a constructor from parameter values.
+template <typename M>
+M ConstructModel(const ParameterValues& values) {
+  if constexpr (std::constructible_from<M, const ParameterValues&>) {
+    return M(values);
+  } else {
+    return M{};
+  }
+}
 
 template <typename M>
 concept HasRunningCost = requires(const M& m, double t, std::span<const double> in) {

@@ -1,9 +1,9 @@
-#include "core/nlp.h"
+#include "ocplab/core/nlp.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {

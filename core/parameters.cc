@@ -1,11 +1,11 @@
-#include "core/parameters.h"
+#include "ocplab/core/parameters.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 

@@ -1,8 +1,8 @@
-#include "core/phase_setup.h"
+#include "ocplab/core/phase_setup.h"
 
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 

@@ -1,8 +1,8 @@
-#include "core/problem.h"
+#include "ocplab/core/problem.h"
 
 #include <algorithm>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 

@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/parameters.h"
-#include "core/phase_setup.h"
+#include "ocplab/core/parameters.h"
+#include "ocplab/core/phase_setup.h"
 
 namespace ocplab {
 

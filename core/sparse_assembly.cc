@@ -1,4 +1,4 @@
-#include "core/sparse_assembly.h"
+#include "ocplab/core/sparse_assembly.h"
 
 #include <algorithm>
 #include <numeric>

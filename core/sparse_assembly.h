@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "core/error.h"
-#include "core/nlp.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/nlp.h"
 
 namespace ocplab {
 

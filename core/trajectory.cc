@@ -1,9 +1,9 @@
-#include "core/trajectory.h"
+#include "ocplab/core/trajectory.h"
 
 #include <algorithm>
 
-#include "core/error.h"
-#include "core/lagrange_interpolation.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/lagrange_interpolation.h"
 
 namespace ocplab {
 

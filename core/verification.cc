@@ -1,11 +1,11 @@
-#include "core/verification.h"
+#include "ocplab/core/verification.h"
 
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {

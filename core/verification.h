@@ -19,8 +19,8 @@
 
 #include <string>
 
-#include "core/problem.h"
-#include "core/trajectory.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/core/trajectory.h"
 
 namespace ocplab {
 

@@ -1,12 +1,11 @@
-add_library(ocplab_problems STATIC registry.cc)
-add_library(ocplab::problems ALIAS ocplab_problems)
-# Problems depend on core only.
-target_link_libraries(ocplab_problems PUBLIC ocplab::core ocplab::astro ocplab_leo ocplab_geo
-  ocplab_attitude ocplab_formation
-  PRIVATE ocplab_warnings)
-
-add_subdirectory(astro)
-add_subdirectory(leo)
-add_subdirectory(formation)
-add_subdirectory(geo)
-add_subdirectory(attitude)
+# ocplab::problems: the validation problems (problems depend on core only).  The paper
+# problems (astro, leo, formation, geo, attitude) only with OCPLAB_BUILD_PAPERS.
+ocplab_library(problems SOURCES validation/validation_problems.cc PUBLIC ocplab::core)
+add_subdirectory(validation)
+if(OCPLAB_BUILD_PAPERS)
+  add_subdirectory(astro)
+  add_subdirectory(leo)
+  add_subdirectory(formation)
+  add_subdirectory(geo)
+  add_subdirectory(attitude)
+endif()

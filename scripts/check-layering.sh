@@ -1,6 +1,13 @@
 #!/usr/bin/env bash
 # The folders are the architecture: each layer may include only the project folders listed
-# for it.  Prints every violating include and fails if there is one.
+# for it (every project include is written "ocplab/<folder>/...").  Prints every violating
+# include and fails if there is one.
+#
+#   floor 5  app/                          the command line only (and the program)
+#   floor 4  benchmarks/, papers/          bench matrix, reproduction rows; the four papers
+#   floor 3  solve/                        Solve(problem, options), refinement, reports
+#   floor 2  problems/, transcriptions/, solvers/
+#   floor 1  core/
 set -uo pipefail
 cd "$(dirname "$0")/.."
 declare -A allowed=(
@@ -8,17 +15,30 @@ declare -A allowed=(
   [problems]="core problems"
   [transcriptions]="core transcriptions"
   [solvers]="core solvers"
+  [solve]="core transcriptions solvers solve"
+  [benchmarks]="core transcriptions solvers solve benchmarks"
+  [papers]="core problems transcriptions solvers solve benchmarks papers"
+  # papers for main.cc, the `ocplab` program; the ocplab::cli library does not link them.
+  [app]="core problems transcriptions solvers solve benchmarks papers app"
+  [examples]="core problems transcriptions solvers solve benchmarks app examples"
 )
 status=0
 for layer in "${!allowed[@]}"; do
+  [ -d "$layer" ] || continue
   while IFS= read -r line; do
-    file=${line%%:*}
-    target=$(sed -E 's/.*#include "([^/"]+)\/.*/\1/' <<< "$line")
+    target=$(sed -E 's/.*#include ["<]ocplab\/([^/">]+)\/.*/\1/' <<< "$line")
     if [[ " ${allowed[$layer]} " != *" $target "* ]]; then
       echo "layering violation: $line  ($layer may include: ${allowed[$layer]})"
       status=1
     fi
-  done < <(grep -rnE '#include "[^"]+/' "$layer" --include='*.h' --include='*.cc')
+  done < <(grep -rnE '#include ["<]ocplab/[^/">]+/' "$layer" --include='*.h' --include='*.cc')
+  # Every project include names its folder through ocplab/.
+  if grep -rnE '#include "(core|problems|transcriptions|solvers|solve|benchmarks|papers|app)/' \
+       "$layer" --include='*.h' --include='*.cc'; then
+    echo "layering violation: the includes above do not start with ocplab/"
+    status=1
+  fi
 done
-[ $status -eq 0 ] && echo "layering: core <- {problems, transcriptions, solvers} respected"
+[ $status -eq 0 ] && echo "layering: core <- {problems, transcriptions, solvers} <- solve <-" \
+                          "benchmarks <- {papers, app} respected"
 exit $status

@@ -1,16 +1,10 @@
-add_library(ocplab_solvers STATIC
-  ceres_linear_solver.cc
-  ceres_least_squares.cc
-  ceres_solver.cc
-  ipopt_solver.cc
-  nlopt_solver.cc
-  nlp_evaluator.cc
-  registry.cc
-  solver.cc
-  solver_status.cc)
-add_library(ocplab::solvers ALIAS ocplab_solvers)
-# Solver libraries are PRIVATE: no solver header reaches a user of ocplab::solvers.
-# Debian ships two NLoptConfig.cmake, defining NLopt::nlopt or NLopt::nlopt_cxx; each sets
-# NLOPT_LIBRARIES to its own target, and either serves (nlopt.hpp is inline over the C API).
-target_link_libraries(ocplab_solvers PUBLIC ocplab::core
-  PRIVATE PkgConfig::IPOPT Ceres::ceres ${NLOPT_LIBRARIES} ocplab_warnings)
+# ocplab::solvers: NLP -> solution.  The solver libraries are PRIVATE: no solver header
+# reaches a user of ocplab::solvers.  Debian ships two NLoptConfig.cmake, defining
+# NLopt::nlopt or NLopt::nlopt_cxx; each sets NLOPT_LIBRARIES to its own target, and either
+# serves (nlopt.hpp is inline over the C API).
+ocplab_library(solvers
+  SOURCES ceres_linear_solver.cc ceres_least_squares.cc ceres_solver.cc ipopt_solver.cc
+          nlopt_solver.cc nlp_evaluator.cc registry.cc solver.cc solver_status.cc
+  PUBLIC ocplab::core
+  PRIVATE PkgConfig::IPOPT Ceres::ceres ${NLOPT_LIBRARIES})
+ocplab_install_headers()

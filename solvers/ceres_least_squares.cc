@@ -1,4 +1,4 @@
-#include "solvers/ceres_least_squares.h"
+#include "ocplab/solvers/ceres_least_squares.h"
 
 #include <ceres/ceres.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "solvers/ceres_linear_solver.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
 namespace {

@@ -1,4 +1,4 @@
-#include "solvers/ceres_linear_solver.h"
+#include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
 

@@ -1,4 +1,4 @@
-#include "solvers/ceres_solver.h"
+#include "ocplab/solvers/ceres_solver.h"
 
 #include <ceres/ceres.h>
 
@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.h"
-#include "solvers/ceres_linear_solver.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
 namespace {

@@ -20,7 +20,7 @@
 
 #include <string_view>
 
-#include "solvers/solver.h"
+#include "ocplab/solvers/solver.h"
 
 namespace ocplab::solvers {
 

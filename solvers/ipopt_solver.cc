@@ -1,4 +1,4 @@
-#include "solvers/ipopt_solver.h"
+#include "ocplab/solvers/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -14,7 +14,7 @@
 #include <string>
 #include <utility>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::solvers {
 namespace {

@@ -1,4 +1,4 @@
-#include "solvers/nlopt_solver.h"
+#include "ocplab/solvers/nlopt_solver.h"
 
 #include <nlopt.hpp>
 
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::solvers {
 namespace {

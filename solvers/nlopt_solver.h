@@ -23,8 +23,8 @@
 
 #include <string_view>
 
-#include "solvers/solver.h"
-#include "solvers/solver_status.h"
+#include "ocplab/solvers/solver.h"
+#include "ocplab/solvers/solver_status.h"
 
 namespace ocplab::solvers {
 

@@ -1,9 +1,9 @@
-#include "solvers/nlp_evaluator.h"
+#include "ocplab/solvers/nlp_evaluator.h"
 
 #include <chrono>
 #include <exception>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::solvers {
 namespace {

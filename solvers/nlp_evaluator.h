@@ -5,7 +5,7 @@
 #include <memory>
 #include <span>
 
-#include "core/nlp.h"
+#include "ocplab/core/nlp.h"
 
 namespace ocplab::solvers {
 

@@ -1,10 +1,10 @@
-#include "solvers/registry.h"
+#include "ocplab/solvers/registry.h"
 
-#include "core/error.h"
-#include "solvers/ceres_least_squares.h"
-#include "solvers/ceres_solver.h"
-#include "solvers/ipopt_solver.h"
-#include "solvers/nlopt_solver.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solvers/ceres_least_squares.h"
+#include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solvers/ipopt_solver.h"
+#include "ocplab/solvers/nlopt_solver.h"
 
 namespace ocplab::solvers {
 

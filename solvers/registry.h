@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/solver.h"
+#include "ocplab/solvers/solver.h"
 
 namespace ocplab::solvers {
 

@@ -1,10 +1,10 @@
-#include "solvers/solver.h"
+#include "ocplab/solvers/solver.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::solvers {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <string_view>
 
-#include "core/nlp.h"
-#include "solvers/nlp_evaluator.h"
-#include "solvers/solver_status.h"
+#include "ocplab/core/nlp.h"
+#include "ocplab/solvers/nlp_evaluator.h"
+#include "ocplab/solvers/solver_status.h"
 
 namespace ocplab::solvers {
 

@@ -1,4 +1,4 @@
-#include "solvers/solver_status.h"
+#include "ocplab/solvers/solver_status.h"
 
 namespace ocplab::solvers {
 

@@ -1,11 +1,11 @@
-#include "transcriptions/collocation_program.h"
+#include "ocplab/transcriptions/collocation_program.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/error.h"
-#include "core/sparse_assembly.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/sparse_assembly.h"
 
 namespace ocplab::transcriptions {
 

@@ -31,10 +31,10 @@
 #include <memory>
 #include <vector>
 
-#include "core/problem.h"
-#include "transcriptions/collocation_scheme.h"
-#include "transcriptions/transcription.h"
-#include "transcriptions/variable_layout.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/transcriptions/collocation_scheme.h"
+#include "ocplab/transcriptions/transcription.h"
+#include "ocplab/transcriptions/variable_layout.h"
 
 namespace ocplab::transcriptions {
 

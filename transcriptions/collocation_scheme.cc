@@ -1,6 +1,6 @@
-#include "transcriptions/collocation_scheme.h"
+#include "ocplab/transcriptions/collocation_scheme.h"
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::transcriptions {
 

@@ -18,7 +18,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/trajectory.h"
+#include "ocplab/core/trajectory.h"
 
 namespace ocplab::transcriptions {
 

@@ -1,6 +1,6 @@
-#include "transcriptions/collocation_transcription.h"
+#include "ocplab/transcriptions/collocation_transcription.h"
 
-#include "transcriptions/collocation_program.h"
+#include "ocplab/transcriptions/collocation_program.h"
 
 namespace ocplab::transcriptions {
 

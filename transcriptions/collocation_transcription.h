@@ -2,8 +2,8 @@
 // the tables for a mesh, and CollocationProgram does the rest.
 #pragma once
 
-#include "transcriptions/collocation_scheme.h"
-#include "transcriptions/transcription.h"
+#include "ocplab/transcriptions/collocation_scheme.h"
+#include "ocplab/transcriptions/transcription.h"
 
 namespace ocplab::transcriptions {
 

@@ -1,4 +1,4 @@
-#include "transcriptions/hermite_simpson.h"
+#include "ocplab/transcriptions/hermite_simpson.h"
 
 namespace ocplab::transcriptions {
 namespace {

@@ -8,7 +8,7 @@
 // (u_k, u_m, u_{k+1}).
 #pragma once
 
-#include "transcriptions/collocation_transcription.h"
+#include "ocplab/transcriptions/collocation_transcription.h"
 
 namespace ocplab::transcriptions {
 
@@ -18,6 +18,7 @@ class HermiteSimpson final : public CollocationTranscription {
   std::string_view description() const override {
     return "Hermite-Simpson collocation, separated form, order 4 (--nodes = intervals)";
   }
+  int order() const override { return 4; }
   CollocationScheme Scheme(const Mesh& mesh) const override;
 };
 

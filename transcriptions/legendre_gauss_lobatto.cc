@@ -1,8 +1,8 @@
-#include "transcriptions/legendre_gauss_lobatto.h"
+#include "ocplab/transcriptions/legendre_gauss_lobatto.h"
 
-#include "core/lagrange_interpolation.h"
-#include "core/nlp.h"  // AsSpan
-#include "transcriptions/legendre_points.h"
+#include "ocplab/core/lagrange_interpolation.h"
+#include "ocplab/core/nlp.h"  // AsSpan
+#include "ocplab/transcriptions/legendre_points.h"
 
 namespace ocplab::transcriptions {
 namespace {

@@ -28,7 +28,7 @@
 // interval, x_1 - x_0 = T (h/2) f_0 = T (h/2) f_1, force f_0 = f_1.
 #pragma once
 
-#include "transcriptions/collocation_transcription.h"
+#include "ocplab/transcriptions/collocation_transcription.h"
 
 namespace ocplab::transcriptions {
 
@@ -37,6 +37,7 @@ namespace ocplab::transcriptions {
 class LobattoPseudospectral final : public CollocationTranscription {
  public:
   std::string_view name() const override { return "lgl"; }
+  int order() const override { return 0; }
   std::string_view description() const override {
     return "Legendre-Gauss-Lobatto pseudospectral (--nodes per interval, --segments intervals)";
   }

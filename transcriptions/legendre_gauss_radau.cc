@@ -1,10 +1,10 @@
-#include "transcriptions/legendre_gauss_radau.h"
+#include "ocplab/transcriptions/legendre_gauss_radau.h"
 
 #include <span>
 #include <utility>
 
-#include "core/lagrange_interpolation.h"
-#include "transcriptions/legendre_points.h"
+#include "ocplab/core/lagrange_interpolation.h"
+#include "ocplab/transcriptions/legendre_points.h"
 
 namespace ocplab::transcriptions {
 namespace {

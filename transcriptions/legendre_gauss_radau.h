@@ -28,7 +28,7 @@
 // rectangle rule, first order but a well-defined member of the family.
 #pragma once
 
-#include "transcriptions/collocation_transcription.h"
+#include "ocplab/transcriptions/collocation_transcription.h"
 
 namespace ocplab::transcriptions {
 
@@ -37,6 +37,7 @@ namespace ocplab::transcriptions {
 class RadauPseudospectral final : public CollocationTranscription {
  public:
   std::string_view name() const override { return "lgr"; }
+  int order() const override { return 0; }
   std::string_view description() const override {
     return "Legendre-Gauss-Radau pseudospectral, GPOPS-II (--nodes per interval, --segments intervals)";
   }

@@ -1,4 +1,4 @@
-#include "transcriptions/legendre_points.h"
+#include "ocplab/transcriptions/legendre_points.h"
 
 #include <cmath>
 #include <numbers>
@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "core/lagrange_interpolation.h"
-#include "core/nlp.h"  // AsSpan
+#include "ocplab/core/lagrange_interpolation.h"
+#include "ocplab/core/nlp.h"  // AsSpan
 
 namespace ocplab::transcriptions {
 namespace {

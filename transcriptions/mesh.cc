@@ -1,8 +1,8 @@
-#include "transcriptions/mesh.h"
+#include "ocplab/transcriptions/mesh.h"
 
 #include <string>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::transcriptions {
 

@@ -1,4 +1,4 @@
-#include "transcriptions/multiple_shooting.h"
+#include "ocplab/transcriptions/multiple_shooting.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 
-#include "core/error.h"
-#include "core/sparse_assembly.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/sparse_assembly.h"
 
 namespace ocplab::transcriptions {
 
@@ -493,6 +493,14 @@ Trajectory MultipleShootingProgram::Recover(std::span<const double> x,
 
 MultipleShooting::MultipleShooting(MultipleShootingOptions options) : options_(options) {
   options_.Validate();
+}
+
+std::string MultipleShooting::specification() const {
+  return std::string(name()) +
+         (options_.stepper == ShootingStepper::kRk4 ? ":stepper=rk4" : ":stepper=rkf78") +
+         ":substeps=" + std::to_string(options_.substeps) +
+         (options_.control == ShootingControl::kPiecewiseConstant ? ":control=constant"
+                                                                  : ":control=linear");
 }
 
 std::unique_ptr<TranscribedNlp> MultipleShooting::DoTranscribe(const Problem& problem,

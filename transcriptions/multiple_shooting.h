@@ -50,9 +50,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/problem.h"
-#include "transcriptions/transcription.h"
-#include "transcriptions/variable_layout.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/transcriptions/transcription.h"
+#include "ocplab/transcriptions/variable_layout.h"
 
 namespace ocplab::transcriptions {
 
@@ -163,6 +163,13 @@ class MultipleShooting final : public Transcription {
     return "direct multiple shooting (Boost.Odeint, AD sensitivities), quasi-Newton Hessian, "
            "--nodes = intervals; options multiple-shooting:stepper=rk4|rkf78:substeps=8:"
            "control=constant|linear (defaults rk4, 8, constant)";
+  }
+  std::string specification() const override;
+  /// The order of the control parameterisation, which bounds the accuracy long before the
+  /// stepper does (order 4 or 8 with M substeps): 1 for a piecewise-constant control (the
+  /// state of an interval of length h is off by O(h^2)), 2 for a piecewise-linear one.
+  int order() const override {
+    return options_.control == ShootingControl::kPiecewiseConstant ? 1 : 2;
   }
   const MultipleShootingOptions& options() const { return options_; }
 

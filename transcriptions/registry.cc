@@ -1,11 +1,11 @@
-#include "transcriptions/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
-#include "core/error.h"
-#include "transcriptions/hermite_simpson.h"
-#include "transcriptions/legendre_gauss_lobatto.h"
-#include "transcriptions/legendre_gauss_radau.h"
-#include "transcriptions/multiple_shooting.h"
-#include "transcriptions/trapezoidal.h"
+#include "ocplab/core/error.h"
+#include "ocplab/transcriptions/hermite_simpson.h"
+#include "ocplab/transcriptions/legendre_gauss_lobatto.h"
+#include "ocplab/transcriptions/legendre_gauss_radau.h"
+#include "ocplab/transcriptions/multiple_shooting.h"
+#include "ocplab/transcriptions/trapezoidal.h"
 
 namespace ocplab::transcriptions {
 namespace {

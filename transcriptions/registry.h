@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "transcriptions/transcription.h"
+#include "ocplab/transcriptions/transcription.h"
 
 namespace ocplab::transcriptions {
 

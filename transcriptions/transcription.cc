@@ -1,8 +1,8 @@
-#include "transcriptions/transcription.h"
+#include "ocplab/transcriptions/transcription.h"
 
 #include <string>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::transcriptions {
 

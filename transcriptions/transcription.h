@@ -4,12 +4,13 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 
-#include "core/nlp.h"
-#include "core/problem.h"
-#include "core/trajectory.h"
-#include "transcriptions/mesh.h"
+#include "ocplab/core/nlp.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/core/trajectory.h"
+#include "ocplab/transcriptions/mesh.h"
 
 namespace ocplab::transcriptions {
 
@@ -44,8 +45,15 @@ class Transcription {
   /// The registry name, e.g. "hermite-simpson".
   virtual std::string_view name() const = 0;
   virtual std::string_view description() const = 0;
+  /// The specification that builds this transcription again (transcriptions/registry.h):
+  /// the name, followed by the options of a method that takes them.
+  virtual std::string specification() const { return std::string(name()); }
   /// Smallest number of nodes per interval the method accepts (0: local method).
   virtual int minimum_degree() const { return 0; }
+  /// Algebraic order p of a local method (the global error falls as h^p), which mesh
+  /// refinement uses to size a split; 0 for a pseudospectral method, whose error falls
+  /// exponentially with the number of nodes of an interval.
+  virtual int order() const = 0;
   /// The uniform mesh for `--nodes N --segments K`: N intervals for a local method (K must
   /// be 1), K intervals of N nodes each for a pseudospectral one.  Throws InvalidInput.
   Mesh DefaultMesh(int nodes, int segments = 1) const;

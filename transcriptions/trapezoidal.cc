@@ -1,4 +1,4 @@
-#include "transcriptions/trapezoidal.h"
+#include "ocplab/transcriptions/trapezoidal.h"
 
 namespace ocplab::transcriptions {
 namespace {

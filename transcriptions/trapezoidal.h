@@ -5,7 +5,7 @@
 // linear control and a quadratic state with x'(t_k) = f_k, x'(t_{k+1}) = f_{k+1}.
 #pragma once
 
-#include "transcriptions/collocation_transcription.h"
+#include "ocplab/transcriptions/collocation_transcription.h"
 
 namespace ocplab::transcriptions {
 
@@ -15,6 +15,7 @@ class Trapezoidal final : public CollocationTranscription {
   std::string_view description() const override {
     return "trapezoidal collocation, order 2 (--nodes = intervals)";
   }
+  int order() const override { return 2; }
   CollocationScheme Scheme(const Mesh& mesh) const override;
 };
 

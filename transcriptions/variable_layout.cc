@@ -1,8 +1,8 @@
-#include "transcriptions/variable_layout.h"
+#include "ocplab/transcriptions/variable_layout.h"
 
 #include <algorithm>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::transcriptions {
 

@@ -14,7 +14,7 @@
 #include <span>
 #include <vector>
 
-#include "core/problem.h"
+#include "ocplab/core/problem.h"
 
 namespace ocplab::transcriptions {
 

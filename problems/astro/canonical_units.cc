@@ -1,4 +1,4 @@
-#include "problems/astro/canonical_units.h"
+#include "ocplab/problems/astro/canonical_units.h"
 
 #include <cmath>
 #include <stdexcept>

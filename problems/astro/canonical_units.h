@@ -12,8 +12,8 @@
 #ifndef OCPLAB_PROBLEMS_ASTRO_CANONICAL_UNITS_H_
 #define OCPLAB_PROBLEMS_ASTRO_CANONICAL_UNITS_H_
 
-#include "core/dual_numbers.h"
-#include "problems/astro/constants.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/problems/astro/constants.h"
 
 namespace ocplab::astro {
 

@@ -4,7 +4,7 @@
 #ifndef OCPLAB_PROBLEMS_ASTRO_CARTESIAN_STATE_H_
 #define OCPLAB_PROBLEMS_ASTRO_CARTESIAN_STATE_H_
 
-#include "problems/astro/vector3.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::astro {
 

@@ -9,8 +9,8 @@
 #ifndef OCPLAB_PROBLEMS_ASTRO_DRAG_H_
 #define OCPLAB_PROBLEMS_ASTRO_DRAG_H_
 
-#include "core/dual_numbers.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::astro {
 

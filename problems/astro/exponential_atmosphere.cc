@@ -1,4 +1,4 @@
-#include "problems/astro/exponential_atmosphere.h"
+#include "ocplab/problems/astro/exponential_atmosphere.h"
 
 #include <algorithm>
 #include <array>

@@ -17,7 +17,7 @@
 
 #include <cmath>
 
-#include "core/dual_numbers.h"
+#include "ocplab/core/dual_numbers.h"
 
 namespace ocplab::astro {
 

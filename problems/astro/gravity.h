@@ -12,9 +12,9 @@
 
 #include <cmath>
 
-#include "core/dual_numbers.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::astro {
 

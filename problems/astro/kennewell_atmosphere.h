@@ -29,7 +29,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "core/dual_numbers.h"
+#include "ocplab/core/dual_numbers.h"
 
 namespace ocplab::astro {
 

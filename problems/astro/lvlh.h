@@ -21,8 +21,8 @@
 
 #include <Eigen/Geometry>
 
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::astro {
 

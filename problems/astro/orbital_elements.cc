@@ -1,4 +1,4 @@
-#include "problems/astro/orbital_elements.h"
+#include "ocplab/problems/astro/orbital_elements.h"
 
 #include <cmath>
 #include <numbers>

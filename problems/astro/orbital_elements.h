@@ -20,10 +20,10 @@
 #ifndef OCPLAB_PROBLEMS_ASTRO_ORBITAL_ELEMENTS_H_
 #define OCPLAB_PROBLEMS_ASTRO_ORBITAL_ELEMENTS_H_
 
-#include "core/dual_numbers.h"
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::astro {
 

@@ -28,7 +28,7 @@
 #ifndef OCPLAB_PROBLEMS_ASTRO_SUN_MOON_EPHEMERIS_H_
 #define OCPLAB_PROBLEMS_ASTRO_SUN_MOON_EPHEMERIS_H_
 
-#include "problems/astro/vector3.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::astro {
 

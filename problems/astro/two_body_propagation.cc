@@ -1,4 +1,4 @@
-#include "problems/astro/two_body_propagation.h"
+#include "ocplab/problems/astro/two_body_propagation.h"
 
 #include <cmath>
 #include <sstream>
@@ -6,7 +6,7 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "problems/astro/gravity.h"
+#include "ocplab/problems/astro/gravity.h"
 
 namespace ocplab::astro {
 namespace {

@@ -18,9 +18,9 @@
 #include <optional>
 #include <vector>
 
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/drag.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/drag.h"
 
 namespace ocplab::astro {
 

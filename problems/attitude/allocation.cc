@@ -1,11 +1,11 @@
-#include "problems/attitude/allocation.h"
+#include "ocplab/problems/attitude/allocation.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <limits>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
 

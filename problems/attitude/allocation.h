@@ -21,7 +21,7 @@
 #include <Eigen/Core>
 #include <string_view>
 
-#include "problems/attitude/thruster_geometry.h"
+#include "ocplab/problems/attitude/thruster_geometry.h"
 
 namespace ocplab::attitude {
 

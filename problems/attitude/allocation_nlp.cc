@@ -1,8 +1,8 @@
-#include "problems/attitude/allocation_nlp.h"
+#include "ocplab/problems/attitude/allocation_nlp.h"
 
 #include <algorithm>
 
-#include "core/phase_setup.h"
+#include "ocplab/core/phase_setup.h"
 
 namespace ocplab::attitude {
 

@@ -14,8 +14,8 @@
 #include <functional>
 #include <string_view>
 
-#include "core/nlp.h"
-#include "problems/attitude/allocation.h"
+#include "ocplab/core/nlp.h"
+#include "ocplab/problems/attitude/allocation.h"
 
 namespace ocplab::attitude {
 

@@ -12,7 +12,7 @@
 
 #include <array>
 
-#include "problems/attitude/attitude_kinematics.h"
+#include "ocplab/problems/attitude/attitude_kinematics.h"
 
 namespace ocplab::attitude {
 

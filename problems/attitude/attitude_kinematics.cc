@@ -1,4 +1,4 @@
-#include "problems/attitude/attitude_kinematics.h"
+#include "ocplab/problems/attitude/attitude_kinematics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -17,10 +17,10 @@
 #include <span>
 #include <vector>
 
-#include "core/model.h"
-#include "problems/attitude/attitude_dynamics.h"
-#include "problems/attitude/closed_loop.h"
-#include "problems/attitude/thruster_geometry.h"
+#include "ocplab/core/model.h"
+#include "ocplab/problems/attitude/attitude_dynamics.h"
+#include "ocplab/problems/attitude/closed_loop.h"
+#include "ocplab/problems/attitude/thruster_geometry.h"
 
 namespace ocplab::attitude {
 

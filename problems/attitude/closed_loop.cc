@@ -1,4 +1,4 @@
-#include "problems/attitude/closed_loop.h"
+#include "ocplab/problems/attitude/closed_loop.h"
 
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
 namespace {

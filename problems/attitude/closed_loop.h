@@ -23,9 +23,9 @@
 #include <numbers>
 #include <vector>
 
-#include "problems/attitude/allocation.h"
-#include "problems/attitude/attitude_dynamics.h"
-#include "problems/attitude/pulse_modulation.h"
+#include "ocplab/problems/attitude/allocation.h"
+#include "ocplab/problems/attitude/attitude_dynamics.h"
+#include "ocplab/problems/attitude/pulse_modulation.h"
 
 namespace ocplab::attitude {
 

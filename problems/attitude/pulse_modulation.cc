@@ -1,9 +1,9 @@
-#include "problems/attitude/pulse_modulation.h"
+#include "ocplab/problems/attitude/pulse_modulation.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
 

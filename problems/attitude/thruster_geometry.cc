@@ -1,11 +1,11 @@
-#include "problems/attitude/thruster_geometry.h"
+#include "ocplab/problems/attitude/thruster_geometry.h"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
 

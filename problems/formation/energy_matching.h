@@ -14,11 +14,11 @@
 
 #include <cmath>
 
-#include "core/error.h"
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/lvlh.h"
-#include "problems/astro/orbital_elements.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/lvlh.h"
+#include "ocplab/problems/astro/orbital_elements.h"
 
 namespace ocplab::formation {
 

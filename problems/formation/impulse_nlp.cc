@@ -1,9 +1,9 @@
-#include "problems/formation/impulse_nlp.h"
+#include "ocplab/problems/formation/impulse_nlp.h"
 
 #include <cmath>
 #include <limits>
 
-#include "core/dual_numbers.h"
+#include "ocplab/core/dual_numbers.h"
 
 namespace ocplab::formation {
 namespace {

@@ -24,8 +24,8 @@
 
 #include <span>
 
-#include "core/nlp.h"
-#include "problems/formation/impulse_problem.h"
+#include "ocplab/core/nlp.h"
+#include "ocplab/problems/formation/impulse_problem.h"
 
 namespace ocplab::formation {
 

@@ -1,11 +1,11 @@
-#include "problems/formation/impulse_problem.h"
+#include "ocplab/problems/formation/impulse_problem.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/error.h"
-#include "problems/astro/orbital_elements.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/orbital_elements.h"
 
 namespace ocplab::formation {
 namespace {

@@ -41,9 +41,9 @@
 #ifndef OCPLAB_PROBLEMS_FORMATION_IMPULSE_PROBLEM_H_
 #define OCPLAB_PROBLEMS_FORMATION_IMPULSE_PROBLEM_H_
 
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::formation {
 

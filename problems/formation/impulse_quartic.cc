@@ -1,11 +1,11 @@
-#include "problems/formation/impulse_quartic.h"
+#include "ocplab/problems/formation/impulse_quartic.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::formation {
 namespace {

@@ -26,7 +26,7 @@
 #include <array>
 #include <vector>
 
-#include "problems/formation/impulse_problem.h"
+#include "ocplab/problems/formation/impulse_problem.h"
 
 namespace ocplab::formation {
 

@@ -1,13 +1,13 @@
-#include "problems/formation/scenario_one.h"
+#include "ocplab/problems/formation/scenario_one.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/error.h"
-#include "problems/astro/lvlh.h"
-#include "problems/astro/two_body_propagation.h"
-#include "problems/formation/energy_matching.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/lvlh.h"
+#include "ocplab/problems/astro/two_body_propagation.h"
+#include "ocplab/problems/formation/energy_matching.h"
 
 namespace ocplab::formation {
 namespace {

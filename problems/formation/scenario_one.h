@@ -20,9 +20,9 @@
 
 #include <vector>
 
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/orbital_elements.h"
-#include "problems/formation/impulse_problem.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/orbital_elements.h"
+#include "ocplab/problems/formation/impulse_problem.h"
 
 namespace ocplab::formation {
 

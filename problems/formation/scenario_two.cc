@@ -1,12 +1,12 @@
-#include "problems/formation/scenario_two.h"
+#include "ocplab/problems/formation/scenario_two.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/error.h"
-#include "problems/astro/exponential_atmosphere.h"
-#include "problems/astro/lvlh.h"
-#include "problems/astro/two_body_propagation.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/exponential_atmosphere.h"
+#include "ocplab/problems/astro/lvlh.h"
+#include "ocplab/problems/astro/two_body_propagation.h"
 
 namespace ocplab::formation {
 namespace {

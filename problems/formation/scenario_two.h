@@ -29,10 +29,10 @@
 #include <functional>
 #include <vector>
 
-#include "problems/astro/cartesian_state.h"
-#include "problems/astro/drag.h"
-#include "problems/astro/orbital_elements.h"
-#include "problems/formation/impulse_problem.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/drag.h"
+#include "ocplab/problems/astro/orbital_elements.h"
+#include "ocplab/problems/formation/impulse_problem.h"
 
 namespace ocplab::formation {
 

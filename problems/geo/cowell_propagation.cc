@@ -1,15 +1,15 @@
-#include "problems/geo/cowell_propagation.h"
+#include "ocplab/problems/geo/cowell_propagation.h"
 
 #include <Eigen/Geometry>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "core/error.h"
-#include "problems/astro/astronomical_time.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/gravity.h"
-#include "problems/astro/sun_moon_ephemeris.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/astronomical_time.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/gravity.h"
+#include "ocplab/problems/astro/sun_moon_ephemeris.h"
 
 namespace ocplab::problems::geo {
 namespace {

@@ -38,9 +38,9 @@
 
 #include <vector>
 
-#include "problems/astro/cartesian_state.h"
-#include "problems/geo/geo_mean_model.h"
-#include "problems/geo/impulse.h"
+#include "ocplab/problems/astro/cartesian_state.h"
+#include "ocplab/problems/geo/geo_mean_model.h"
+#include "ocplab/problems/geo/impulse.h"
 
 namespace ocplab::problems::geo {
 

@@ -1,11 +1,11 @@
-#include "problems/geo/geo_elements.h"
+#include "ocplab/problems/geo/geo_elements.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "problems/astro/astronomical_time.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/orbital_elements.h"
+#include "ocplab/problems/astro/astronomical_time.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/orbital_elements.h"
 
 namespace ocplab::problems::geo {
 namespace {

@@ -18,7 +18,7 @@
 #ifndef OCPLAB_PROBLEMS_GEO_GEO_ELEMENTS_H_
 #define OCPLAB_PROBLEMS_GEO_GEO_ELEMENTS_H_
 
-#include "problems/astro/cartesian_state.h"
+#include "ocplab/problems/astro/cartesian_state.h"
 
 namespace ocplab::problems::geo {
 

@@ -1,14 +1,14 @@
-#include "problems/geo/geo_mean_model.h"
+#include "ocplab/problems/geo/geo_mean_model.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
-#include "core/error.h"
-#include "problems/astro/astronomical_time.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/sun_moon_ephemeris.h"
-#include "problems/astro/vector3.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/astronomical_time.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/sun_moon_ephemeris.h"
+#include "ocplab/problems/astro/vector3.h"
 
 namespace ocplab::problems::geo {
 namespace {

@@ -43,7 +43,7 @@
 
 #include <string>
 
-#include "problems/geo/geo_elements.h"
+#include "ocplab/problems/geo/geo_elements.h"
 
 namespace ocplab::problems::geo {
 

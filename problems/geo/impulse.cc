@@ -1,4 +1,4 @@
-#include "problems/geo/impulse.h"
+#include "ocplab/problems/geo/impulse.h"
 
 #include <cmath>
 

@@ -14,7 +14,7 @@
 #ifndef OCPLAB_PROBLEMS_GEO_IMPULSE_H_
 #define OCPLAB_PROBLEMS_GEO_IMPULSE_H_
 
-#include "problems/geo/geo_elements.h"
+#include "ocplab/problems/geo/geo_elements.h"
 
 namespace ocplab::problems::geo {
 

@@ -1,8 +1,8 @@
-#include "problems/geo/mft_target_nlp.h"
+#include "ocplab/problems/geo/mft_target_nlp.h"
 
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::problems::geo {
 

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/nlp.h"
+#include "ocplab/core/nlp.h"
 
 namespace ocplab::problems::geo {
 

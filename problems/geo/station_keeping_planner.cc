@@ -1,11 +1,11 @@
-#include "problems/geo/station_keeping_planner.h"
+#include "ocplab/problems/geo/station_keeping_planner.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/error.h"
-#include "problems/astro/sun_moon_ephemeris.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/sun_moon_ephemeris.h"
 
 namespace ocplab::problems::geo {
 namespace {

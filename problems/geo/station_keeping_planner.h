@@ -38,11 +38,11 @@
 #include <string>
 #include <vector>
 
-#include "problems/astro/astronomical_time.h"
-#include "problems/geo/cowell_propagation.h"
-#include "problems/geo/geo_elements.h"
-#include "problems/geo/geo_mean_model.h"
-#include "problems/geo/mft_target_nlp.h"
+#include "ocplab/problems/astro/astronomical_time.h"
+#include "ocplab/problems/geo/cowell_propagation.h"
+#include "ocplab/problems/geo/geo_elements.h"
+#include "ocplab/problems/geo/geo_mean_model.h"
+#include "ocplab/problems/geo/mft_target_nlp.h"
 
 namespace ocplab::problems::geo {
 

@@ -1,10 +1,10 @@
 // The climb/coast initial guess of the LEO model, and compile-time checks that the LEO
 // models satisfy the Model concept (core/model.h).
-#include "problems/leo/leo_altitude.h"
+#include "ocplab/problems/leo/leo_altitude.h"
 
 #include <cmath>
 
-#include "problems/leo/leo_altitude_averaged.h"
+#include "ocplab/problems/leo/leo_altitude_averaged.h"
 
 namespace ocplab::problems {
 namespace {

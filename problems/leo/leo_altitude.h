@@ -52,13 +52,13 @@
 #include <utility>
 #include <vector>
 
-#include "core/dual_numbers.h"
-#include "core/error.h"
-#include "core/model.h"
-#include "core/trajectory.h"
-#include "problems/astro/canonical_units.h"
-#include "problems/astro/constants.h"
-#include "problems/astro/kennewell_atmosphere.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/trajectory.h"
+#include "ocplab/problems/astro/canonical_units.h"
+#include "ocplab/problems/astro/constants.h"
+#include "ocplab/problems/astro/kennewell_atmosphere.h"
 
 namespace ocplab::problems {
 

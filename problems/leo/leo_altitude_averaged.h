@@ -25,10 +25,10 @@
 #include <span>
 #include <vector>
 
-#include "core/dual_numbers.h"
-#include "core/model.h"
-#include "core/trajectory.h"
-#include "problems/leo/leo_altitude.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/trajectory.h"
+#include "ocplab/problems/leo/leo_altitude.h"
 
 namespace ocplab::problems {
 

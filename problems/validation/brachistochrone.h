@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "core/model.h"
+#include "ocplab/core/model.h"
 
 namespace ocplab::problems {
 

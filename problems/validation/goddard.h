@@ -12,7 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "core/model.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/trajectory.h"
 
 namespace ocplab::problems {
 
@@ -76,7 +77,10 @@ class Goddard {
     return -xf[0];
   }
 
-  std::vector<DerivedValue> Derived(const Trajectory& trajectory) const;
+  std::vector<DerivedValue> Derived(const Trajectory& trajectory) const {
+    return {{"final_height", trajectory.nodes.states(trajectory.nodes.states.rows() - 1, 0)},
+            {"final_time", trajectory.tf}};
+  }
 
  private:
   double thrust_ratio_, final_mass_;

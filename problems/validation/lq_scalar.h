@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "core/model.h"
+#include "ocplab/core/model.h"
 
 namespace ocplab::problems {
 

@@ -22,7 +22,8 @@
 #include <span>
 #include <vector>
 
-#include "core/model.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/trajectory.h"
 
 namespace ocplab::problems {
 
@@ -92,7 +93,9 @@ class OrbitRaising {
     b[0] = xf[3] - sqrt(1.0 / xf[0]);
   }
 
-  std::vector<DerivedValue> Derived(const Trajectory& trajectory) const;
+  std::vector<DerivedValue> Derived(const Trajectory& trajectory) const {
+    return {{"final_radius", trajectory.nodes.states(trajectory.nodes.states.rows() - 1, 0)}};
+  }
 
  private:
   double thrust_, mdot_, tf_;

@@ -3,7 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/cli.h"
+#include "ocplab/app/cli.h"
+#include "tests/support/program_cli.h"
 
 namespace {
 
@@ -15,13 +16,13 @@ struct Run {
 
 Run Cli(const std::vector<std::string>& arguments) {
   std::ostringstream out, err;
-  const int code = ocplab::app::RunCli(arguments, out, err);
+  const int code = ocplab::test::RunProgram(arguments, out, err);
   return {code, out.str(), err.str()};
 }
 
 /// A one-line error message that names every given word.
 void RequireOneLineError(const Run& run, const std::vector<std::string>& words) {
-  CHECK(run.code == ocplab::app::kExitBadInput);
+  CHECK(run.code == ocplab::kExitBadInput);
   CHECK(run.out.empty());
   REQUIRE(!run.err.empty());
   CHECK(run.err.find('\n') == run.err.size() - 1);
@@ -106,7 +107,7 @@ TEST_CASE("cli: bad input gives a one-line error naming field and value, exit co
 
 TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a crash") {
   const Run run = Cli({"solve", "goddard", "--max-iter", "2", "--json"});
-  CHECK(run.code == ocplab::app::kExitSolverFailure);
+  CHECK(run.code == ocplab::kExitSolverFailure);
   const auto json = nlohmann::json::parse(run.out);
   CHECK(json["status"] == "iteration_limit");
   CHECK(json["iterations"] == 2);

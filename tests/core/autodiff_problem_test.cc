@@ -1,4 +1,4 @@
-#include "core/autodiff_problem.h"
+#include "ocplab/core/autodiff_problem.h"
 
 #include <catch2/catch.hpp>
 
@@ -11,8 +11,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/dual_numbers.h"
-#include "core/finite_difference.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/core/finite_difference.h"
 #include "tests/support/derivative_checks.h"
 #include "tests/support/hand_boundary.h"
 #include "tests/support/model_setups.h"

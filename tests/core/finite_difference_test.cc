@@ -1,4 +1,4 @@
-#include "core/finite_difference.h"
+#include "ocplab/core/finite_difference.h"
 
 #include <catch2/catch.hpp>
 
@@ -8,13 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/error.h"
-#include "solvers/registry.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/hermite_simpson.h"
 #include "tests/support/derivative_checks.h"
 #include "tests/support/hand_boundary.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
-#include "transcriptions/hermite_simpson.h"
 
 namespace ocplab {
 namespace {
@@ -134,7 +134,7 @@ TEST_CASE("DifferenceStep is r max(1, |x|), exactly representable as (x + h) - x
   }
 }
 
-TEST_CASE("FiniteDifferenceOptions rejects steps outside (0, 0.1]") {
+TEST_CASE("FiniteDifferenceOptions accepts steps only in 0 < step <= 0.1") {
   CHECK_NOTHROW(FiniteDifferenceOptions{}.Validate());
   CHECK(FiniteDifferenceOptions{}.first_step == Approx(6.0555e-6).epsilon(1e-4));
   CHECK(FiniteDifferenceOptions{}.second_step == Approx(1.2207e-4).epsilon(1e-4));

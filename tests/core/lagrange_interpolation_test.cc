@@ -1,4 +1,4 @@
-#include "core/lagrange_interpolation.h"
+#include "ocplab/core/lagrange_interpolation.h"
 
 #include <catch2/catch.hpp>
 
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {

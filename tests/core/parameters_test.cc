@@ -1,4 +1,4 @@
-#include "core/parameters.h"
+#include "ocplab/core/parameters.h"
 
 #include <catch2/catch.hpp>
 
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/phase_setup.h"
+#include "ocplab/core/phase_setup.h"
 
 #include <catch2/catch.hpp>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {
@@ -78,7 +78,7 @@ TEST_CASE("Bounds and guess helpers") {
   CHECK(x == std::vector<double>{2.0, 0.0});
 }
 
-TEST_CASE("A valid setup passes; optional bounds and scales may be empty") {
+TEST_CASE("A valid setup passes, optional bounds and scales may be empty") {
   CHECK_NOTHROW(ValidSetup().Validate(kDims));
   PhaseSetup setup = ValidSetup();
   setup.initial_state = {};

@@ -1,10 +1,10 @@
-#include "core/sparse_assembly.h"
+#include "ocplab/core/sparse_assembly.h"
 
 #include <catch2/catch.hpp>
 
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {
@@ -78,7 +78,7 @@ TEST_CASE("An empty recording gives an empty pattern") {
   CHECK_NOTHROW(sink.Finish());
 }
 
-TEST_CASE("Entries in one row keep column order; the lower triangle stays lower") {
+TEST_CASE("Entries in one row keep column order, the lower triangle stays lower") {
   PatternRecorder recorder;
   for (int row = 3; row >= 0; --row) {
     for (int col = row; col >= 0; --col) recorder.Add(row, col, 0.0);

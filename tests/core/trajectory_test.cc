@@ -1,11 +1,11 @@
-#include "core/trajectory.h"
+#include "ocplab/core/trajectory.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/verification.h"
+#include "ocplab/core/verification.h"
 
 #include <catch2/catch.hpp>
 

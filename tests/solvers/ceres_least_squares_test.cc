@@ -1,15 +1,15 @@
 // Ceres' augmented-Lagrangian mode on least-squares objectives: a small NLP with an equality
 // and an active inequality (known optimum and multipliers), lq-scalar and bryson-denham
 // through the pipeline, and the refusal of an objective without residual form.
-#include "solvers/ceres_least_squares.h"
+#include "ocplab/solvers/ceres_least_squares.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <limits>
 
+#include "ocplab/solvers/registry.h"
 #include "tests/support/pipeline_solve.h"
-#include "solvers/registry.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -84,35 +84,35 @@ TEST_CASE("ceres_least_squares: equality and active inequality reach the known o
 TEST_CASE("ceres_least_squares: lq-scalar within 1e-6 of tanh(1)/2") {
   // Hermite-Simpson, 20 intervals; measured relative error 6.6e-9 (Ipopt on the same NLP:
   // 1.2e-8, the discretisation's own error).
-  const app::SolveOutcome outcome = test::SolveThroughPipeline("lq-scalar", 20, "ceres");
-  CAPTURE(outcome.result.message);
-  REQUIRE(outcome.result.status == SolverStatus::kConverged);
+  const SolveResult outcome = test::SolveThroughPipeline("lq-scalar", 20, "ceres");
+  CAPTURE(outcome.solver_result().message);
+  REQUIRE(outcome.solver_result().status == SolverStatus::kConverged);
   const double reference = std::tanh(1.0) / 2.0;
-  CHECK(std::abs(outcome.result.objective - reference) / reference < 1e-6);
-  CHECK(outcome.result.max_constraint_violation < 1e-8);
-  CHECK(outcome.objective_minimised);
+  CHECK(std::abs(outcome.solver_result().objective - reference) / reference < 1e-6);
+  CHECK(outcome.solver_result().max_constraint_violation < 1e-8);
+  CHECK(outcome.objective_minimised());
 }
 
 TEST_CASE("ceres_least_squares: bryson-denham agrees with Ipopt on the same NLP") {
   // Hermite-Simpson, 20 intervals: the state bound x <= 1/9 is active on an arc, handled by
   // its multipliers; measured J = 4.0000305 for both (relative difference 9e-8).
-  const app::SolveOutcome ceres = test::SolveThroughPipeline("bryson-denham", 20, "ceres");
-  const app::SolveOutcome ipopt = test::SolveThroughPipeline("bryson-denham", 20, "ipopt");
-  CAPTURE(ceres.result.message);
-  REQUIRE(ceres.result.status == SolverStatus::kConverged);
-  REQUIRE(IsSuccess(ipopt.result.status));
-  CHECK(std::abs(ceres.result.objective - ipopt.result.objective) <
-        1e-6 * std::abs(ipopt.result.objective));
-  CHECK(ceres.result.max_constraint_violation < 1e-8);
+  const SolveResult ceres = test::SolveThroughPipeline("bryson-denham", 20, "ceres");
+  const SolveResult ipopt = test::SolveThroughPipeline("bryson-denham", 20, "ipopt");
+  CAPTURE(ceres.solver_result().message);
+  REQUIRE(ceres.solver_result().status == SolverStatus::kConverged);
+  REQUIRE(IsSuccess(ipopt.solver_result().status));
+  CHECK(std::abs(ceres.solver_result().objective - ipopt.solver_result().objective) <
+        1e-6 * std::abs(ipopt.solver_result().objective));
+  CHECK(ceres.solver_result().max_constraint_violation < 1e-8);
 }
 
 TEST_CASE("ceres_least_squares: an objective without residual form is refused, saying why") {
   // orbit-raising maximises r(tf): a terminal cost, not a sum of squares.
-  const app::SolveOutcome outcome = test::SolveThroughPipeline("orbit-raising", 6, "ceres");
-  CHECK(outcome.result.status == SolverStatus::kInvalidProblem);
-  CHECK(outcome.result.message.find("ceres cannot solve this problem: its objective is not "
+  const SolveResult outcome = test::SolveThroughPipeline("orbit-raising", 6, "ceres");
+  CHECK(outcome.solver_result().status == SolverStatus::kInvalidProblem);
+  CHECK(outcome.solver_result().message.find("ceres cannot solve this problem: its objective is not "
                                     "stated as a sum of squares") != std::string::npos);
-  CHECK(outcome.result.message.find("--warm-start ceres") != std::string::npos);
+  CHECK(outcome.solver_result().message.find("--warm-start ceres") != std::string::npos);
   const SolverCapabilities can = MakeSolver("ceres")->capabilities();
   CHECK(can.needs_residual_objective);
   CHECK(can.minimises_objective);

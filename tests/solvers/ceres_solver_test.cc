@@ -1,10 +1,10 @@
-#include "solvers/ceres_solver.h"
+#include "ocplab/solvers/ceres_solver.h"
 
 #include <catch2/catch.hpp>
 
-#include "app/solve_pipeline.h"
-#include "core/error.h"
-#include "solvers/registry.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/solvers/registry.h"
 #include "tests/solvers/hock_schittkowski_71.h"
 #include "tests/solvers/small_nlps.h"
 #include "tests/support/pipeline_solve.h"
@@ -88,12 +88,12 @@ TEST_CASE("ceres_solver: capabilities and registry") {
 TEST_CASE("ceres_solver: a feasible point of a transcribed optimal-control problem") {
   // bryson-denham, 20 Hermite-Simpson intervals: the state bound x <= 1/9 is active at the
   // solution and the linear guess violates the defects.
-  const app::SolveOutcome outcome = test::SolveThroughPipeline("bryson-denham", 20,
+  const SolveResult outcome = test::SolveThroughPipeline("bryson-denham", 20,
                                                                      "ceres-feasibility");
-  REQUIRE(outcome.result.status == SolverStatus::kConverged);
-  CHECK(outcome.result.max_constraint_violation < 1e-8);
-  CHECK(WithinBounds(*outcome.nlp, outcome.result.x));
-  CHECK(outcome.result.objective > 4.1);  // the optimum is 4: feasible, not optimal
+  REQUIRE(outcome.solver_result().status == SolverStatus::kConverged);
+  CHECK(outcome.solver_result().max_constraint_violation < 1e-8);
+  CHECK(WithinBounds(outcome.nlp(), outcome.solver_result().x));
+  CHECK(outcome.solver_result().objective > 4.1);  // the optimum is 4: feasible, not optimal
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include <limits>
 #include <span>
 
-#include "core/nlp.h"
+#include "ocplab/core/nlp.h"
 
 namespace ocplab::test {
 

@@ -1,4 +1,4 @@
-#include "solvers/ipopt_solver.h"
+#include "ocplab/solvers/ipopt_solver.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -9,8 +9,8 @@
 #include <span>
 #include <vector>
 
-#include "core/error.h"
-#include "solvers/registry.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solvers/registry.h"
 #include "tests/solvers/hock_schittkowski_71.h"
 #include "tests/solvers/small_nlps.h"
 

@@ -1,4 +1,4 @@
-#include "solvers/nlopt_solver.h"
+#include "ocplab/solvers/nlopt_solver.h"
 
 #include <catch2/catch.hpp>
 
@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "app/solve_pipeline.h"
-#include "core/error.h"
-#include "solvers/registry.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/solvers/registry.h"
 #include "tests/solvers/hock_schittkowski_71.h"
 #include "tests/solvers/small_nlps.h"
 #include "tests/support/pipeline_solve.h"
@@ -221,11 +221,11 @@ TEST_CASE("nlopt_solver: registry names") {
 TEST_CASE("nlopt_solver: SLSQP solves a transcribed optimal-control problem") {
   // lq-scalar, 20 Hermite-Simpson intervals: Ipopt's optimum of the same NLP is 0.3807970826,
   // the continuous optimum tanh(1)/2 = 0.38079707797788.
-  const app::SolveOutcome outcome = test::SolveThroughPipeline("lq-scalar", 20, "nlopt-slsqp");
-  REQUIRE(outcome.result.status == SolverStatus::kConverged);
-  CHECK(outcome.result.objective == Approx(0.3807970826).epsilon(1e-7));  // measured 3.8e-8
-  CHECK(outcome.result.objective == Approx(std::tanh(1.0) / 2.0).epsilon(1e-6));
-  CHECK(outcome.result.max_constraint_violation < 1e-10);
+  const SolveResult outcome = test::SolveThroughPipeline("lq-scalar", 20, "nlopt-slsqp");
+  REQUIRE(outcome.solver_result().status == SolverStatus::kConverged);
+  CHECK(outcome.solver_result().objective == Approx(0.3807970826).epsilon(1e-7));  // measured 3.8e-8
+  CHECK(outcome.solver_result().objective == Approx(std::tanh(1.0) / 2.0).epsilon(1e-6));
+  CHECK(outcome.solver_result().max_constraint_violation < 1e-10);
 }
 
 }  // namespace

@@ -13,8 +13,8 @@
 #include <limits>
 #include <span>
 
-#include "core/error.h"
-#include "core/nlp.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/nlp.h"
 #include "tests/solvers/hock_schittkowski_71.h"
 
 namespace ocplab::test {

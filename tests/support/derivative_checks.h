@@ -13,8 +13,8 @@
 #include <span>
 #include <vector>
 
-#include "core/finite_difference.h"
-#include "core/nlp.h"
+#include "ocplab/core/finite_difference.h"
+#include "ocplab/core/nlp.h"
 
 namespace ocplab::test {
 

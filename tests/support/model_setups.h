@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/phase_setup.h"
+#include "ocplab/core/phase_setup.h"
 
 namespace ocplab::test {
 

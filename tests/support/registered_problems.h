@@ -1,21 +1,28 @@
-// The registered problems (problems/registry.h: the validation problems and the others the
-// command line offers), built with their default parameters as the tests need them.
+// The problems the `ocplab` program offers (the validation problems and the papers'), built
+// with their default parameters as the tests need them.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "core/parameters.h"
-#include "core/problem.h"
-#include "problems/registry.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/core/problem_registry.h"
+#include "ocplab/papers/paper_problems.h"
+#include "ocplab/problems/validation/validation_problems.h"
 
 namespace ocplab::test {
+
+/// The validation and paper problems.
+inline ProblemRegistry AllProblems() {
+  ProblemRegistry registry = problems::ValidationProblems();
+  registry.Add(papers::PaperProblems());
+  return registry;
+}
 
 /// The problem registered as `name` with its default parameters; throws InvalidInput for an
 /// unknown name.
 inline std::unique_ptr<Problem> MakeRegisteredProblem(const std::string& name) {
-  const problems::ProblemEntry& entry = problems::FindProblem(name);
-  return entry.make(ParameterValues(entry.parameters));
+  return AllProblems().Find(name).Make();
 }
 
 }  // namespace ocplab::test

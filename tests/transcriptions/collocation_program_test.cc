@@ -1,4 +1,4 @@
-#include "transcriptions/collocation_program.h"
+#include "ocplab/transcriptions/collocation_program.h"
 
 #include <catch2/catch.hpp>
 
@@ -10,13 +10,13 @@
 #include <tuple>
 #include <vector>
 
-#include "core/autodiff_problem.h"
-#include "core/finite_difference.h"
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/finite_difference.h"
+#include "ocplab/transcriptions/hermite_simpson.h"
+#include "ocplab/transcriptions/trapezoidal.h"
 #include "tests/support/derivative_checks.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
-#include "transcriptions/hermite_simpson.h"
-#include "transcriptions/trapezoidal.h"
 
 namespace ocplab::transcriptions {
 namespace {

@@ -1,4 +1,4 @@
-#include "transcriptions/legendre_gauss_lobatto.h"
+#include "ocplab/transcriptions/legendre_gauss_lobatto.h"
 
 #include <catch2/catch.hpp>
 
@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
+#include "ocplab/transcriptions/collocation_program.h"
+#include "ocplab/transcriptions/registry.h"
 #include "tests/transcriptions/pseudospectral_test_models.h"
-#include "transcriptions/collocation_program.h"
-#include "transcriptions/registry.h"
 
 namespace ocplab::transcriptions {
 namespace {

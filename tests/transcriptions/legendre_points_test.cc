@@ -1,4 +1,4 @@
-#include "transcriptions/legendre_points.h"
+#include "ocplab/transcriptions/legendre_points.h"
 
 #include <catch2/catch.hpp>
 
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/lagrange_interpolation.h"
-#include "core/nlp.h"  // AsSpan
+#include "ocplab/core/lagrange_interpolation.h"
+#include "ocplab/core/nlp.h"  // AsSpan
 
 namespace ocplab::transcriptions {
 namespace {

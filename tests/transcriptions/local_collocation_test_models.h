@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "core/autodiff_problem.h"
-#include "core/verification.h"
-#include "solvers/registry.h"
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/verification.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/transcription.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
-#include "transcriptions/transcription.h"
 
 namespace ocplab::test {
 

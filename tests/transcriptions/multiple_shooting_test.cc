@@ -1,4 +1,4 @@
-#include "transcriptions/multiple_shooting.h"
+#include "ocplab/transcriptions/multiple_shooting.h"
 
 #include <catch2/catch.hpp>
 
@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "core/autodiff_problem.h"
-#include "core/error.h"
-#include "core/finite_difference.h"
-#include "core/verification.h"
-#include "problems/registry.h"
-#include "solvers/registry.h"
-#include "transcriptions/registry.h"
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/finite_difference.h"
+#include "ocplab/problems/validation/validation_problems.h"
+#include "ocplab/core/verification.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::transcriptions {
 namespace {
@@ -52,8 +52,7 @@ struct Decay {
 constexpr double kT0 = 0.5, kTf = 2.5, kStateScale = 2.0, kControlScale = 3.0;
 
 std::unique_ptr<Problem> Make(const std::string& name) {
-  const auto& entry = problems::FindProblem(name);
-  return entry.make(ParameterValues(entry.parameters));
+  return problems::ValidationProblems().Find(name).Make();
 }
 
 /// The closed-form node states of Decay for per-interval controls, and the exact cost.

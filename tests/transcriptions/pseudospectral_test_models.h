@@ -22,14 +22,14 @@
 #include <string>
 #include <vector>
 
-#include "core/autodiff_problem.h"
-#include "core/finite_difference.h"
-#include "solvers/registry.h"
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/finite_difference.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/collocation_program.h"
+#include "ocplab/transcriptions/transcription.h"
 #include "tests/support/derivative_checks.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
-#include "transcriptions/collocation_program.h"
-#include "transcriptions/transcription.h"
 
 namespace ocplab::test {
 

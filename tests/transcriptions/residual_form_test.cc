@@ -6,15 +6,14 @@
 #include <memory>
 #include <string>
 
-#include "problems/registry.h"
-#include "transcriptions/registry.h"
+#include "ocplab/problems/validation/validation_problems.h"
+#include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::transcriptions {
 namespace {
 
 std::unique_ptr<Problem> Make(const std::string& name) {
-  const auto& entry = problems::FindProblem(name);
-  return entry.make(ParameterValues(entry.parameters));
+  return problems::ValidationProblems().Find(name).Make();
 }
 
 TEST_CASE("residual_form: 1/2 |r|^2 equals f, and dr/dx matches central differences") {

@@ -1,19 +1,18 @@
 // The variable layout shared by collocation and multiple shooting: column order, scales,
 // bounds and the boundary point, on a free-final-time problem.
-#include "transcriptions/variable_layout.h"
+#include "ocplab/transcriptions/variable_layout.h"
 
 #include <catch2/catch.hpp>
 
 #include <vector>
 
-#include "problems/registry.h"
+#include "ocplab/problems/validation/validation_problems.h"
 
 namespace ocplab::transcriptions {
 namespace {
 
 TEST_CASE("VariableLayout: columns, scales, bounds and the boundary point") {
-  const auto& entry = problems::FindProblem("brachistochrone");
-  const auto problem = entry.make(ParameterValues(entry.parameters));
+  const auto problem = problems::ValidationProblems().Find("brachistochrone").Make();
   const PhaseSetup& setup = problem->setup();
   const int nx = problem->dimensions().states, nu = problem->dimensions().controls;
   REQUIRE(setup.time.tf_free());

@@ -1,10 +1,10 @@
-#include "problems/astro/astronomical_time.h"
+#include "ocplab/problems/astro/astronomical_time.h"
 
 #include <catch2/catch.hpp>
 #include <limits>
 #include <numbers>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::astro {
 namespace {

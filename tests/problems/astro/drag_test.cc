@@ -1,4 +1,4 @@
-#include "problems/astro/drag.h"
+#include "ocplab/problems/astro/drag.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "problems/astro/gravity.h"
+#include "ocplab/problems/astro/gravity.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "problems/astro/kennewell_atmosphere.h"
+#include "ocplab/problems/astro/kennewell_atmosphere.h"
 
 #include <cmath>
 #include <limits>

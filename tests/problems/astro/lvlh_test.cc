@@ -1,4 +1,4 @@
-#include "problems/astro/lvlh.h"
+#include "ocplab/problems/astro/lvlh.h"
 
 #include <cmath>
 #include <numbers>
@@ -6,9 +6,9 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
-#include "core/dual_numbers.h"
-#include "problems/astro/orbital_elements.h"
-#include "problems/astro/two_body_propagation.h"
+#include "ocplab/core/dual_numbers.h"
+#include "ocplab/problems/astro/orbital_elements.h"
+#include "ocplab/problems/astro/two_body_propagation.h"
 
 namespace ocplab::astro {
 namespace {

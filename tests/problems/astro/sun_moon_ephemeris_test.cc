@@ -1,10 +1,10 @@
-#include "problems/astro/sun_moon_ephemeris.h"
+#include "ocplab/problems/astro/sun_moon_ephemeris.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "problems/astro/astronomical_time.h"
+#include "ocplab/problems/astro/astronomical_time.h"
 
 namespace ocplab::astro {
 namespace {

@@ -1,4 +1,4 @@
-#include "problems/astro/two_body_propagation.h"
+#include "ocplab/problems/astro/two_body_propagation.h"
 
 #include <cmath>
 #include <numbers>
@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
-#include "problems/astro/exponential_atmosphere.h"
-#include "problems/astro/kennewell_atmosphere.h"
-#include "problems/astro/orbital_elements.h"
+#include "ocplab/problems/astro/exponential_atmosphere.h"
+#include "ocplab/problems/astro/kennewell_atmosphere.h"
+#include "ocplab/problems/astro/orbital_elements.h"
 
 namespace ocplab::astro {
 namespace {

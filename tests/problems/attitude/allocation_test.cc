@@ -1,4 +1,4 @@
-#include "problems/attitude/allocation.h"
+#include "ocplab/problems/attitude/allocation.h"
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
@@ -6,9 +6,9 @@
 #include <numbers>
 #include <vector>
 
-#include "app/reproduce/thruster_attitude_reproduction.h"
-#include "core/error.h"
-#include "problems/attitude/allocation_nlp.h"
+#include "ocplab/core/error.h"
+#include "ocplab/papers/thruster_attitude_reproduction.h"
+#include "ocplab/problems/attitude/allocation_nlp.h"
 
 namespace ocplab::attitude {
 namespace {
@@ -110,9 +110,9 @@ TEST_CASE("LP and QP through the solver layer agree with the paper where it is e
   const NullSpaceAllocator paper(set, FirstColumn(4));
   for (const char* solver : {"nlopt-slsqp", "ipopt"}) {
     const NlpAllocator lp(set, AllocationObjective::kMaximumBurn,
-                          app::MakeNlpSolveFunction(solver), FirstColumn(4));
+                          papers::MakeNlpSolveFunction(solver), FirstColumn(4));
     const NlpAllocator qp(set, AllocationObjective::kNearestAllOn,
-                          app::MakeNlpSolveFunction(solver), FirstColumn(4));
+                          papers::MakeNlpSolveFunction(solver), FirstColumn(4));
     for (const auto& u : kDemands) {
       const Allocation p = paper.Allocate(u), l = lp.Allocate(u), q = qp.Allocate(u);
       INFO(solver << " u = " << u.transpose());
@@ -129,7 +129,7 @@ TEST_CASE("LP and QP through the solver layer agree with the paper where it is e
 TEST_CASE("LP beats the null-space rule with a two-dimensional null space") {
   const ThrusterSet set = FiveThrusters();
   const NlpAllocator lp(set, AllocationObjective::kMaximumBurn,
-                        app::MakeNlpSolveFunction("ipopt"), Eigen::VectorXd::Ones(5));
+                        papers::MakeNlpSolveFunction("ipopt"), Eigen::VectorXd::Ones(5));
   // beta = 1 gives delta_n = P 1, positive for this layout (no column of P is).
   const NullSpaceAllocator paper(set, Eigen::VectorXd::Ones(5));
   for (const auto& u : kDemands) {
@@ -162,7 +162,7 @@ TEST_CASE("redistributed pseudo-inverse: exact for a symmetric layout, not for T
 TEST_CASE("allocation NLP with an unreachable torque returns the least torque error") {
   const ThrusterSet set = PaperThrusters();
   // Ipopt: SLSQP stalls on this degenerate LP at a vertex (all on but thruster 1).
-  const NlpAllocator lp(set, AllocationObjective::kMaximumBurn, app::MakeNlpSolveFunction("ipopt"),
+  const NlpAllocator lp(set, AllocationObjective::kMaximumBurn, papers::MakeNlpSolveFunction("ipopt"),
                         FirstColumn(4));
   const Eigen::Vector3d u(0.0, -1.0, 0.0);  // beyond |D| delta_lim
   const Allocation a = lp.Allocate(u);

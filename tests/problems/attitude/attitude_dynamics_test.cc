@@ -1,4 +1,4 @@
-#include "problems/attitude/attitude_dynamics.h"
+#include "ocplab/problems/attitude/attitude_dynamics.h"
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>

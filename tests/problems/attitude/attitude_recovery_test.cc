@@ -1,11 +1,11 @@
-#include "problems/attitude/attitude_recovery.h"
+#include "ocplab/problems/attitude/attitude_recovery.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "core/finite_difference.h"
+#include "ocplab/core/finite_difference.h"
 #include "tests/support/derivative_checks.h"
 #include "tests/support/registered_problems.h"
 

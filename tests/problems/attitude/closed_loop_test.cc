@@ -1,9 +1,9 @@
-#include "problems/attitude/closed_loop.h"
+#include "ocplab/problems/attitude/closed_loop.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
 namespace {

@@ -1,7 +1,7 @@
 // The impulse NLP (problems/formation/impulse_nlp.h): derivatives against finite
 // differences, its least-squares form, and the framework's solvers through the registry
 // against the analytic root (agreement to 1e-9 relative).
-#include "problems/formation/impulse_nlp.h"
+#include "ocplab/problems/formation/impulse_nlp.h"
 
 #include <catch2/catch.hpp>
 
@@ -9,9 +9,9 @@
 #include <limits>
 #include <string>
 
-#include "app/reproduce/formation_reproduction.h"
-#include "core/error.h"
-#include "problems/formation/scenario_one.h"
+#include "ocplab/core/error.h"
+#include "ocplab/papers/formation_reproduction.h"
+#include "ocplab/problems/formation/scenario_one.h"
 #include "tests/support/derivative_checks.h"
 
 namespace ocplab::formation {
@@ -62,10 +62,10 @@ TEST_CASE("impulse_nlp: the residual form is the objective, its Jacobian exact",
 }
 
 double Disagreement(const std::string& method, const ImpulseProblem& problem) {
-  const app::ImpulseMethodResult result = app::SolveImpulseWith(method, problem);
+  const papers::ImpulseMethodResult result = papers::SolveImpulseWith(method, problem);
   INFO(method << ": " << result.status);
   CHECK(result.status == (method == "analytic" ? "solved" : "converged"));
-  return app::ImpulseRelativeDifference(result.solution, SolveImpulseAnalytically(problem));
+  return papers::ImpulseRelativeDifference(result.solution, SolveImpulseAnalytically(problem));
 }
 
 TEST_CASE("impulse_nlp: Ipopt, SLSQP and Ceres agree with the analytic root to 1e-9", "[formation]") {
@@ -90,7 +90,7 @@ TEST_CASE("impulse_nlp: deputy-only through the solvers", "[formation]") {
 
 TEST_CASE("impulse_nlp: unknown method is InvalidInput", "[formation]") {
   const ImpulseProblem problem = ScenarioOneProblem(SetUpScenarioOne(), 0.5, 0.5);
-  CHECK_THROWS_AS(app::SolveImpulseWith("newton", problem), InvalidInput);
+  CHECK_THROWS_AS(papers::SolveImpulseWith("newton", problem), InvalidInput);
 }
 
 }  // namespace

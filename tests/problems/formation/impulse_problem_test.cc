@@ -1,7 +1,7 @@
 // The analytic solution of the impulse problem (problems/formation/impulse_problem.h):
 // hand-computed cases, the deputy-only (Gurfil 2005) and unweighted special cases, the energy
 // condition and its derivative, and bad input.
-#include "problems/formation/impulse_problem.h"
+#include "ocplab/problems/formation/impulse_problem.h"
 
 #include <catch2/catch.hpp>
 
@@ -10,9 +10,9 @@
 #include <cmath>
 #include <limits>
 
-#include "core/error.h"
-#include "problems/astro/orbital_elements.h"
-#include "problems/formation/scenario_one.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/orbital_elements.h"
+#include "ocplab/problems/formation/scenario_one.h"
 
 namespace ocplab::formation {
 namespace {

@@ -1,14 +1,14 @@
 // The quartic of the energy condition (problems/formation/impulse_quartic.h): the derived
 // polynomial has the root of the bracketed scalar equation, the one printed as eq. (16) of
 // Mok et al. (2010) does not.
-#include "problems/formation/impulse_quartic.h"
+#include "ocplab/problems/formation/impulse_quartic.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "problems/astro/orbital_elements.h"
-#include "problems/formation/scenario_one.h"
+#include "ocplab/problems/astro/orbital_elements.h"
+#include "ocplab/problems/formation/scenario_one.h"
 
 namespace ocplab::formation {
 namespace {

@@ -1,16 +1,16 @@
 // Scenario 1 of Mok et al. (2010), KSAS (problems/formation/scenario_one.h): Table 2 within
 // 1 % of the paper, the energy-matched ydot0 of eq. (21), energies equal after the impulse
 // and the relative orbit bounded afterwards.
-#include "problems/formation/scenario_one.h"
+#include "ocplab/problems/formation/scenario_one.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
-#include "problems/astro/lvlh.h"
-#include "problems/astro/orbital_elements.h"
+#include "ocplab/problems/astro/lvlh.h"
+#include "ocplab/problems/astro/orbital_elements.h"
 
 namespace ocplab::formation {
 namespace {
@@ -38,7 +38,7 @@ TEST_CASE("scenario_one: Table 2 within 1 % of the paper", "[formation]") {
   }
 }
 
-TEST_CASE("scenario_one: ydot0 matches the energies; the paper's value needs thetadot_c", "[formation]") {
+TEST_CASE("scenario_one: ydot0 matches the energies, the paper's value needs thetadot_c", "[formation]") {
   const ScenarioOneSetup setup = SetUpScenarioOne();
   const astro::CartesianState<double> nominal =
       astro::DeputyStateFromLvlh(setup.chief_initial, setup.nominal_relative);

@@ -1,13 +1,13 @@
 // Scenario 2 of Mok et al. (2010), KSAS (problems/formation/scenario_two.h): air drag, three
 // impulses; the chief spends less than the deputy for alpha > beta, the semi-major axes are
 // equal just after each impulse, the fuel-balancing rule keeps the fractions left equal.
-#include "problems/formation/scenario_two.h"
+#include "ocplab/problems/formation/scenario_two.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::formation {
 namespace {

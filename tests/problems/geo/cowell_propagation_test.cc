@@ -1,11 +1,11 @@
-#include "problems/geo/cowell_propagation.h"
+#include "ocplab/problems/geo/cowell_propagation.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "problems/astro/gravity.h"
-#include "problems/geo/station_keeping_planner.h"
+#include "ocplab/problems/astro/gravity.h"
+#include "ocplab/problems/geo/station_keeping_planner.h"
 
 namespace ocplab::problems::geo {
 namespace {

@@ -1,14 +1,14 @@
-#include "problems/geo/geo_mean_model.h"
+#include "ocplab/problems/geo/geo_mean_model.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "core/error.h"
-#include "problems/astro/astronomical_time.h"
-#include "problems/astro/sun_moon_ephemeris.h"
-#include "problems/geo/station_keeping_planner.h"
+#include "ocplab/core/error.h"
+#include "ocplab/problems/astro/astronomical_time.h"
+#include "ocplab/problems/astro/sun_moon_ephemeris.h"
+#include "ocplab/problems/geo/station_keeping_planner.h"
 
 namespace ocplab::problems::geo {
 namespace {

@@ -1,12 +1,12 @@
-#include "problems/geo/impulse.h"
+#include "ocplab/problems/geo/impulse.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "problems/geo/cowell_propagation.h"
-#include "problems/geo/geo_elements.h"
-#include "problems/geo/station_keeping_planner.h"
+#include "ocplab/problems/geo/cowell_propagation.h"
+#include "ocplab/problems/geo/geo_elements.h"
+#include "ocplab/problems/geo/station_keeping_planner.h"
 
 namespace ocplab::problems::geo {
 namespace {

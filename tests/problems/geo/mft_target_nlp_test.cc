@@ -1,9 +1,9 @@
-#include "problems/geo/mft_target_nlp.h"
+#include "ocplab/problems/geo/mft_target_nlp.h"
 
 #include <catch2/catch.hpp>
 #include <vector>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 #include "tests/support/derivative_checks.h"
 
 namespace ocplab::problems::geo {

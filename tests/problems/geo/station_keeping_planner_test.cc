@@ -1,11 +1,11 @@
-#include "problems/geo/station_keeping_planner.h"
+#include "ocplab/problems/geo/station_keeping_planner.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "core/error.h"
+#include "ocplab/core/error.h"
 
 namespace ocplab::problems::geo {
 namespace {

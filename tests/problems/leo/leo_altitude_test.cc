@@ -1,7 +1,7 @@
 // Tests of the LEO altitude-maintenance models (problems/leo/leo_altitude.h and
 // leo_altitude_averaged.h), Park, Park, Kim, Choi (2008), JASS: units, drag, the T = Drag
 // baseline against its closed form, derivatives against finite differences, and solves.
-#include "problems/leo/leo_altitude.h"
+#include "ocplab/problems/leo/leo_altitude.h"
 
 #include <cmath>
 #include <string>
@@ -10,11 +10,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "core/autodiff_problem.h"
-#include "core/verification.h"
-#include "problems/leo/leo_altitude_averaged.h"
-#include "solvers/registry.h"
-#include "transcriptions/registry.h"
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/verification.h"
+#include "ocplab/problems/leo/leo_altitude_averaged.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::problems {
 namespace {

@@ -1,0 +1,186 @@
+#include "ocplab/benchmarks/paper_reproduction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace ocplab::bench {
+namespace {
+
+std::string Significant(double x, int digits = 6) {
+  if (!std::isfinite(x)) return "-";
+  std::ostringstream text;
+  text << std::setprecision(digits) << x;
+  return text.str();
+}
+
+std::string Percent(double x) {
+  if (!std::isfinite(x)) return "-";
+  std::ostringstream text;
+  text << std::showpos << std::fixed << std::setprecision(2) << 100.0 * x << "%";
+  return text.str();
+}
+
+std::string ValueText(const nlohmann::json& value) {
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number()) return Significant(value.get<double>(), 10);
+  return value.dump();
+}
+
+/// "450 max 1.03 cycle": the case's values in their order.
+std::string CaseLabel(const nlohmann::json& case_of) {
+  std::string label;
+  for (const auto& [key, value] : case_of.items()) {
+    if (!label.empty()) label += ' ';
+    label += ValueText(value);
+  }
+  return label;
+}
+
+/// The case keys of all rows, in order of first appearance.
+std::vector<std::string> CaseKeys(const PaperReproduction& reproduction) {
+  std::vector<std::string> keys;
+  for (const auto& row : reproduction.rows) {
+    for (const auto& [key, value] : row.case_of.items()) {
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    }
+  }
+  return keys;
+}
+
+nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+std::string CsvQuoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+double RelativeDifference(double ours, double paper) {
+  return paper == 0.0 ? ours - paper : (ours - paper) / paper;
+}
+
+nlohmann::json ToJson(const PaperReproduction& reproduction) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : reproduction.rows) {
+    rows.push_back({{"table", row.table},
+                    {"case", row.case_of},
+                    {"quantity", row.quantity},
+                    {"paper", Number(row.paper)},
+                    {"ours", Number(row.ours)},
+                    {"rel_diff", Number(row.rel_diff)},
+                    {"verification_error", Number(row.verification_error)},
+                    {"note", row.note}});
+  }
+  nlohmann::json json = {{"paper", reproduction.paper}, {"rows", rows}};
+  for (const auto& [key, value] : reproduction.details.items()) json[key] = value;
+  json["seconds"] = reproduction.seconds;
+  return json;
+}
+
+void PrintReproduction(const PaperReproduction& reproduction, std::ostream& out) {
+  out << reproduction.paper << ": " << reproduction.citation << " ("
+      << Significant(reproduction.seconds, 3) << " s)\n";
+  size_t case_width = 4, quantity_width = 8;
+  for (const auto& row : reproduction.rows) {
+    case_width = std::max(case_width, CaseLabel(row.case_of).size());
+    quantity_width = std::max(quantity_width, row.quantity.size());
+  }
+  const int cw = static_cast<int>(case_width) + 2, qw = static_cast<int>(quantity_width) + 2;
+  std::string table;
+  bool first = true;
+  for (const auto& row : reproduction.rows) {
+    if (first || row.table != table) {
+      table = row.table;
+      first = false;
+      out << "\nTable " << table << "\n"
+          << std::left << std::setw(cw) << "case" << std::setw(qw) << "quantity" << std::right
+          << std::setw(13) << "paper" << std::setw(13) << "ours" << std::setw(10) << "diff"
+          << std::setw(11) << "verif" << "\n";
+    }
+    out << std::left << std::setw(cw) << CaseLabel(row.case_of) << std::setw(qw) << row.quantity
+        << std::right << std::setw(13) << Significant(row.paper) << std::setw(13)
+        << Significant(row.ours) << std::setw(10) << Percent(row.rel_diff) << std::setw(11)
+        << Significant(row.verification_error, 2) << "\n";
+    if (!row.note.empty()) out << "    note: " << row.note << "\n";
+  }
+  if (!reproduction.extra_text.empty()) out << "\n" << reproduction.extra_text;
+}
+
+std::string SummaryLine(const PaperReproduction& reproduction) {
+  int within = 0, noted = 0;
+  double worst_verification = 0.0;
+  bool verified = false;
+  int total = 0;
+  for (const auto& row : reproduction.rows) {
+    if (std::isfinite(row.verification_error)) {
+      verified = true;
+      worst_verification = std::max(worst_verification, row.verification_error);
+    }
+    if (!std::isfinite(row.paper)) continue;  // a row without a published value
+    ++total;
+    const bool close = std::abs(row.rel_diff) <= 0.05;
+    within += close;
+    noted += !close && !row.note.empty();
+  }
+  const int unpublished = static_cast<int>(reproduction.rows.size()) - total;
+  std::ostringstream line;
+  line << std::setprecision(3) << reproduction.paper << ": " << total << " published values";
+  if (unpublished > 0) line << " (and " << unpublished << " rows the paper gives no value for)";
+  line << ", " << within << " within 5 % of the paper";
+  if (within < total) line << ", " << noted << " of the other " << total - within << " explained in a note";
+  line << "; worst verification error "
+       << (verified ? Significant(worst_verification, 2) : std::string("n/a")) << "; "
+       << reproduction.seconds << " s";
+  return line.str();
+}
+
+void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,
+                    const std::string& stem) {
+  namespace fs = std::filesystem;
+  fs::create_directories(directory);
+  const std::vector<std::string> keys = CaseKeys(reproduction);
+  auto case_value = [](const ReproductionRow& row, const std::string& key) {
+    return row.case_of.contains(key) ? ValueText(row.case_of.at(key)) : std::string();
+  };
+  {
+    std::ofstream csv(fs::path(directory) / (stem + ".csv"));
+    csv << "table,";
+    for (const auto& key : keys) csv << key << ",";
+    csv << "quantity,paper,ours,rel_diff,verification_error,note\n" << std::setprecision(10);
+    for (const auto& row : reproduction.rows) {
+      csv << row.table << ",";
+      for (const auto& key : keys) csv << CsvQuoted(case_value(row, key)) << ",";
+      csv << row.quantity << "," << row.paper << "," << row.ours << "," << row.rel_diff << ","
+          << row.verification_error << "," << CsvQuoted(row.note) << "\n";
+    }
+  }
+  std::ofstream md(fs::path(directory) / (stem + ".md"));
+  md << "# " << reproduction.paper << ": " << reproduction.citation << "\n";
+  std::string table;
+  bool first = true;
+  for (const auto& row : reproduction.rows) {
+    if (first || row.table != table) {
+      table = row.table;
+      first = false;
+      md << "\n## Table " << table << "\n\n|";
+      for (const auto& key : keys) md << " " << key << " |";
+      md << " quantity | paper | ours | diff | verification | note |\n|";
+      for (size_t k = 0; k < keys.size() + 6; ++k) md << "---|";
+      md << "\n";
+    }
+    md << "|";
+    for (const auto& key : keys) md << " " << case_value(row, key) << " |";
+    md << " " << row.quantity << " | " << Significant(row.paper) << " | "
+       << Significant(row.ours) << " | " << Percent(row.rel_diff) << " | "
+       << Significant(row.verification_error, 2) << " | " << row.note << " |\n";
+  }
+}
+
+}  // namespace ocplab::bench

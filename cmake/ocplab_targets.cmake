@@ -1,0 +1,61 @@
+# How every ocplab library is declared, installed and exported.
+#
+# Headers are included as "ocplab/<folder>/<file>.h" from the build tree and from an install
+# alike: the build tree gets include/ocplab/<folder> as a link to the source folder, and the
+# install copies the headers to <prefix>/include/ocplab/<folder>.
+
+set(ocplab_build_include ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${ocplab_build_include}/ocplab)
+foreach(folder core transcriptions solvers problems solve benchmarks papers app)
+  if(NOT EXISTS ${ocplab_build_include}/ocplab/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${ocplab_build_include}/ocplab/${folder}
+         SYMBOLIC)
+  endif()
+endforeach()
+
+# Warnings (dependencies are SYSTEM headers) and, with OCPLAB_SANITIZE, the sanitizers.
+function(ocplab_compile_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(OCPLAB_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# ocplab_library(NAME SOURCES ... [PUBLIC deps...] [PRIVATE deps...]): the library
+# ocplab_NAME, exported and aliased as ocplab::NAME, its headers installed.
+function(ocplab_library name)
+  cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(ocplab_${name} ${arg_SOURCES})
+  add_library(ocplab::${name} ALIAS ocplab_${name})
+  set_target_properties(ocplab_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(ocplab_${name} PUBLIC
+    $<BUILD_INTERFACE:${ocplab_build_include}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(ocplab_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+  ocplab_compile_options(ocplab_${name})
+  install(TARGETS ocplab_${name} EXPORT ocplabTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# Installs the headers of the current source folder (not its subfolders) under
+# include/ocplab/<its path from the project root>.
+function(ocplab_install_headers)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ocplab/${folder})
+endfunction()
+
+# ocplabConfig.cmake, its version file and the exported targets (namespace ocplab::).
+function(ocplab_install_package)
+  include(CMakePackageConfigHelpers)
+  set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ocplab)
+  install(EXPORT ocplabTargets NAMESPACE ocplab:: DESTINATION ${config_dir})
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ocplabConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/ocplabConfig.cmake INSTALL_DESTINATION ${config_dir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/ocplabConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/ocplabConfig.cmake
+                ${PROJECT_BINARY_DIR}/ocplabConfigVersion.cmake DESTINATION ${config_dir})
+endfunction()

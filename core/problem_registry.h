@@ -1,0 +1,81 @@
+// Problems by name: what the command line (`ocplab list`, `solve`, `bench`, `validate`), the
+// Python module and the benchmark harness offer.  A registry is an ordinary value: a
+// researcher builds one with their own models and hands it to ocplab::RunCli
+// (ocplab/app/cli.h).  RegisterProblem adds to the process-wide registry instead, which is
+// what a shared library registers into when it is loaded (from a static initialiser), so
+// that an already built program or the Python module finds its problems.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/parameters.h"
+#include "ocplab/core/problem.h"
+
+namespace ocplab {
+
+/// A named problem: its parameters and how to build it from validated values.
+struct ProblemEntry {
+  std::string name;         ///< Lower case, digits and '-', e.g. "bryson-denham".
+  std::string description;  ///< One line.
+  std::vector<ParameterSpec> parameters;
+  /// Builds the problem from validated parameter values.
+  std::function<std::unique_ptr<Problem>(const ParameterValues&)> make;
+
+  /// The problem with its defaults changed by "name=value" assignments; throws InvalidInput
+  /// (field "--set NAME") for an unknown parameter or a value out of range.
+  std::unique_ptr<Problem> Make(const std::vector<std::string>& assignments = {}) const;
+};
+
+/// The entry of model M: its Parameters() (none when absent) and a factory that constructs
+/// M from the values and differentiates it automatically (AutoDiffProblem).
+template <Model M>
+ProblemEntry MakeProblemEntry(std::string name, std::string description) {
+  ProblemEntry entry{name, std::move(description), ModelParameters<M>(), {}};
+  entry.make = [name](const ParameterValues& values) -> std::unique_ptr<Problem> {
+    return std::make_unique<AutoDiffProblem<M>>(name, ConstructModel<M>(values), values);
+  };
+  return entry;
+}
+
+/// An ordered set of problems with unique names.
+class ProblemRegistry {
+ public:
+  /// Adds `entry`; throws InvalidInput (field "problem") for an empty or malformed name or
+  /// one already registered.
+  void Add(ProblemEntry entry);
+  /// Adds model M under `name`.
+  template <Model M>
+  void Add(std::string name, std::string description) {
+    Add(MakeProblemEntry<M>(std::move(name), std::move(description)));
+  }
+  /// Adds every entry of `other` (the same checks).
+  void Add(const ProblemRegistry& other);
+
+  /// The entry called `name`; throws InvalidInput (field "problem") listing the names.
+  const ProblemEntry& Find(const std::string& name) const;
+  /// The entry called `name`, or null.
+  const ProblemEntry* FindOrNull(const std::string& name) const;
+  const std::vector<ProblemEntry>& entries() const { return entries_; }
+  bool empty() const { return entries_.empty(); }
+
+ private:
+  std::vector<ProblemEntry> entries_;
+};
+
+/// The process-wide registry that RegisterProblem fills.
+ProblemRegistry& RegisteredProblems();
+
+/// Adds model M to RegisteredProblems(); returns true, so that a library can register at
+/// load time with `static const bool registered = ocplab::RegisterProblem<M>("name", "...");`.
+template <Model M>
+bool RegisterProblem(std::string name, std::string description) {
+  RegisteredProblems().Add<M>(std::move(name), std::move(description));
+  return true;
+}
+
+}  // namespace ocplab

@@ -1,0 +1,144 @@
+// `ocplab reproduce leo-altitude`: Tables 4-7 of Park, Park, Kim, Choi (2008), "Fuel
+// optimization for low Earth orbit maintenance", JASS 25(2), recomputed with the
+// `leo-altitude` problem (problems/leo/leo_altitude.h) through the solve pipeline
+// (ocplab::Solve), each beside the paper's value with the relative difference and the
+// verification of the solution it comes from (re-propagation of the optimal control).
+//
+// Mesh: lgr (or any pseudospectral transcription) with segments = ceil(revolutions x
+// per_revolution) intervals of `nodes` nodes, so that the once-per-revolution
+// oscillation of the state is resolved; the T = Drag baseline is the exact circular orbit
+// and takes a small mesh.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ocplab/core/problem.h"
+#include "ocplab/core/trajectory.h"
+#include "ocplab/papers/paper_registry.h"
+
+namespace ocplab::papers {
+
+/// One solve of the paper: reference altitude, solar level, cycle length and strategy.
+struct LeoCase {
+  double altitude_km = 450.0;
+  std::string solar = "max";
+  double period_days = 1.03;
+  std::string strategy = "cycle";  ///< "cycle" or "t-equals-drag".
+};
+
+/// Re-propagation of a LEO solution (state 0 the radius or mean radius [DU]) with an
+/// adaptive Runge-Kutta-Fehlberg 7(8) integrator through the solution's control:
+/// max |r_prop(t) - r(t)| / r(t) on a dense grid, and the same in metres.
+struct LeoVerification {
+  double radius_relative_error = 0.0;
+  double radius_error_m = 0.0;
+  /// |fuel_prop - fuel| / fuel over the cycle (fuel = m(0) - m(tau)).
+  double fuel_relative_error = 0.0;
+  /// Generic verification (core/verification.h): path-bound violation on the dense grid.
+  double max_path_violation = 0.0;
+};
+
+/// Re-propagates `trajectory` of `problem` (a leo-altitude or leo-altitude-averaged problem:
+/// radius first, mass at `mass_index`). Restarts the integrator at every control piece.
+LeoVerification VerifyLeoRadius(const Problem& problem, const Trajectory& trajectory,
+                                int mass_index);
+
+/// A transcription and its mesh density for the cycle cases of the full model:
+/// pseudospectral methods take ceil(revolutions x per_revolution) intervals of `nodes`
+/// points, local methods (trapezoidal, hermite-simpson) that many intervals.
+struct LeoMethod {
+  std::string transcription = "lgr";
+  int nodes = 6;
+  double per_revolution = 2.0;
+  std::string guess = "circular";  ///< The model's `guess` parameter (circular, climb-coast).
+};
+
+/// The result of one case.
+struct LeoCaseResult {
+  LeoCase leo_case;
+  std::string problem;  ///< "leo-altitude" or "leo-altitude-averaged".
+  std::string transcription;
+  int refinements = 0;  ///< Re-solves on a finer mesh to meet the verification tolerance.
+  std::string status;
+  int iterations = 0;
+  int segments = 0;
+  int nodes = 0;
+  int variables = 0;
+  int constraints = 0;
+  double seconds = 0.0;  ///< Whole pipeline (transcription, solve, verification).
+  double solver_seconds = 0.0;
+  double evaluation_seconds = 0.0;
+  LeoVerification verification;
+  std::vector<DerivedValue> derived;
+  Trajectory trajectory;
+
+  /// The derived value `name` (NaN when absent).
+  double Value(const std::string& name) const;
+};
+
+/// One row of a table: the paper's value beside ours.
+struct LeoRow {
+  std::string table;  ///< "4", "5", "6" or "7".
+  LeoCase leo_case;
+  std::string quantity;  ///< fuel_3y_kg, fuel_5y_kg, max_altitude_km, density_kg_m3,
+                         ///< resolution_m, objective (the paper's fuel ratio to T = Drag).
+  double paper = 0.0;
+  double ours = 0.0;
+  double rel_diff = 0.0;  ///< (ours - paper) / paper.
+  double verification_error = 0.0;  ///< radius_relative_error of the case.
+  std::string note;
+};
+
+struct LeoReproductionOptions {
+  LeoMethod method;  ///< LGR, 2 intervals of 6 points per revolution.
+  std::string solver = "ipopt";
+  /// A cycle solution whose re-propagated radius differs from the reported one by more than
+  /// this (relative) is solved again on a mesh 1.5 times finer, at most twice.
+  double verification_tolerance = 1e-6;
+  /// The case solved again by other transcriptions, whose fuel must agree with `method`'s.
+  LeoCase cross_check_case{450.0, "max", 1.03, "cycle"};
+  /// LGL from the circular guess stalls (problems/leo/leo_altitude.h): climb-coast.
+  std::vector<LeoMethod> cross_check_methods = {{"lgl", 8, 1.0, "climb-coast"},
+                                                {"hermite-simpson", 0, 10.0, "circular"}};
+  /// Also solve every cycle case with the orbit-averaged model and report it in `cases`.
+  bool averaged_comparison = true;
+  /// Also solve the Fig. 13 cases the tables do not print (475 and 500 km at solar min).
+  bool figure_cases = false;
+};
+
+/// Solves one case of `problem` ("leo-altitude" or "leo-altitude-averaged") with `method`
+/// and options.solver, and verifies it; a full-model cycle whose radius verification exceeds
+/// options.verification_tolerance is solved again on a mesh 1.5 times finer (at most twice;
+/// `refinements` says how often). `seconds` is the time of all its solves.
+LeoCaseResult SolveLeoCase(const LeoCase& leo_case, const std::string& problem,
+                           LeoMethod method, const LeoReproductionOptions& options);
+
+struct LeoReproduction {
+  std::vector<LeoRow> rows;
+  std::vector<LeoCaseResult> cases;
+  std::vector<LeoCaseResult> averaged;  ///< Orbit-averaged solutions of the cycle cases.
+  /// cross_check_case by options.method, then by each of the cross_check_methods.
+  std::vector<LeoCaseResult> cross_check;
+  double seconds = 0.0;
+};
+
+/// Solves every case of Tables 4-7 (each once) and builds the rows; writes one progress
+/// line per case to `progress` if not null.
+LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options = {},
+                                     std::ostream* progress = nullptr);
+
+/// The rows in the common reproduction form; the solved cases under "cases" and "averaged".
+bench::PaperReproduction ToPaperReproduction(const LeoReproduction& reproduction);
+
+/// Writes DIR/leo_cases.csv, the trajectories of the figure cases (DIR/fig<N>.csv) and, when
+/// gnuplot is on the PATH, DIR/fig5.png ... fig13.png (the tables are written by the
+/// reproduce command for every paper).
+void WriteLeoReproduction(const LeoReproduction& reproduction, const std::string& directory);
+
+/// The registry entry: solves (with the figure cases when writing), writes, converts.
+bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options);
+
+}  // namespace ocplab::papers

@@ -1,0 +1,21 @@
+#include "ocplab/papers/paper_problems.h"
+
+#include "ocplab/problems/attitude/attitude_recovery.h"
+#include "ocplab/problems/leo/leo_altitude.h"
+#include "ocplab/problems/leo/leo_altitude_averaged.h"
+
+namespace ocplab::papers {
+
+ProblemRegistry PaperProblems() {
+  ProblemRegistry registry;
+  registry.Add<problems::LeoAltitude>(
+      "leo-altitude", "LEO altitude maintenance against drag (Park et al. 2008)");
+  registry.Add<problems::LeoAltitudeAveraged>(
+      "leo-altitude-averaged", "orbit-averaged LEO altitude maintenance (Gauss a-equation)");
+  registry.Add<attitude::AttitudeRecovery>(
+      "thruster-attitude-recovery",
+      "minimum-time delta-V attitude recovery with 4 asymmetric thrusters (Oh 1999)");
+  return registry;
+}
+
+}  // namespace ocplab::papers

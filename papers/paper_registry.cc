@@ -1,0 +1,19 @@
+#include "ocplab/papers/paper_registry.h"
+
+#include "ocplab/papers/formation_reproduction.h"
+#include "ocplab/papers/geo_reproduction.h"
+#include "ocplab/papers/leo_reproduction.h"
+#include "ocplab/papers/thruster_attitude_reproduction.h"
+
+namespace ocplab::papers {
+
+std::vector<bench::PaperEntry> Papers() {
+  return {
+      {"leo-altitude", ReproduceLeoPaper},
+      {"formation-keeping", ReproduceFormationKeeping},
+      {"geo-station-keeping", ReproduceGeoStationKeeping},
+      {"thruster-attitude", ReproduceThrusterAttitude},
+  };
+}
+
+}  // namespace ocplab::papers

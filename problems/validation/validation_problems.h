@@ -1,0 +1,12 @@
+// The validation problems, each with a published or analytic optimum (README, "Validation
+// problems"): bryson-denham, brachistochrone, lq-scalar, orbit-raising, goddard.
+#pragma once
+
+#include "ocplab/core/problem_registry.h"
+
+namespace ocplab::problems {
+
+/// The validation problems in display order.
+ProblemRegistry ValidationProblems();
+
+}  // namespace ocplab::problems

@@ -1,0 +1,133 @@
+#include "ocplab/solve/mesh_refinement.h"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <limits>
+
+#include "ocplab/core/error.h"
+
+namespace ocplab {
+namespace {
+
+using State = std::vector<double>;
+
+constexpr double kIntegratorTolerance = 1e-12;
+
+}  // namespace
+
+void MeshRefinementOptions::Validate() const {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    throw InvalidInput("--mesh-tol", FormatNumber(tolerance), "a finite number > 0");
+  }
+  if (max_iterations < 1 || max_iterations > 100) {
+    throw InvalidInput("--mesh-iterations", std::to_string(max_iterations),
+                       "an integer in [1, 100]");
+  }
+  if (max_split < 2) throw InvalidInput("max_split", std::to_string(max_split), "an integer >= 2");
+  if (min_degree < 1) {
+    throw InvalidInput("min_degree", std::to_string(min_degree), "an integer >= 1");
+  }
+  if (max_degree < min_degree) {
+    throw InvalidInput("max_degree", std::to_string(max_degree), "an integer >= min_degree");
+  }
+  if (max_intervals < 1) {
+    throw InvalidInput("max_intervals", std::to_string(max_intervals), "an integer >= 1");
+  }
+}
+
+std::vector<double> EstimateIntervalErrors(const Problem& problem, const Trajectory& trajectory,
+                                           const transcriptions::Mesh& mesh) {
+  namespace odeint = boost::numeric::odeint;
+  const Dimensions& dims = problem.dimensions();
+  const std::vector<double>& p = trajectory.parameters;
+  const double t0 = trajectory.t0, duration = trajectory.tf - trajectory.t0;
+  std::vector<double> errors(mesh.intervals(), 0.0);
+  for (int k = 0; k < mesh.intervals(); ++k) {
+    const double ta = t0 + mesh.breaks[k] * duration, tb = t0 + mesh.breaks[k + 1] * duration;
+    const double h = tb - ta;
+    if (!(h > 0.0)) continue;
+    const int nodes = mesh.degrees.empty() ? 3 : mesh.degrees[k];
+    const int parts = std::max(10, 2 * nodes);
+    std::vector<double> times(parts + 1);
+    for (int s = 0; s <= parts; ++s) times[s] = ta + h * s / parts;
+    times.back() = tb;
+    std::vector<State> reported(times.size(), State(dims.states));
+    State magnitude(dims.states, 0.0);
+    for (size_t s = 0; s < times.size(); ++s) {
+      trajectory.State(times[s], reported[s]);
+      for (int i = 0; i < dims.states; ++i) {
+        magnitude[i] = std::max(magnitude[i], std::abs(reported[s][i]));
+      }
+    }
+    // The control of this interval only: a control that jumps at a break is evaluated on
+    // the side of the interval being integrated.
+    const double inner_a = ta + 1e-12 * h, inner_b = tb - 1e-12 * h;
+    const auto system = [&](const State& x, State& xdot, double t) {
+      State control(dims.controls);
+      trajectory.Control(std::clamp(t, inner_a, inner_b), control);
+      problem.Dynamics(t, x, control, p, xdot);
+    };
+    State x = reported.front();
+    double error = 0.0;
+    size_t sample = 0;
+    auto stepper = odeint::make_controlled<odeint::runge_kutta_fehlberg78<State>>(
+        kIntegratorTolerance, kIntegratorTolerance);
+    odeint::integrate_times(stepper, system, x, times.begin(), times.end(), h / parts / 4,
+                            [&](const State& propagated, double) {
+                              for (int i = 0; i < dims.states; ++i) {
+                                const double d = std::abs(propagated[i] - reported[sample][i]);
+                                error = std::max(error, std::isfinite(d)
+                                                            ? d / (1.0 + magnitude[i])
+                                                            : kInfinity);
+                              }
+                              ++sample;
+                            });
+    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
+      error = kInfinity;
+    }
+    errors[k] = error;
+  }
+  return errors;
+}
+
+transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
+                                const std::vector<double>& errors, int order,
+                                const MeshRefinementOptions& options) {
+  OCPLAB_ASSERT(static_cast<int>(errors.size()) == mesh.intervals());
+  const bool pseudospectral = !mesh.degrees.empty();
+  const double tol = options.tolerance;
+  transcriptions::Mesh refined;
+  refined.breaks.push_back(mesh.breaks.front());
+  const auto split = [&](int k, int parts, int degree) {
+    const double a = mesh.breaks[k], b = mesh.breaks[k + 1];
+    for (int j = 1; j <= parts; ++j) {
+      refined.breaks.push_back(j == parts ? b : a + (b - a) * j / parts);
+      if (pseudospectral) refined.degrees.push_back(degree);
+    }
+  };
+  for (int k = 0; k < mesh.intervals(); ++k) {
+    const double ratio = std::isfinite(errors[k]) ? errors[k] / tol : 1e300;
+    if (!(errors[k] > tol)) {
+      split(k, 1, pseudospectral ? mesh.degrees[k] : 0);
+    } else if (!pseudospectral) {
+      const double n = std::ceil(std::pow(ratio, 1.0 / (order + 1)));
+      split(k, static_cast<int>(std::clamp(n, 2.0, static_cast<double>(options.max_split))), 0);
+    } else {
+      const int degree = mesh.degrees[k];
+      const double log_n = std::log(std::max(2, degree));
+      const int raise =
+          static_cast<int>(std::clamp(std::ceil(std::log(ratio) / log_n), 1.0, 1000.0));
+      if (degree + raise <= options.max_degree) {
+        split(k, 1, degree + raise);
+      } else {
+        const int parts = std::clamp(
+            (degree + raise + options.min_degree - 1) / options.min_degree, 2, 3);
+        split(k, parts, options.min_degree);
+      }
+    }
+  }
+  return refined;
+}
+
+}  // namespace ocplab

@@ -1,0 +1,71 @@
+// A-posteriori error estimate per mesh interval and the mesh update of one refinement step.
+// The loop that re-solves is ocplab::Solve (solve/solve.h): transcriptions never name solvers.
+//
+// Estimate (after Patterson, Hager and Rao, "A ph mesh refinement method for optimal control",
+// Optim. Control Appl. Meth. 36 (2015), eqs. 24-27, with the quadrature of the dynamics
+// replaced by an adaptive integrator): on each mesh interval [t_a, t_b] the state
+// x_int(t) = x(t_a) + integral_{t_a}^t f(s, x_int(s), u(s), p) ds is propagated from the
+// solution's interpolated state x(t_a) with the interpolated control u(t) (Runge-Kutta-
+// Fehlberg 7(8), Boost.Odeint), and
+//   e_k = max over samples t in [t_a, t_b] and states i of
+//         |x_int,i(t) - x_i(t)| / (1 + max_{t in [t_a, t_b]} |x_i(t)|).
+//
+// Update of an interval with e_k > tol:
+//  * local methods (p = Transcription::order(): trapezoidal 2, Hermite-Simpson 4; Betts, "Practical Methods for
+//    Optimal Control", 2nd ed., sec. 4.7.5): split into n = ceil((e_k / tol)^(1 / (p + 1)))
+//    equal parts, 2 <= n <= max_split;
+//  * pseudospectral methods (degrees set; Patterson-Hager-Rao eqs. 30-31): raise the number
+//    of nodes N_k by P = ceil(log(e_k / tol) / log(N_k)) (at least 1) when N_k + P <=
+//    max_degree, else split into B = min(3, max(2, ceil((N_k + P) / min_degree))) equal
+//    intervals of min_degree nodes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ocplab/core/problem.h"
+#include "ocplab/core/trajectory.h"
+#include "ocplab/transcriptions/mesh.h"
+
+namespace ocplab {
+
+/// Options of the refinement loop (`--mesh-tol`, `--mesh-iterations`).
+struct MeshRefinementOptions {
+  double tolerance = 1e-6;  ///< Stop when max_k e_k < tolerance.
+  int max_iterations = 8;   ///< Mesh updates (re-solves) after the first solve.
+  int max_split = 4;        ///< Most parts a local-method interval is split into per step.
+  int min_degree = 4;       ///< Nodes of each new pseudospectral interval after a split.
+  int max_degree = 12;      ///< Most nodes of a pseudospectral interval (N_max).
+  int max_intervals = 5000; ///< No update beyond this many intervals (the loop stops).
+
+  /// Throws InvalidInput naming the first field out of range ("--mesh-tol",
+  /// "--mesh-iterations", ...).
+  void Validate() const;
+};
+
+/// Relative error estimate e_k of every mesh interval (see the header comment).  `mesh` is the
+/// mesh the trajectory was solved on (breaks in tau, t = t0 + tau (tf - t0)).  A propagation
+/// that fails (a non-finite state) gives +infinity for its interval.
+std::vector<double> EstimateIntervalErrors(const Problem& problem, const Trajectory& trajectory,
+                                           const transcriptions::Mesh& mesh);
+
+/// The refined mesh for the estimates `errors` (one per interval of `mesh`).  `order` is the
+/// local method's order p (Transcription::order()), ignored when mesh.degrees is set.
+/// Intervals with e_k <= tolerance are kept unchanged.
+transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
+                                const std::vector<double>& errors, int order,
+                                const MeshRefinementOptions& options);
+
+/// One solve of the refinement loop, as reported in `mesh_history`.
+struct MeshIteration {
+  int iteration = 0;  ///< 0: the request's mesh.
+  int intervals = 0;
+  int nodes = 0;      ///< Nodes of the transcription (Trajectory::nodes.times).
+  double estimated_error = 0.0;  ///< max_k e_k on this mesh.
+  double objective = 0.0;
+  std::string status;
+  int solver_iterations = 0;
+  double seconds = 0.0;  ///< Transcription, solve and estimate.
+};
+
+}  // namespace ocplab

@@ -1,0 +1,46 @@
+// Solve(problem, options): transcribe, (warm start,) solve, recover the trajectory, verify it
+// and, with mesh refinement, refine and solve again from the previous solution.  The one
+// solve loop of ocplab; the command line, the benchmarks, the paper reproductions and the
+// Python module all call it.
+//
+//   ocplab::SolveOptions options;                       // Hermite-Simpson, 100 intervals, Ipopt
+//   options.transcription = ocplab::transcriptions::MakeTranscription("lgr");
+//   options.nodes = 8;  options.segments = 4;
+//   const ocplab::SolveResult result = ocplab::Solve(MyModel{}, options);
+//   result.objective(); result.trajectory(); result.verification(); result.status();
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/model.h"
+#include "ocplab/core/parameters.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/solve/solve_options.h"
+#include "ocplab/solve/solve_result.h"
+
+namespace ocplab {
+
+/// Solves `problem` as `options` say.  Invalid options throw InvalidInput before any work;
+/// a solver failure is a status in the result, never an exception.  With refinement the loop
+/// stops when max e_k < tolerance, after max_iterations mesh updates, when a solve does not
+/// succeed, or when the next mesh would exceed max_intervals.
+SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options = {});
+
+/// The problem of model M (automatic differentiation, core/autodiff_problem.h) under `name`,
+/// with `values` reported as its parameters.
+template <Model M>
+std::shared_ptr<const Problem> MakeProblem(M model, std::string name = "model",
+                                           ParameterValues values = ParameterValues({})) {
+  return std::make_shared<AutoDiffProblem<M>>(std::move(name), std::move(model),
+                                              std::move(values));
+}
+
+/// Solves model M directly (no registry needed).
+template <Model M>
+SolveResult Solve(M model, const SolveOptions& options = {}, std::string name = "model") {
+  return Solve(MakeProblem(std::move(model), std::move(name)), options);
+}
+
+}  // namespace ocplab

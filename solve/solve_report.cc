@@ -1,0 +1,193 @@
+#include "ocplab/solve/solve_report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "ocplab/core/error.h"
+
+namespace ocplab {
+namespace {
+
+/// JSON has no NaN or infinity: such numbers are written as null.
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const SolveResult& outcome) {
+  const solvers::SolverResult& result = outcome.solver_result();
+  const PhaseSetup& setup = outcome.problem().setup();
+  nlohmann::json json;
+  json["problem"] = outcome.problem().name();
+  json["transcription"] = outcome.options().transcription->specification();
+  json["solver"] = std::string(outcome.options().solver->name());
+  json["nodes"] = outcome.options().nodes;
+  json["segments"] = outcome.options().segments;
+  // What ran: an NLP without a Hessian (multiple shooting) is solved quasi-Newton.
+  json["hessian"] = outcome.options().solver_options.exact_hessian && outcome.nlp().has_hessian()
+                        ? "exact"
+                        : "limited-memory";
+  json["status"] = std::string(solvers::ToString(result.status));
+  json["message"] = result.message;
+  json["objective"] = Number(result.objective);
+  json["objective_minimised"] = outcome.objective_minimised();
+  if (setup.reference && outcome.objective_minimised()) {
+    const double error = std::abs(result.objective - setup.reference->objective);
+    json["reference"] = {{"objective", setup.reference->objective},
+                         {"source", setup.reference->source},
+                         {"absolute_error", Number(error)},
+                         {"relative_error",
+                          Number(error / std::max(1e-300, std::abs(setup.reference->objective)))}};
+  } else {
+    json["reference"] = nullptr;
+  }
+  json["iterations"] = result.iterations;
+  // A warm start's time counts in the total and the setup.
+  const double warm_seconds = outcome.times().warm_start;
+  if (outcome.warm_start_result()) {
+    const solvers::SolverResult& warm = *outcome.warm_start_result();
+    json["warm_start"] = {{"solver", "ceres"},
+                          {"status", std::string(solvers::ToString(warm.status))},
+                          {"iterations", warm.iterations},
+                          {"max_constraint_violation", Number(warm.max_constraint_violation)},
+                          {"time_s", warm.times.total}};
+  } else {
+    json["warm_start"] = nullptr;
+  }
+  json["time_s"] = {{"total", outcome.times().transcription + warm_seconds + result.times.total},
+                    {"setup", outcome.times().transcription + warm_seconds + result.times.setup},
+                    {"evaluation", result.times.evaluation},
+                    {"solver", result.times.solver},
+                    {"verification", outcome.times().verification}};
+  const Nlp& nlp = outcome.nlp();
+  json["nlp"] = {{"variables", nlp.num_variables()},
+                 {"constraints", nlp.num_constraints()},
+                 {"jacobian_nonzeros", nlp.jacobian_pattern().nonzeros()},
+                 {"hessian_nonzeros", nlp.hessian_pattern().nonzeros()}};
+  json["max_constraint_violation"] = Number(result.max_constraint_violation);
+  const VerificationReport& v = outcome.verification();
+  json["verification"] = {{"integrator", v.integrator},
+                          {"max_relative_state_error", Number(v.max_relative_state_error)},
+                          {"max_path_violation", Number(v.max_path_violation)},
+                          {"max_boundary_violation", Number(v.max_boundary_violation)},
+                          {"samples", v.samples}};
+  nlohmann::json parameters = nlohmann::json::object();
+  const ParameterValues& values = outcome.problem().parameters();
+  for (int i = 0; i < static_cast<int>(values.specs().size()); ++i) {
+    const ParameterSpec& spec = values.specs()[i];
+    parameters[spec.name] = spec.is_choice() ? nlohmann::json(values.Text(i))
+                                             : nlohmann::json(values.Number(i));
+  }
+  json["parameters"] = parameters;
+  nlohmann::json derived = nlohmann::json::object();
+  for (const auto& d : outcome.derived()) derived[d.name] = Number(d.value);
+  json["derived"] = derived;
+  // Only with refinement (--mesh-tol): the final mesh and every solve of the loop.
+  if (!outcome.mesh_history().empty()) {
+    const MeshIteration& last = outcome.mesh_history().back();
+    json["mesh"] = {{"iterations", last.iteration},
+                    {"intervals", last.intervals},
+                    {"nodes", last.nodes},
+                    {"estimated_error", Number(last.estimated_error)},
+                    {"tolerance", outcome.options().refinement->tolerance},
+                    {"converged", last.estimated_error < outcome.options().refinement->tolerance},
+                    {"total_s", outcome.times().refinement}};
+    nlohmann::json history = nlohmann::json::array();
+    for (const MeshIteration& step : outcome.mesh_history()) {
+      history.push_back({{"iteration", step.iteration},
+                         {"intervals", step.intervals},
+                         {"nodes", step.nodes},
+                         {"estimated_error", Number(step.estimated_error)},
+                         {"objective", Number(step.objective)},
+                         {"status", step.status},
+                         {"solver_iterations", step.solver_iterations},
+                         {"time_s", step.seconds}});
+    }
+    json["mesh_history"] = history;
+  }
+  return json;
+}
+
+void PrintSummary(const SolveResult& outcome, std::ostream& out) {
+  const solvers::SolverResult& result = outcome.solver_result();
+  const PhaseSetup& setup = outcome.problem().setup();
+  out << std::setprecision(10);
+  const transcriptions::Mesh& mesh = outcome.mesh();
+  out << outcome.problem().name() << " | " << outcome.options().transcription->specification() << ", "
+      << mesh.intervals() << " intervals";
+  if (!mesh.degrees.empty() && outcome.mesh_history().empty()) {
+    out << " x " << outcome.options().nodes << " nodes";
+  }
+  out << " | " << outcome.options().solver->name() << "\n";
+  out << "  status      " << solvers::ToString(result.status) << " after " << result.iterations
+      << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
+  out << "  objective   " << result.objective;
+  if (!outcome.objective_minimised()) {
+    out << "   (not minimised: " << outcome.options().solver->name() << " seeks a feasible point only)";
+  } else if (setup.reference) {
+    const double error = std::abs(result.objective - setup.reference->objective);
+    out << "   reference " << setup.reference->objective << "   relative error "
+        << std::setprecision(3) << error / std::abs(setup.reference->objective)
+        << std::setprecision(10) << "\n              (" << setup.reference->source << ")";
+  }
+  out << "\n";
+  out << std::setprecision(3);
+  out << "  verified    state error " << outcome.verification().max_relative_state_error
+      << " (relative, " << outcome.verification().integrator << "), path violation "
+      << outcome.verification().max_path_violation << ", boundary violation "
+      << outcome.verification().max_boundary_violation << "\n";
+  out << "  NLP         " << outcome.nlp().num_variables() << " variables, "
+      << outcome.nlp().num_constraints() << " constraints, max violation "
+      << result.max_constraint_violation << "\n";
+  const double warm_seconds = outcome.times().warm_start;
+  if (outcome.warm_start_result()) {
+    out << "  warm start  ceres: "
+        << solvers::ToString(outcome.warm_start_result()->status) << " after "
+        << outcome.warm_start_result()->iterations << " iterations, violation "
+        << outcome.warm_start_result()->max_constraint_violation << ", " << warm_seconds << " s\n";
+  }
+  out << "  time        " << outcome.times().transcription + warm_seconds + result.times.total
+      << " s (setup " << outcome.times().transcription + warm_seconds + result.times.setup
+      << ", evaluation "
+      << result.times.evaluation << ", solver " << result.times.solver << ")\n";
+  if (!outcome.mesh_history().empty()) {
+    const MeshIteration& last = outcome.mesh_history().back();
+    out << "  mesh        " << last.iteration << " refinements, " << last.intervals
+        << " intervals, " << last.nodes << " nodes, estimated error " << last.estimated_error
+        << " (tolerance " << outcome.options().refinement->tolerance << "), "
+        << outcome.times().refinement << " s in all\n";
+  }
+  for (const auto& d : outcome.derived()) {
+    out << "  " << d.name << " = " << std::setprecision(10) << d.value << "\n";
+  }
+}
+
+void WriteOutputs(const SolveResult& outcome, const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw InvalidInput("--out", directory, "a directory that can be created");
+  std::ofstream csv(std::filesystem::path(directory) / "trajectory.csv");
+  if (!csv) throw InvalidInput("--out", directory, "a writable directory");
+  const PhaseSetup& setup = outcome.problem().setup();
+  csv << "t";
+  for (const auto& name : setup.state_names) csv << "," << name;
+  for (const auto& name : setup.control_names) csv << "," << name;
+  const NodeValues& nodes = outcome.trajectory().nodes;
+  const bool costates = nodes.costates.rows() > 0;
+  for (const auto& name : setup.state_names) csv << (costates ? ",lambda_" + name : "");
+  csv << "\n" << std::setprecision(15);
+  for (size_t j = 0; j < nodes.times.size(); ++j) {
+    csv << nodes.times[j];
+    for (int i = 0; i < nodes.states.cols(); ++i) csv << "," << nodes.states(j, i);
+    for (int i = 0; i < nodes.controls.cols(); ++i) csv << "," << nodes.controls(j, i);
+    for (int i = 0; costates && i < nodes.costates.cols(); ++i) csv << "," << nodes.costates(j, i);
+    csv << "\n";
+  }
+  std::ofstream json(std::filesystem::path(directory) / "solution.json");
+  json << ToJson(outcome).dump(2) << "\n";
+}
+
+}  // namespace ocplab

@@ -1,0 +1,23 @@
+// How a solve is shown: the JSON object of `ocplab solve --json`, the readable summary, and
+// the trajectory CSV of `--out`; the same for every caller of ocplab::Solve.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+#include "ocplab/solve/solve_result.h"
+
+namespace ocplab {
+
+/// problem, transcription, solver, nodes, status, objective, reference, iterations, time_s,
+/// nlp, max_constraint_violation, verification, parameters, derived.
+nlohmann::json ToJson(const SolveResult& outcome);
+
+/// A few lines for a person: status, objective beside the reference, verification, times.
+void PrintSummary(const SolveResult& outcome, std::ostream& out);
+
+/// Writes DIR/trajectory.csv (t, states, controls at the nodes) and DIR/solution.json.
+void WriteOutputs(const SolveResult& outcome, const std::string& directory);
+
+}  // namespace ocplab

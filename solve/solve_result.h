@@ -1,0 +1,75 @@
+// The outcome of ocplab::Solve as a value: the solver's result on the final mesh, the
+// trajectory it represents, its independent verification, the problem's derived values and,
+// with mesh refinement, the history of every solve.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ocplab/core/problem.h"
+#include "ocplab/core/trajectory.h"
+#include "ocplab/core/verification.h"
+#include "ocplab/solve/mesh_refinement.h"
+#include "ocplab/solve/solve_options.h"
+#include "ocplab/solvers/solver.h"
+#include "ocplab/transcriptions/mesh.h"
+#include "ocplab/transcriptions/transcription.h"
+
+namespace ocplab {
+
+/// Seconds spent by phase over the final solve (with refinement, `refinement` is the whole
+/// loop).
+struct SolveTimes {
+  double transcription = 0.0;  ///< Building the NLP.
+  double warm_start = 0.0;     ///< The feasibility solve, if any.
+  double verification = 0.0;   ///< Recovery, re-propagation and derived values.
+  double refinement = 0.0;     ///< With refinement: every solve and estimate of the loop.
+};
+
+class SolveResult {
+ public:
+  const Problem& problem() const { return *problem_; }
+  std::shared_ptr<const Problem> shared_problem() const { return problem_; }
+  const SolveOptions& options() const { return options_; }
+
+  /// The solver's status, objective, iterations, violation and times on the final mesh.
+  const solvers::SolverResult& solver_result() const { return solver_result_; }
+  solvers::SolverStatus status() const { return solver_result_.status; }
+  double objective() const { return solver_result_.objective; }
+  /// False for a feasibility-only solver, whose objective is not minimised.
+  bool objective_minimised() const { return options_.solver->capabilities().minimises_objective; }
+
+  const transcriptions::Mesh& mesh() const { return mesh_; }
+  const transcriptions::TranscribedNlp& nlp() const { return *nlp_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  const VerificationReport& verification() const { return verification_; }
+  const std::vector<DerivedValue>& derived() const { return derived_; }
+  /// With a feasibility warm start: the solve whose final point started solver_result().
+  const std::optional<solvers::SolverResult>& warm_start_result() const { return warm_start_; }
+  const SolveTimes& times() const { return times_; }
+
+  /// With refinement only: every solve of the loop, the last being this result, and the
+  /// final per-interval error estimates e_k.
+  const std::vector<MeshIteration>& mesh_history() const { return mesh_history_; }
+  const std::vector<double>& interval_errors() const { return interval_errors_; }
+
+ private:
+  friend class SolveRun;
+
+  std::shared_ptr<const Problem> problem_;
+  SolveOptions options_;
+  transcriptions::Mesh mesh_;
+  std::unique_ptr<transcriptions::TranscribedNlp> nlp_;
+  solvers::SolverResult solver_result_;
+  std::optional<solvers::SolverResult> warm_start_;
+  Trajectory trajectory_;
+  VerificationReport verification_;
+  std::vector<DerivedValue> derived_;
+  SolveTimes times_;
+  std::vector<MeshIteration> mesh_history_;
+  std::vector<double> interval_errors_;
+};
+
+}  // namespace ocplab

@@ -1,0 +1,147 @@
+// The a-posteriori interval error estimate and the refinement loop (solve/mesh_refinement.h).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ocplab/app/cli.h"
+#include "ocplab/solve/mesh_refinement.h"
+#include "ocplab/problems/validation/validation_problems.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/transcriptions/registry.h"
+
+namespace {
+
+using ocplab::MeshRefinementOptions;
+
+double Max(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+/// The options for `transcription` with `nodes` (and `segments`).
+ocplab::SolveOptions Options(const std::string& transcription, int nodes, int segments = 1) {
+  ocplab::SolveOptions options;
+  options.transcription = ocplab::transcriptions::MakeTranscription(transcription);
+  options.nodes = nodes;
+  options.segments = segments;
+  return options;
+}
+
+ocplab::SolveResult Solve(const std::string& problem, const ocplab::SolveOptions& options) {
+  return ocplab::Solve(ocplab::problems::ValidationProblems().Find(problem).Make(), options);
+}
+
+int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  return ocplab::RunCli(arguments, out, err, ocplab::DefaultCatalogue());
+}
+
+}  // namespace
+
+TEST_CASE("mesh refinement: the estimate is tiny on an exact solution, large on a coarse one") {
+  const auto exact = Solve("lq-scalar", Options("lgr", 16));
+  REQUIRE(ocplab::solvers::IsSuccess(exact.status()));
+  const auto fine =
+      ocplab::EstimateIntervalErrors(exact.problem(), exact.trajectory(), exact.mesh());
+  REQUIRE(fine.size() == 1);
+  CHECK(Max(fine) < 1e-8);
+
+  // Not lq-scalar again: x' = u is integrated exactly by every method's own interpolation, so
+  // its estimate is zero on any mesh.  Bryson-denham (x'' = u) on 10 Hermite-Simpson
+  // intervals: measured 1.6e-5.
+  const auto coarse = Solve("bryson-denham", Options("hermite-simpson", 10));
+  const auto rough =
+      ocplab::EstimateIntervalErrors(coarse.problem(), coarse.trajectory(), coarse.mesh());
+  REQUIRE(rough.size() == 10);
+  CHECK(Max(rough) > 1e-5);
+}
+
+TEST_CASE("mesh refinement: RefineMesh splits local intervals and raises pseudospectral degrees") {
+  MeshRefinementOptions options;
+  options.tolerance = 1e-6;
+  const auto local = ocplab::transcriptions::Mesh::Uniform(2);
+  // (1e-2 / 1e-6)^(1/5) = 6.3 -> capped at 4 parts; the second interval is kept.
+  const auto split = ocplab::RefineMesh(local, {1e-2, 1e-7}, 4, options);
+  REQUIRE(split.intervals() == 5);
+  CHECK(split.degrees.empty());
+  CHECK(split.breaks[1] == Approx(0.125));
+  CHECK(split.breaks[4] == Approx(0.5));
+
+  const auto ps = ocplab::transcriptions::Mesh::Uniform(2, 8);
+  // log(1e2)/log(8) = 2.2 -> 8 + 3 = 11 <= 12; log(1e6)/log(8) = 6.6 -> 15 > 12: split in 3.
+  const auto raised = ocplab::RefineMesh(ps, {1e-4, 1.0}, 0, options);
+  REQUIRE(raised.intervals() == 4);
+  CHECK(raised.degrees == std::vector<int>{11, 4, 4, 4});
+  raised.Validate(1);
+}
+
+TEST_CASE("mesh refinement: bryson-denham with hermite-simpson from 10 intervals") {
+  ocplab::SolveOptions options = Options("hermite-simpson", 10);
+  options.refinement = MeshRefinementOptions{};
+  const auto outcome = Solve("bryson-denham", options);
+  REQUIRE(ocplab::solvers::IsSuccess(outcome.status()));
+  const auto& history = outcome.mesh_history();
+  REQUIRE(history.size() >= 2);
+  CHECK(history.front().intervals == 10);
+  // The estimate falls from each mesh to the next.
+  for (size_t i = 1; i < history.size(); ++i) {
+    INFO(i);
+    CHECK(history[i].estimated_error < history[i - 1].estimated_error);
+    CHECK(history[i].intervals > history[i - 1].intervals);
+  }
+  CHECK(history.back().estimated_error < 1e-6);
+  // Bryson and Ho (1975): J = 4/(9 l) = 4 for l = 1/9.
+  // The default 1e-6 leaves |J - 4| at about 1.2e-5 (the junctions of the boundary arc fall
+  // between breaks); its estimate of the state error is below the tolerance nevertheless.
+  CHECK(std::abs(outcome.objective() - 4.0) < 1e-4);
+
+  // A tolerance of 1e-7 reaches the issue's |J - 4| < 1e-6 (measured 3.1e-7, 22 intervals).
+  options.refinement->tolerance = 1e-7;
+  const auto tight = Solve("bryson-denham", options);
+  REQUIRE(ocplab::solvers::IsSuccess(tight.status()));
+  CHECK(tight.mesh_history().back().estimated_error < 1e-7);
+  CHECK(std::abs(tight.objective() - 4.0) < 1e-6);
+}
+
+TEST_CASE("mesh refinement: goddard with lgr, 4 intervals of 10 nodes, to the COPS optimum") {
+  ocplab::SolveOptions options = Options("lgr", 10, 4);
+  options.refinement = MeshRefinementOptions{};
+  // Measured: 8 updates to 10 intervals, 58 nodes, estimate 9.0e-7; margin above the default.
+  options.refinement->max_iterations = 12;
+  const auto outcome = Solve("goddard", options);
+  REQUIRE(ocplab::solvers::IsSuccess(outcome.status()));
+  CHECK(outcome.mesh_history().back().estimated_error < 1e-6);
+  CHECK(outcome.mesh().intervals() > 4);
+  // COPS 3.0 (Dolan, More, Munson 2004), problem 10: maximum altitude 1.01283 (the NLP
+  // minimises its negative).
+  CHECK(std::abs(outcome.objective() + 1.01283) < 1e-4);
+}
+
+TEST_CASE("mesh refinement: --mesh-tol adds mesh and mesh_history, bad values exit 2") {
+  const auto run = [](const std::vector<std::string>& arguments, std::string* err = nullptr) {
+    std::ostringstream out, error;
+    const int code = RunCli(arguments, out, error);
+    if (err) *err = error.str();
+    return std::make_pair(code, out.str());
+  };
+  const auto [code, text] = run({"solve", "lq-scalar", "--transcription", "lgr", "--nodes", "6",
+                                 "--mesh-tol", "1e-8", "--json"});
+  REQUIRE(code == 0);
+  const auto json = nlohmann::json::parse(text);
+  REQUIRE(json.contains("mesh"));
+  REQUIRE(json["mesh_history"].size() == json["mesh"]["iterations"].get<size_t>() + 1);
+  CHECK(json["mesh"]["estimated_error"].get<double>() < 1e-8);
+  CHECK(json["mesh"]["intervals"].get<int>() >= 1);
+  CHECK(json["objective"].get<double>() == Approx(std::tanh(1.0) / 2).epsilon(1e-9));
+  const auto [plain_code, plain] = run({"solve", "lq-scalar", "--json"});
+  REQUIRE(plain_code == 0);
+  CHECK(!nlohmann::json::parse(plain).contains("mesh"));
+
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"--mesh-tol", "0"}, {"--mesh-tol", "-1e-6"}, {"--mesh-tol", "nan"},
+           {"--mesh-iterations", "0"}}) {
+    std::vector<std::string> arguments{"solve", "lq-scalar"};
+    arguments.insert(arguments.end(), bad.begin(), bad.end());
+    std::string err;
+    INFO(bad[0] << " " << bad[1]);
+    CHECK(run(arguments, &err).first == ocplab::kExitBadInput);
+    CHECK(err.find(bad[0]) != std::string::npos);
+  }
+}
