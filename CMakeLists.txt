@@ -36,7 +36,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-include(cmake/ocplab_targets.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/ocplab_targets.cmake)
 
 # The folders are the architecture (scripts/check-layering.sh):
 #   core <- {problems, transcriptions, solvers} <- solve <- benchmarks <- {papers, app}.

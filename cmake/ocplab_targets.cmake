@@ -28,7 +28,10 @@ function(ocplab_library name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(ocplab_${name} ${arg_SOURCES})
   add_library(ocplab::${name} ALIAS ocplab_${name})
-  set_target_properties(ocplab_${name} PROPERTIES EXPORT_NAME ${name})
+  set_target_properties(ocplab_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  # C++20 is a usage requirement: the headers use concepts and std::span.
+  target_compile_features(ocplab_${name} PUBLIC cxx_std_20)
   target_include_directories(ocplab_${name} PUBLIC
     $<BUILD_INTERFACE:${ocplab_build_include}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(ocplab_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})

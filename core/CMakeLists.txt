@@ -6,6 +6,11 @@ ocplab_library(core
           phase_setup.cc problem.cc problem_registry.cc sparse_assembly.cc trajectory.cc
           verification.cc
   PUBLIC Eigen3::Eigen Boost::boost)
+# In the build tree the directories themselves (a project that adds ocplab by add_subdirectory
+# does not see the imported Ceres target); once installed, the target's, which
+# ocplabConfig.cmake finds.
+get_target_property(ceres_include_directories Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(ocplab_core SYSTEM PUBLIC
-  $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+  $<BUILD_INTERFACE:${ceres_include_directories}>
+  $<INSTALL_INTERFACE:$<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>>)
 ocplab_install_headers()

@@ -20,6 +20,7 @@
 
 #include "ocplab/core/dual_numbers.h"
 #include "ocplab/core/model.h"
+#include "ocplab/core/model_checks.h"
 #include "ocplab/core/problem.h"
 
 namespace ocplab {
@@ -42,6 +43,7 @@ Dual2<N> SeedSecond(double value, int index) {
 
 template <Model M>
 class AutoDiffProblem final : public Problem {
+  static_assert(CheckModel<M>());
   static constexpr Dimensions kDims = M::kDimensions;
   static constexpr int kNx = kDims.states, kNu = kDims.controls, kNp = kDims.parameters;
   static constexpr int kPointSize = kNx + kNu + kNp + 1;
@@ -56,7 +58,7 @@ class AutoDiffProblem final : public Problem {
 
   const M& model() const { return model_; }
 
-  bool has_running_cost() const override { return HasRunningCost<M>; }
+  bool has_running_cost() const override { return HasRunningCost<M> || HasRunningResiduals<M>; }
   bool has_terminal_cost() const override { return HasTerminalCost<M>; }
 
   void PointValues(std::span<const double> z, std::span<double> values) const override {
@@ -156,6 +158,12 @@ class AutoDiffProblem final : public Problem {
     model_.Dynamics(t, x, u, p, std::span<T>(out, kNx));
     if constexpr (HasRunningCost<M>) {
       out[kNx] = model_.RunningCost(t, x, u, p);
+    } else if constexpr (HasRunningResiduals<M>) {
+      // L = 1/2 sum_i r_i^2 (core/model.h).
+      std::array<T, M::kRunningResiduals> r;
+      model_.RunningResiduals(t, x, u, p, std::span<T>(r));
+      out[kNx] = T{};
+      for (const T& ri : r) out[kNx] += 0.5 * ri * ri;
     } else {
       out[kNx] = T{};
     }

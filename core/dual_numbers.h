@@ -4,12 +4,15 @@
 // for the nested Jet, T is itself a Jet, so `0.5 * x` or `x < 1.0` would not compile in a
 // user's model.  The overloads below add the plain-double forms (found by argument-dependent
 // lookup, hence in namespace ceres): arithmetic, compound assignment, comparisons (on the
-// value part only), pow, and atan2, hypot, fmax, fmin with one double argument.
-// Not covered: integer literals with the first-order Jet (write 2.0, not 2) and a nested Jet
-// built from a double (write T{} for zero, T{} + c for a constant c).
+// value part only), pow, and atan2, hypot, fmax, fmin with one double argument; and the same
+// arithmetic and comparisons with integers (`2 * x`, `x > 0`) for both kinds of Jet.  A Jet
+// cannot be built from a double by conversion (its constructors are explicit and a nested Jet
+// would need two): write Constant<T>(c), or T{} for zero.
 #pragma once
 
 #include <ceres/jet.h>
+
+#include <concepts>
 
 namespace ocplab {
 
@@ -17,6 +20,12 @@ template <int N>
 using Dual = ceres::Jet<double, N>;
 template <int N>
 using Dual2 = ceres::Jet<ceres::Jet<double, N>, N>;
+
+/// The constant c as a T (double, Dual<N> or Dual2<N>), with zero derivatives.
+template <typename T>
+T Constant(double c) {
+  return T{} + c;
+}
 
 /// The plain value of a double or a (nested) dual number.
 inline double ValueOf(double x) { return x; }
@@ -90,5 +99,36 @@ template <int N>
 inline Jet<Jet<double, N>, N> pow(double base, const Jet<Jet<double, N>, N>& exponent) {
   return pow(Jet<double, N>(base), exponent);
 }
+
+// Integers with either kind of Jet: converted to double, then the forms above or Ceres' own.
+#define OCPLAB_DUAL_INTEGER_ARITHMETIC(op)                                    \
+  template <typename T, int N, std::integral I>                               \
+  inline Jet<T, N> operator op(const Jet<T, N>& f, I s) {                     \
+    return f op static_cast<double>(s);                                       \
+  }                                                                           \
+  template <typename T, int N, std::integral I>                               \
+  inline Jet<T, N> operator op(I s, const Jet<T, N>& f) {                     \
+    return static_cast<double>(s) op f;                                       \
+  }
+OCPLAB_DUAL_INTEGER_ARITHMETIC(+)
+OCPLAB_DUAL_INTEGER_ARITHMETIC(-)
+OCPLAB_DUAL_INTEGER_ARITHMETIC(*)
+OCPLAB_DUAL_INTEGER_ARITHMETIC(/)
+#undef OCPLAB_DUAL_INTEGER_ARITHMETIC
+
+#define OCPLAB_DUAL_INTEGER_COMPARISON(op)                                    \
+  template <typename T, int N, std::integral I>                               \
+  inline bool operator op(const Jet<T, N>& f, I s) {                          \
+    return f op static_cast<double>(s);                                       \
+  }                                                                           \
+  template <typename T, int N, std::integral I>                               \
+  inline bool operator op(I s, const Jet<T, N>& f) {                          \
+    return static_cast<double>(s) op f;                                       \
+  }
+OCPLAB_DUAL_INTEGER_COMPARISON(<)
+OCPLAB_DUAL_INTEGER_COMPARISON(>)
+OCPLAB_DUAL_INTEGER_COMPARISON(<=)
+OCPLAB_DUAL_INTEGER_COMPARISON(>=)
+#undef OCPLAB_DUAL_INTEGER_COMPARISON
 
 }  // namespace ceres

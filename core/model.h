@@ -14,15 +14,18 @@
 //   template <typename T> T RunningCost(const T& t, x, u, p) const;              // L
 //   static constexpr int kRunningResiduals;  with                                  // m
 //   template <typename T> void RunningResiduals(const T& t, x, u, p, std::span<T> r) const;
-//       // L in least-squares form, L = 1/2 sum_{i<m} r_i^2 (RunningCost must agree), which
-//       // least-squares solvers use (Ceres, solvers/ceres_least_squares.h)
+//       // L in least-squares form, L = 1/2 sum_{i<m} r_i^2, in place of RunningCost (which
+//       // is then derived from it); least-squares solvers use it (Ceres,
+//       // solvers/ceres_least_squares.h)
 //   template <typename T> void PathConstraints(const T& t, x, u, p, std::span<T> g) const;
 //   template <typename T> T TerminalCost(const T& t0, x0, const T& tf, xf, p) const;  // Phi
 //   template <typename T> void BoundaryConstraints(t0, x0, tf, xf, p, std::span<T> b) const;
 //   std::vector<DerivedValue> Derived(const Trajectory&) const;
 // Write math calls unqualified after `using std::sin;` etc. so that the dual-number overloads
-// are found; mix T with double literals (2.0, not 2) and parameters (core/dual_numbers.h),
-// write a zero of type T as T{}, and branch only on plain doubles (parameters), never on T.
+// are found; T mixes with doubles, integers and parameters (core/dual_numbers.h); write a
+// zero of type T as T{} and a constant c as Constant<T>(c); branch only on plain doubles
+// (parameters), never on T.  core/model_checks.h turns a misspelt or mistyped member into a
+// compiler error that names it.
 #pragma once
 
 #include <concepts>

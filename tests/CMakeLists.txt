@@ -18,3 +18,28 @@ endforeach()
 
 # The include rules between the folders.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)
+
+# Models with a mistake must not compile, and the compiler's message must name the member
+# (core/model_checks.h): each file is an object library outside `all`, built by its test.
+foreach(case misspelt_path_constraints wrong_boundary_signature cost_and_residuals)
+  add_library(compile_failure_${case} OBJECT EXCLUDE_FROM_ALL compile_failures/${case}.cc)
+  target_link_libraries(compile_failure_${case} PRIVATE ocplab::core)
+  add_test(NAME "model_checks: ${case} does not compile"
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_failure_${case})
+endforeach()
+set_tests_properties("model_checks: misspelt_path_constraints does not compile" PROPERTIES
+  PASS_REGULAR_EXPRESSION "kDimensions.path > 0 but there is no member .template <typename T> void PathConstraints")
+set_tests_properties("model_checks: wrong_boundary_signature does not compile" PROPERTIES
+  PASS_REGULAR_EXPRESSION "kDimensions.boundary > 0 but there is no member .template <typename T> void BoundaryConstraints")
+set_tests_properties("model_checks: cost_and_residuals does not compile" PROPERTIES
+  PASS_REGULAR_EXPRESSION "give RunningResiduals or RunningCost, not both")
+
+# Install to a scratch prefix, build and run the example project against it
+# (tests/install/check_examples.cmake).  Not under the sanitizers: their shared libraries
+# need the runtime in programs built outside this project too.
+if(NOT OCPLAB_SANITIZE)
+  add_test(NAME "install: the examples build and solve against the installed package"
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install-check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+endif()

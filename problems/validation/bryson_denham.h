@@ -47,12 +47,7 @@ class BrysonDenham {
     xdot[1] = u[0];
   }
 
-  template <typename T>
-  T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
-    return 0.5 * u[0] * u[0];
-  }
-
-  /// L = 1/2 r_0^2 with r_0 = u.
+  /// L = 1/2 u^2 = 1/2 r_0^2 with r_0 = u.
   static constexpr int kRunningResiduals = 1;
   template <typename T>
   void RunningResiduals(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,

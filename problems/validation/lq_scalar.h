@@ -48,12 +48,7 @@ class LqScalar {
     xdot[0] = u[0];
   }
 
-  template <typename T>
-  T RunningCost(const T&, std::span<const T> x, std::span<const T> u, std::span<const T>) const {
-    return 0.5 * (x[0] * x[0] + u[0] * u[0]);
-  }
-
-  /// L = 1/2 (r_0^2 + r_1^2) with r = (x, u).
+  /// L = 1/2 (x^2 + u^2) = 1/2 (r_0^2 + r_1^2) with r = (x, u).
   static constexpr int kRunningResiduals = 2;
   template <typename T>
   void RunningResiduals(const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
