@@ -6,6 +6,11 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev coinor-libipopt-dev libceres-dev libmetis-dev libnlopt-cxx-dev libboost-dev
   catch2 libcli11-dev nlohmann-json3-dev gnuplot-nox
+  # Optional at build time (the build says what it leaves out without them): OpenMPI for
+  # distributed sweeps, pybind11 and NumPy for the Python module, pytest and matplotlib for
+  # its tests and examples (Debian's /usr/bin/python3).
+  libopenmpi-dev openmpi-bin pybind11-dev python3-dev python3-pybind11 python3-numpy
+  python3-pytest python3-matplotlib
 )
 
 missing=()
