@@ -34,7 +34,7 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 include(cmake/ocplab_targets.cmake)
 

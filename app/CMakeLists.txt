@@ -1,9 +1,9 @@
 # ocplab::cli: the command line (RunCli), a client of the library like any other; the
 # `ocplab` program adds the papers' problems and reproductions to it.
 ocplab_library(cli
-  SOURCES cli.cc reproduce_command.cc validate_command.cc
-  PUBLIC ocplab::bench ocplab::problems
-  PRIVATE CLI11::CLI11)
+  SOURCES arguments.cc cli.cc option_values.cc progress.cc reproduce_command.cc
+          solve_command.cc time_limit.cc validate_command.cc
+  PUBLIC ocplab::bench ocplab::problems Threads::Threads)
 ocplab_install_headers()
 
 if(OCPLAB_BUILD_PAPERS)

@@ -1,23 +1,63 @@
 #include "ocplab/app/cli.h"
 
-#include <CLI/CLI.hpp>
-#include <algorithm>
+#include <csignal>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <span>
 
+#include "ocplab/app/arguments.h"
+#include "ocplab/app/command_context.h"
+#include "ocplab/app/option_values.h"
 #include "ocplab/app/reproduce_command.h"
+#include "ocplab/app/solve_command.h"
 #include "ocplab/app/validate_command.h"
 #include "ocplab/benchmarks/bench_matrix.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/validation/validation_problems.h"
-#include "ocplab/solve/solve.h"
-#include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab {
 namespace cli {
 namespace {
+
+CommandSpec ListCommandSpec() {
+  return {"list", "list problems (with parameters and ranges), transcriptions and solvers", {}, {}};
+}
+
+CommandSpec BenchCommandSpec() {
+  return {"bench",
+          "compare problems x transcriptions x solvers x mesh sizes: median times, errors",
+          {{"problem", "one problem (or use --problems)", false}},
+          {{"--problems", "A,B", "problem names, e.g. lq-scalar,bryson-denham", false, ""},
+           {"--transcriptions", "T1,T2",
+            "transcription specifications, e.g. hermite-simpson,multiple-shooting:stepper=rkf78",
+            false, "hermite-simpson"},
+           {"--transcription", "T1,T2", "the same as --transcriptions", false, ""},
+           {"--solvers", "S1,S2", "solver names, e.g. ipopt,nlopt-slsqp", false, "ipopt"},
+           {"--solver", "S1,S2", "the same as --solvers", false, ""},
+           {"--nodes", "N1,N2",
+            "mesh sizes, each an integer in [1, " +
+                std::to_string(transcriptions::kMaxMeshIntervals) + "] (" + NodeRangesText() +
+                "; a size a transcription does not accept is a refused cell)",
+            false, "100,1000"},
+           {"--segments", "K", "intervals of lgl and lgr", false, "1"},
+           {"--repeat", "N", "timed runs per cell, " + kRepeatRange.Text(), false, "7"},
+           {"--set", "NAME=VALUE", "problem parameter (every problem)", true, ""},
+           {"--tol", "X", "optimality tolerance, " + kToleranceRange.Text(), false, "1e-08"},
+           {"--max-iter", "N", "iteration limit, " + kMaxIterRange.Text(), false, "3000"},
+           {"--max-seconds", "S", "time limit per solve, " + kMaxSecondsRange.Text(), false,
+            "600"},
+           {"--hessian", "KIND", "exact or limited-memory (quasi-Newton)", false, "exact"},
+           {"--warm-start", "ceres", "start every solver at a feasible point found by Ceres",
+            false, ""},
+           {"--out", "DIR", "write results.csv, results.json, report.md and the plots in DIR",
+            false, ""},
+           {"--json", "", "print the results JSON instead of the report", false, ""},
+           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+}
 
 void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
   out << "problems:\n";
@@ -31,49 +71,86 @@ void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
   }
   out << "transcriptions:\n";
   for (const auto& transcription : transcriptions::AllTranscriptions()) {
-    out << "  " << transcription->name() << "  -  " << transcription->description() << "\n";
+    out << "  " << transcription->name() << "  -  " << transcription->description() << "  (--nodes "
+        << transcription->min_nodes() << " to " << transcription->max_nodes()
+        << (transcription->minimum_degree() > 0 ? " per interval, --segments 1 to " +
+                                                      std::to_string(transcription->max_segments())
+                                                : std::string(" intervals"))
+        << ")\n";
   }
   out << "solvers:\n";
   for (const auto& name : solvers::SolverNames()) out << "  " << name << "\n";
 }
 
-void CheckNodes(int nodes) {
-  if (nodes < 1 || nodes > 100000) {
-    throw InvalidInput("--nodes", std::to_string(nodes), "an integer in [1, 100000]");
+int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& arguments,
+                    std::ostream& out, std::ostream& err, const CommandContext& context) {
+  bench::BenchRequest request;
+  request.problems = NameListOption(arguments, "--problems", {});
+  if (!arguments.positionals().empty()) {
+    request.problems.insert(request.problems.begin(), arguments.positionals().front());
   }
+  if (arguments.Has("--transcriptions") && arguments.Has("--transcription")) {
+    throw InvalidInput("--transcription", *arguments.Value("--transcription"),
+                       "either --transcriptions or --transcription, not both");
+  }
+  if (arguments.Has("--solvers") && arguments.Has("--solver")) {
+    throw InvalidInput("--solver", *arguments.Value("--solver"),
+                       "either --solvers or --solver, not both");
+  }
+  const char* transcriptions_option =
+      arguments.Has("--transcription") ? "--transcription" : "--transcriptions";
+  request.transcriptions =
+      NameListOption(arguments, transcriptions_option, request.transcriptions);
+  request.solvers = NameListOption(arguments, arguments.Has("--solver") ? "--solver" : "--solvers",
+                                   request.solvers);
+  request.nodes = IntegerListOption(arguments, "--nodes", request.nodes,
+                                    {1, transcriptions::kMaxMeshIntervals});
+  request.segments = IntegerOption(arguments, "--segments", request.segments,
+                                   {1, transcriptions::kMaxMeshIntervals});
+  request.repeats = IntegerOption(arguments, "--repeat", request.repeats, kRepeatRange);
+  request.assignments = arguments.Values("--set");
+  request.options.tolerance =
+      RealOption(arguments, "--tol", request.options.tolerance, kToleranceRange);
+  request.options.max_iterations =
+      IntegerOption(arguments, "--max-iter", request.options.max_iterations, kMaxIterRange);
+  request.options.max_seconds =
+      RealOption(arguments, "--max-seconds", request.options.max_seconds, kMaxSecondsRange);
+  request.options.exact_hessian =
+      ChoiceOption(arguments, "--hessian", "exact", {"exact", "limited-memory"}) == "exact";
+  request.warm_start = ChoiceOption(arguments, "--warm-start", "", {"ceres"});
+  request.out_directory = arguments.Value("--out").value_or("");
+  if (arguments.Has("--out") && request.out_directory.empty()) {
+    throw InvalidInput("--out", "", "a directory path (it is empty)");
+  }
+  request.json = arguments.Has("--json");
+  std::ostream null_stream(nullptr);
+  return bench::RunBench(catalogue.problems, request, out, context.quiet ? null_stream : err);
 }
 
-/// `ocplab solve`'s names and numbers, before they become a problem and SolveOptions.
-struct SolveCommand {
-  std::string problem;
-  std::vector<std::string> assignments;  ///< "name=value" parameter settings.
-  std::string transcription = "hermite-simpson";
-  int nodes = 100;
-  int segments = 1;
-  std::string solver = "ipopt";
-  std::string warm_start;
-};
+/// The command names, for the error of an unknown one.
+std::string CommandNames(const std::vector<CommandSpec>& commands) {
+  std::string names;
+  for (const CommandSpec& command : commands) names += (names.empty() ? "" : ", ") + command.name;
+  return names;
+}
 
-int RunSolve(const CliCatalogue& catalogue, const SolveCommand& command, SolveOptions options,
-             bool json, const std::string& out_directory, std::ostream& out) {
-  const ProblemEntry& entry = catalogue.problems.Find(command.problem);
-  std::shared_ptr<const Problem> problem = entry.Make(command.assignments);
-  options.transcription = transcriptions::MakeTranscription(command.transcription);
-  options.nodes = command.nodes;
-  options.segments = command.segments;
-  options.solver = solvers::MakeSolver(command.solver);
-  if (!command.warm_start.empty() && command.warm_start != "ceres") {
-    throw InvalidInput("--warm-start", command.warm_start, "ceres (or omit)");
-  }
-  options.feasibility_warm_start = command.warm_start == "ceres";
-  const SolveResult outcome = Solve(std::move(problem), options);
-  if (!out_directory.empty()) WriteOutputs(outcome, out_directory);
+std::string ProgramHelp(const std::vector<CommandSpec>& commands) {
+  std::string text = "ocplab: optimal-control problems, transcriptions and NLP solvers\n\n"
+                     "usage: ocplab COMMAND [arguments] [options]   (ocplab COMMAND --help)\n\n"
+                     "commands:\n";
+  for (const CommandSpec& command : commands) text += "  " + command.name + "  -  " + command.summary + "\n";
+  text += "\nexit codes: 0 success, 1 solver failure, 2 bad input, 3 converged but not "
+          "verified, 4 output not written\n";
+  return text;
+}
+
+/// Writes the one-line error and, for a command asked for JSON, one JSON object saying so.
+void ReportFailure(const std::string& status, const std::string& message, bool json,
+                   std::ostream& out, std::ostream& err) {
+  err << "error: " << EscapeControlCharacters(message) << "\n";
   if (json) {
-    out << ToJson(outcome).dump(2) << "\n";
-  } else {
-    PrintSummary(outcome, out);
+    out << nlohmann::json{{"status", status}, {"message", message}}.dump(2) << "\n";
   }
-  return solvers::IsSuccess(outcome.status()) ? kExitSuccess : kExitSolverFailure;
 }
 
 }  // namespace
@@ -92,174 +169,81 @@ int RunCli(int argc, char** argv, const ProblemRegistry& extra_problems) {
 }
 
 int RunCli(int argc, char** argv, const CliCatalogue& catalogue) {
-  return RunCli(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr, catalogue);
+  // A closed pipe is a write error to report, not a signal that kills the process.
+  std::signal(SIGPIPE, SIG_IGN);
+  return RunCli(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr, catalogue,
+                /*owns_process=*/true);
 }
 
 int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err,
-           const CliCatalogue& catalogue) {
+           const CliCatalogue& catalogue, bool owns_process) {
   using namespace cli;
-  CLI::App cli{"ocplab: optimal-control problems, transcriptions and NLP solvers"};
-  cli.require_subcommand(1);
-  cli.add_subcommand("list", "list problems (with parameters), transcriptions and solvers");
-
-  CLI::App* solve = cli.add_subcommand("solve", "transcribe and solve a problem");
-  SolveCommand request;
-  SolveOptions solve_options;
-  std::string hessian = "exact";
+  CommandContext context;
+  context.owns_process = owns_process;
+  const std::vector<CommandSpec> commands = {ListCommandSpec(), SolveCommandSpec(),
+                                             ValidateCommandSpec(), BenchCommandSpec(),
+                                             ReproduceCommandSpec(catalogue.papers)};
   bool json = false;
-  std::string out_directory;
-  solve->add_option("problem", request.problem, "problem name (see `ocplab list`)")->required();
-  solve->add_option("--transcription", request.transcription, "transcription name")
-      ->capture_default_str();
-  solve->add_option("--nodes", request.nodes,
-                    "intervals (trapezoidal, hermite-simpson, multiple-shooting) or nodes per "
-                    "interval (lgl, lgr)")
-      ->capture_default_str();
-  solve->add_option("--segments", request.segments, "intervals of lgl and lgr")
-      ->capture_default_str();
-  solve->add_option("--solver", request.solver, "NLP solver name")->capture_default_str();
-  solve->add_option("--tol", solve_options.solver_options.tolerance, "optimality tolerance")
-      ->capture_default_str();
-  solve->add_option("--max-iter", solve_options.solver_options.max_iterations, "iteration limit")
-      ->capture_default_str();
-  solve->add_option("--max-seconds", solve_options.solver_options.max_seconds, "time limit of the solve")
-      ->capture_default_str();
-  solve->add_option("--set", request.assignments, "problem parameter NAME=VALUE (repeatable)");
-  solve->add_option("--hessian", hessian, "exact or limited-memory (quasi-Newton)")
-      ->capture_default_str();
-  solve->add_option("--verbose", solve_options.solver_options.verbosity, "solver output level, 0 to 12")
-      ->capture_default_str();
-  solve->add_option("--warm-start", request.warm_start,
-                    "ceres: start the solver at a feasible point found by Ceres");
-  solve->add_flag("--json", json, "print one JSON object instead of the summary");
-  solve->add_option("--out", out_directory, "write trajectory.csv and solution.json here");
-  MeshRefinementOptions refinement;
-  CLI::Option* mesh_tol = solve->add_option(
-      "--mesh-tol", refinement.tolerance,
-      "refine the mesh until the estimated relative error is below this (default off)");
-  CLI::Option* mesh_iterations =
-      solve->add_option("--mesh-iterations", refinement.max_iterations,
-                        "most mesh refinements with --mesh-tol")
-          ->capture_default_str();
-
-  CLI::App* validate =
-      cli.add_subcommand("validate", "solve every problem with a known optimum, beside it");
-  ValidateRequest check;
-  validate->add_option("--transcription", check.transcription, "transcription name")
-      ->capture_default_str();
-  validate->add_option("--nodes", check.nodes, "mesh intervals (local methods)")
-      ->capture_default_str();
-  validate->add_option("--solver", check.solver, "NLP solver name")->capture_default_str();
-  validate->add_flag("--json", check.json, "print one JSON object instead of the table");
-  validate->add_option("--out", check.out_directory, "write each solution and the table here");
-
-  CLI::App* bench = cli.add_subcommand(
-      "bench", "compare problems x transcriptions x solvers x mesh sizes: median times, errors");
-  bench::BenchRequest timing;
-  std::string bench_problem;
-  std::string bench_hessian = "exact";
-  bench->add_option("problem", bench_problem, "one problem (or use --problems)");
-  bench->add_option("--problems", timing.problems, "problem names, e.g. lq-scalar,bryson-denham")
-      ->delimiter(',');
-  bench->add_option("--transcriptions,--transcription", timing.transcriptions,
-                    "transcription specifications, e.g. hermite-simpson,multiple-shooting:"
-                    "stepper=rkf78:substeps=2")
-      ->delimiter(',')
-      ->capture_default_str();
-  bench->add_option("--solvers,--solver", timing.solvers, "solver names, e.g. ipopt,nlopt-slsqp")
-      ->delimiter(',')
-      ->capture_default_str();
-  bench->add_option("--nodes", timing.nodes, "mesh sizes, e.g. 100,1000")
-      ->delimiter(',')
-      ->capture_default_str();
-  bench->add_option("--segments", timing.segments, "intervals of lgl and lgr")
-      ->capture_default_str();
-  bench->add_option("--repeat", timing.repeats, "timed runs per cell")->capture_default_str();
-  bench->add_option("--set", timing.assignments, "problem parameter NAME=VALUE (every problem)");
-  bench->add_option("--tol", timing.options.tolerance, "optimality tolerance")
-      ->capture_default_str();
-  bench->add_option("--max-iter", timing.options.max_iterations, "iteration limit")
-      ->capture_default_str();
-  bench->add_option("--max-seconds", timing.options.max_seconds, "time limit per solve")
-      ->capture_default_str();
-  bench->add_option("--hessian", bench_hessian, "exact or limited-memory (quasi-Newton)")
-      ->capture_default_str();
-  bench->add_option("--warm-start", timing.warm_start,
-                    "ceres: start every solver at a feasible point found by Ceres");
-  bench->add_option("--out", timing.out_directory,
-                    "write results.csv, results.json, report.md and the plots here");
-  bench->add_flag("--json", timing.json, "print the results JSON instead of the report");
-
-  CLI::App* reproduce =
-      cli.add_subcommand("reproduce", "reproduce a paper's tables (or all papers) beside ours");
-  ReproduceRequest paper;
-  std::string papers;
-  for (const auto& entry : catalogue.papers) papers += entry.name + ", ";
-  reproduce->add_option("paper", paper.paper, papers + "or all")->required();
-  reproduce->add_flag("--json", paper.json, "print JSON instead of the tables");
-  reproduce->add_option("--out", paper.out_directory, "write tables (CSV, Markdown) and figures");
-
-  std::string allowed;
-  bool known = false;
-  for (const CLI::App* command : cli.get_subcommands({})) {
-    allowed += (allowed.empty() ? "" : ", ") + command->get_name();
-    known = known || (!arguments.empty() && arguments.front() == command->get_name());
-  }
-  if (!arguments.empty() && !arguments.front().starts_with("-") && !known) {
-    err << "error: " << InvalidInput("command", arguments.front(), "one of: " + allowed).what()
-        << "\n";
-    return kExitBadInput;
-  }
-  // CLI11 parses a vector in reverse order.
-  std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
+  int code = kExitSuccess;
   try {
-    cli.parse(reversed);
-  } catch (const CLI::CallForHelp&) {
-    out << cli.help();
-    return kExitSuccess;
-  } catch (const CLI::ParseError& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-
-  try {
-    if (cli.got_subcommand("list")) {
-      PrintList(catalogue, out);
-      return kExitSuccess;
-    }
-    if (cli.got_subcommand("bench")) {
-      if (!bench_problem.empty()) timing.problems.insert(timing.problems.begin(), bench_problem);
-      if (bench_hessian != "exact" && bench_hessian != "limited-memory") {
-        throw InvalidInput("--hessian", bench_hessian, "one of: exact, limited-memory");
+    try {
+      if (arguments.empty()) {
+        throw InvalidInput("command", "", "one of: " + CommandNames(commands) +
+                                              " (see ocplab --help)");
       }
-      timing.options.exact_hessian = bench_hessian == "exact";
-      return bench::RunBench(catalogue.problems, timing, out, err);
+      if (arguments.front() == "--help" || arguments.front() == "-h") {
+        out << ProgramHelp(commands);
+      } else {
+        const CommandSpec* command = nullptr;
+        for (const CommandSpec& spec : commands) {
+          if (spec.name == arguments.front()) command = &spec;
+        }
+        if (!command) {
+          throw InvalidInput("command", arguments.front(), "one of: " + CommandNames(commands));
+        }
+        const ParsedArguments parsed =
+            ParseArguments(*command, std::span<const std::string>(arguments).subspan(1));
+        json = parsed.Has("--json");
+        context.quiet = parsed.Has("--quiet");
+        if (parsed.help()) {
+          out << CommandHelp(*command);
+        } else if (command->name == "list") {
+          PrintList(catalogue, out);
+        } else if (command->name == "solve") {
+          code = RunSolveCommand(catalogue.problems, parsed, out, err, context);
+        } else if (command->name == "validate") {
+          code = RunValidateCommand(catalogue.problems, parsed, out, err, context);
+        } else if (command->name == "bench") {
+          code = RunBenchCommand(catalogue, parsed, out, err, context);
+        } else {
+          code = RunReproduceCommand(catalogue.papers, parsed, out, err, context);
+        }
+      }
+    } catch (const InvalidInput& e) {
+      err << "error: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const OutputError& e) {
+      err << "error: " << EscapeControlCharacters(e.what()) << "\n";
+      return kExitOutputError;
+    } catch (const std::bad_alloc&) {
+      ReportFailure("out_of_memory",
+                    "out of memory (the size estimate did not foresee this; try a smaller mesh)",
+                    json, out, err);
+      code = kExitSolverFailure;
+    } catch (const std::exception& e) {
+      ReportFailure("internal_error", std::string("internal error: ") + e.what(), json, out, err);
+      code = kExitSolverFailure;
     }
-    if (cli.got_subcommand("reproduce")) return RunReproduce(catalogue.papers, paper, out, err);
-    if (cli.got_subcommand("validate")) {
-      CheckNodes(check.nodes);
-      return RunValidate(catalogue.problems, check, out);
-    }
-    CheckNodes(request.nodes);
-    if (request.segments < 1 || request.segments > 10000) {
-      throw InvalidInput("--segments", std::to_string(request.segments), "an integer in [1, 10000]");
-    }
-    if (hessian != "exact" && hessian != "limited-memory") {
-      throw InvalidInput("--hessian", hessian, "one of: exact, limited-memory");
-    }
-    solve_options.solver_options.exact_hessian = hessian == "exact";
-    if (mesh_tol->count() > 0 || mesh_iterations->count() > 0) {
-      refinement.Validate();
-      solve_options.refinement = refinement;
-    }
-    return RunSolve(catalogue, request, solve_options, json, out_directory, out);
-  } catch (const InvalidInput& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return kExitSolverFailure;
+  } catch (const std::exception&) {  // the report itself failed (the stream threw)
+    return kExitOutputError;
   }
+  out.flush();
+  if (!out) {
+    err << "error: the results could not be written to the output stream\n";
+    err.flush();
+    return kExitOutputError;
+  }
+  return code;
 }
 
 }  // namespace ocplab

@@ -8,21 +8,21 @@
 //     return ocplab::RunCli(argc, argv, mine);
 //   }
 //
-// Exit codes: 0 success, 1 solver failure (reported as a status), 2 bad input.
+// Exit codes (app/exit_codes.h): 0 success, 1 solver failure (reported as a status), 2 bad
+// input (one line on stderr, nothing on stdout), 3 converged but not verified, 4 the
+// results could not be written.  stdout carries the results only (with --json exactly one
+// JSON object); errors, solver logs and progress go to stderr.
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "ocplab/app/exit_codes.h"
 #include "ocplab/benchmarks/paper_reproduction.h"
 #include "ocplab/core/problem_registry.h"
 
 namespace ocplab {
-
-inline constexpr int kExitSuccess = 0;
-inline constexpr int kExitSolverFailure = 1;
-inline constexpr int kExitBadInput = 2;
 
 /// What a program's command line offers.
 struct CliCatalogue {
@@ -36,9 +36,11 @@ struct CliCatalogue {
 CliCatalogue DefaultCatalogue(const ProblemRegistry& extra = {});
 
 /// Runs the command in `arguments` (without the program name) over `catalogue`; writes
-/// results to `out` and one-line errors to `err`.
+/// results to `out` and one-line errors, logs and progress to `err`.  `owns_process`: the
+/// caller is main(), so that `solve --max-seconds` may end the process at its limit when the
+/// solver cannot stop in time (app/time_limit.h); otherwise the limit is the library's.
 int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err,
-           const CliCatalogue& catalogue);
+           const CliCatalogue& catalogue, bool owns_process = false);
 
 /// main()'s form over DefaultCatalogue(extra_problems), on std::cout and std::cerr.
 int RunCli(int argc, char** argv, const ProblemRegistry& extra_problems = {});

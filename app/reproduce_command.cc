@@ -1,48 +1,81 @@
 #include "ocplab/app/reproduce_command.h"
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "ocplab/app/exit_codes.h"
+#include "ocplab/app/progress.h"
 #include "ocplab/core/error.h"
+#include "ocplab/solve/output_directory.h"
 
 namespace ocplab::cli {
 
-int RunReproduce(const std::vector<bench::PaperEntry>& papers, const ReproduceRequest& request,
-                 std::ostream& out, std::ostream& progress) {
+CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
+  std::string names;
+  for (const auto& entry : papers) names += entry.name + ", ";
+  return {"reproduce",
+          "reproduce a paper's tables (or all papers) beside ours",
+          {{"paper", names + "or all"}},
+          {{"--json", "", "print one JSON object instead of the tables", false, ""},
+           {"--out", "DIR", "write the tables (CSV, Markdown) and figures in DIR/PAPER", false,
+            ""},
+           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+}
+
+int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
+                        const ParsedArguments& arguments, std::ostream& out, std::ostream& err,
+                        const CommandContext& context) {
+  const std::string& paper = arguments.positionals().front();
   std::vector<const bench::PaperEntry*> selected;
   for (const auto& entry : papers) {
-    if (request.paper == "all" || request.paper == entry.name) selected.push_back(&entry);
+    if (paper == "all" || paper == entry.name) selected.push_back(&entry);
   }
   if (selected.empty()) {
     std::string allowed = "all";
     for (const auto& entry : papers) allowed += ", " + entry.name;
-    throw InvalidInput("paper", request.paper,
+    throw InvalidInput("paper", paper,
                        papers.empty() ? "none: this program reproduces no paper"
                                       : "one of: " + allowed);
   }
+  const bool json = arguments.Has("--json");
+  const std::optional<std::string> out_directory = arguments.Value("--out");
+  if (out_directory) {
+    for (const bench::PaperEntry* entry : selected) {
+      PrepareOutputDirectory("--out", (std::filesystem::path(*out_directory) / entry->name).string());
+    }
+  }
+  const Progress progress(context.quiet ? nullptr : &err);
   nlohmann::json reproductions = nlohmann::json::array();
   std::ostringstream summary;
+  int code = kExitSuccess;
   for (const bench::PaperEntry* entry : selected) {
     bench::PaperRunOptions options;
-    options.progress = &progress;
-    if (!request.out_directory.empty()) {
-      options.out_directory = (std::filesystem::path(request.out_directory) / entry->name).string();
+    options.progress = progress.stream();
+    options.solver_progress = progress.SolverCallback();
+    if (out_directory) {
+      options.out_directory = (std::filesystem::path(*out_directory) / entry->name).string();
     }
-    progress << entry->name << "\n";
+    progress.Line(entry->name + ": start");
     const bench::PaperReproduction reproduction = entry->reproduce(options);
+    char done[64];
+    std::snprintf(done, sizeof done, ": done in %.1f s", reproduction.seconds);
+    progress.Line(entry->name + done);
     if (!options.out_directory.empty()) {
       bench::WriteRowTables(reproduction, options.out_directory, "tables");
     }
-    if (request.json) {
+    if (json) {
       reproductions.push_back(bench::ToJson(reproduction));
     } else {
       bench::PrintReproduction(reproduction, out);
       out << "\n";
     }
     summary << bench::SummaryLine(reproduction) << "\n";
+    if (bench::UnverifiedRows(reproduction) > 0) code = kExitUnverified;
   }
-  if (request.json) {
+  if (json) {
     out << (reproductions.size() == 1 ? reproductions.front()
                                       : nlohmann::json{{"reproductions", reproductions}})
                .dump(2)
@@ -50,7 +83,7 @@ int RunReproduce(const std::vector<bench::PaperEntry>& papers, const ReproduceRe
   } else {
     out << "Summary\n" << summary.str();
   }
-  return 0;
+  return code;
 }
 
 }  // namespace ocplab::cli

@@ -1,24 +1,26 @@
 // `ocplab reproduce PAPER|all`: the satellite papers rebuilt as problems of the framework,
-// each published table row printed beside ours with the relative difference.
+// each published table row printed beside ours with the relative difference; progress
+// lines per case on stderr.
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "ocplab/app/arguments.h"
+#include "ocplab/app/command_context.h"
 #include "ocplab/benchmarks/paper_reproduction.h"
 
 namespace ocplab::cli {
 
-struct ReproduceRequest {
-  std::string paper;          ///< A paper's name or "all".
-  bool json = false;
-  std::string out_directory;  ///< Empty: write nothing; else tables and figures per paper.
-};
+/// The grammar and help of `reproduce` for `papers`.
+CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers);
 
-/// Runs `request.paper` (or every paper) of `papers`; throws InvalidInput for an unknown
-/// paper; progress lines go to `progress`.
-int RunReproduce(const std::vector<bench::PaperEntry>& papers, const ReproduceRequest& request,
-                 std::ostream& out, std::ostream& progress);
+/// Runs the paper named by the argument (or every paper) of `papers`; throws InvalidInput for
+/// an unknown paper or an --out that cannot be written.  Returns 3 when a row's value comes
+/// from a solution that is not verified, else 0.
+int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
+                        const ParsedArguments& arguments, std::ostream& out, std::ostream& err,
+                        const CommandContext& context);
 
 }  // namespace ocplab::cli

@@ -4,60 +4,122 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "ocplab/app/exit_codes.h"
+#include "ocplab/app/option_values.h"
+#include "ocplab/app/progress.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::cli {
+namespace {
 
-int RunValidate(const ProblemRegistry& registry, const ValidateRequest& request,
-                std::ostream& out) {
+/// A number of the table ("-" when not finite or absent).
+std::string Cell(double value, bool scientific, int digits) {
+  if (!std::isfinite(value)) return "-";
+  std::ostringstream text;
+  if (scientific) text << std::scientific;
+  text << std::setprecision(digits) << value;
+  return text.str();
+}
+
+}  // namespace
+
+CommandSpec ValidateCommandSpec() {
+  std::string solvers;
+  for (const auto& name : solvers::SolverNames()) solvers += (solvers.empty() ? "" : ", ") + name;
+  return {"validate",
+          "solve every problem with a known optimum, beside it, with the verdict",
+          {},
+          {{"--transcription", "NAME", "transcription", false, "hermite-simpson"},
+           {"--nodes", "N", NodeRangesText(), false, "100"},
+           {"--segments", "K", "intervals of lgl and lgr", false, "1"},
+           {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
+           {"--json", "", "print one JSON object instead of the table", false, ""},
+           {"--out", "DIR", "write each solution and the table in DIR", false, ""},
+           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+}
+
+int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                       std::ostream& out, std::ostream& err, const CommandContext& context) {
   SolveOptions options;
-  options.transcription = transcriptions::MakeTranscription(request.transcription);
-  options.nodes = request.nodes;
-  options.solver = solvers::MakeSolver(request.solver);
-  options.solver_options = request.options;
+  const std::string specification =
+      arguments.Value("--transcription").value_or("hermite-simpson");
+  options.transcription = transcriptions::MakeTranscription(specification);
+  options.nodes = NodesOption(arguments, "--nodes", 100, *options.transcription);
+  options.segments = SegmentsOption(arguments, 1, *options.transcription);
+  const std::string solver = arguments.Value("--solver").value_or("ipopt");
+  options.solver = solvers::MakeSolver(solver);
+  const bool json = arguments.Has("--json");
+  const std::optional<std::string> out_directory = arguments.Value("--out");
   options.Validate();
-  nlohmann::json rows = nlohmann::json::array();
-  std::ostringstream table;
-  table << "| problem | status | objective | reference | relative error | verification error "
-           "| time (s) | reference source |\n|---|---|---|---|---|---|---|---|\n";
-  bool all_succeeded = true;
+  // Only the problems with a reference, each built with its defaults, checked before solving.
+  std::vector<std::pair<std::string, std::shared_ptr<const Problem>>> problems;
   for (const auto& entry : registry.entries()) {
     std::shared_ptr<const Problem> problem = entry.Make();
     if (!problem->setup().reference) continue;  // nothing to validate against
-    const SolveResult outcome = Solve(std::move(problem), options);
-    const nlohmann::json json = ToJson(outcome);
-    rows.push_back(json);
-    all_succeeded = all_succeeded && solvers::IsSuccess(outcome.status());
-    if (!request.out_directory.empty()) {
-      WriteOutputs(outcome, (std::filesystem::path(request.out_directory) / entry.name).string());
+    CheckNlpFits(*problem, options);
+    problems.emplace_back(entry.name, std::move(problem));
+  }
+  if (out_directory) PrepareOutputDirectory("--out", *out_directory);
+
+  const Progress progress(context.quiet ? nullptr : &err);
+  options.solver_options.progress = progress.SolverCallback();
+  nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream table;
+  table << "| problem | status | verdict | objective | reference | relative error | "
+           "state error | time (s) | reference source |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
+  int code = kExitSuccess;
+  for (auto& [name, problem] : problems) {
+    const SolveResult outcome = Solve(problem, options);
+    const nlohmann::json row = ToJson(outcome);
+    rows.push_back(row);
+    code = WorseExitCode(code, ExitCodeOf(outcome.verdict()));
+    if (out_directory) {
+      WriteOutputs(outcome, (std::filesystem::path(*out_directory) / name).string());
     }
     const Reference& reference = *outcome.problem().setup().reference;
-    table << std::setprecision(10) << "| " << entry.name << " | " << json["status"].get<std::string>()
-          << " | " << outcome.objective() << " | " << reference.objective << " | "
-          << std::setprecision(2) << std::scientific
-          << json["reference"]["relative_error"].get<double>() << " | "
-          << outcome.verification().max_relative_state_error << " | " << std::defaultfloat
-          << std::setprecision(3) << json["time_s"]["total"].get<double>() << " | "
-          << reference.source << " |\n";
+    const nlohmann::json& relative = row["reference"].is_object()
+                                         ? row["reference"]["relative_error"]
+                                         : nlohmann::json(nullptr);
+    const Verdict& verdict = outcome.verdict();
+    table << "| " << name << " | " << row["status"].get<std::string>() << " | "
+          << (verdict.verified ? "verified" : "unverified: " + verdict.reason) << " | "
+          << Cell(outcome.objective(), false, 10) << " | " << Cell(reference.objective, false, 10)
+          << " | " << Cell(relative.is_number() ? relative.get<double>() : NAN, true, 2) << " | "
+          << Cell(outcome.verification().max_relative_state_error, true, 2) << " | "
+          << Cell(row["time_s"]["total"].get<double>(), false, 3) << " | " << reference.source
+          << " |\n";
   }
-  if (request.json) {
-    out << nlohmann::json{{"validation", rows}}.dump(2) << "\n";
+  const nlohmann::json all = {{"validation", rows}};
+  if (json) {
+    out << all.dump(2) << "\n";
   } else {
-    out << "Validation problems, " << request.transcription << " with " << request.nodes
-        << " intervals, " << request.solver << ":\n\n"
+    out << "Validation problems, " << specification << " with " << options.nodes
+        << (options.transcription->minimum_degree() > 0
+                ? " nodes x " + std::to_string(options.segments) + " intervals"
+                : " intervals")
+        << ", " << solver << ", verification tolerance "
+        << FormatNumber(options.verdict.tolerance) << ":\n\n"
         << table.str();
   }
-  if (!request.out_directory.empty()) {
-    std::ofstream(std::filesystem::path(request.out_directory) / "validation.md") << table.str();
-    std::ofstream(std::filesystem::path(request.out_directory) / "validation.json")
-        << nlohmann::json{{"validation", rows}}.dump(2) << "\n";
+  if (out_directory) {
+    std::ofstream md(std::filesystem::path(*out_directory) / "validation.md");
+    md << table.str();
+    std::ofstream file(std::filesystem::path(*out_directory) / "validation.json");
+    file << all.dump(2) << "\n";
+    md.flush();
+    file.flush();
+    if (!md || !file) throw OutputError("--out " + *out_directory + ": writing the table failed");
   }
-  return all_succeeded ? 0 : 1;
+  return code;
 }
 
 }  // namespace ocplab::cli

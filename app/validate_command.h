@@ -1,28 +1,24 @@
 // `ocplab validate`: every problem with a known optimum solved with one transcription and
-// solver, the objective printed beside the reference with the relative error and the
-// verification of the solution.
+// solver, the objective printed beside the reference with the relative difference, the
+// verification of the solution and its verdict.
 #pragma once
 
 #include <ostream>
 #include <string>
 
+#include "ocplab/app/arguments.h"
+#include "ocplab/app/command_context.h"
 #include "ocplab/core/problem_registry.h"
-#include "ocplab/solvers/solver.h"
 
 namespace ocplab::cli {
 
-struct ValidateRequest {
-  std::string transcription = "hermite-simpson";
-  int nodes = 100;
-  std::string solver = "ipopt";
-  solvers::SolverOptions options;
-  bool json = false;
-  std::string out_directory;  ///< Empty: write nothing.
-};
+/// The grammar and help of `validate`.
+CommandSpec ValidateCommandSpec();
 
-/// Solves every problem of `registry` that has a reference.  Returns the exit code: 0 when
-/// every solve succeeded, 1 otherwise.
-int RunValidate(const ProblemRegistry& registry, const ValidateRequest& request,
-                std::ostream& out);
+/// Solves every problem of `registry` that has a reference (problems without one are not
+/// solved).  Returns the exit code: 1 when a solve did not converge, else 3 when a solution
+/// is not verified, else 0.  Throws InvalidInput for bad input.
+int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                       std::ostream& out, std::ostream& err, const CommandContext& context);
 
 }  // namespace ocplab::cli

@@ -16,6 +16,7 @@
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/parameters.h"
+#include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
@@ -358,13 +359,14 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
   }
   for (const auto& name : transcriptions) transcriptions::MakeTranscription(name);
   for (const auto& name : solvers) solvers::MakeSolver(name);
+  const std::string most = std::to_string(transcriptions::kMaxMeshIntervals);
   for (int n : nodes) {
-    if (n < 1 || n > 100000) {
-      throw InvalidInput("--nodes", std::to_string(n), "integers in [1, 100000]");
+    if (n < 1 || n > transcriptions::kMaxMeshIntervals) {
+      throw InvalidInput("--nodes", std::to_string(n), "integers in [1, " + most + "]");
     }
   }
-  if (segments < 1 || segments > 10000) {
-    throw InvalidInput("--segments", std::to_string(segments), "an integer in [1, 10000]");
+  if (segments < 1 || segments > transcriptions::kMaxMeshIntervals) {
+    throw InvalidInput("--segments", std::to_string(segments), "an integer in [1, " + most + "]");
   }
   if (repeats < 1 || repeats > 1000) {
     throw InvalidInput("--repeat", std::to_string(repeats), "an integer in [1, 1000]");
@@ -557,6 +559,9 @@ void WriteBenchFiles(const ProblemRegistry& registry, const BenchRequest& reques
   csv.close();
   json.close();
   report.close();
+  if (!csv || !json || !report) {
+    throw OutputError("--out " + request.out_directory + ": writing the results failed");
+  }
   for (const auto& problem : request.problems) {
     RunGnuplot(directory.string(), "error_time_" + SafeName(problem) + ".gp");
   }
@@ -566,6 +571,7 @@ void WriteBenchFiles(const ProblemRegistry& registry, const BenchRequest& reques
 int RunBench(const ProblemRegistry& registry, const BenchRequest& request, std::ostream& out,
              std::ostream& err) {
   request.Validate(registry);
+  if (!request.out_directory.empty()) PrepareOutputDirectory("--out", request.out_directory);
   const std::vector<BenchCell> cells = RunBenchMatrix(registry, request, err);
   if (!request.out_directory.empty()) WriteBenchFiles(registry, request, cells);
   if (request.json) {

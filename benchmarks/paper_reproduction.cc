@@ -8,6 +8,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "ocplab/core/error.h"
+
 namespace ocplab::bench {
 namespace {
 
@@ -62,6 +64,42 @@ std::string CsvQuoted(const std::string& text) {
 
 }  // namespace
 
+std::string_view ToString(RowKind kind) {
+  switch (kind) {
+    case RowKind::kResult: return "result";
+    case RowKind::kDerived: return "derived";
+    case RowKind::kCalibrated: return "calibrated";
+    case RowKind::kAlternative: return "alternative";
+  }
+  return "result";
+}
+
+std::string_view ToString(CauseKind kind) {
+  switch (kind) {
+    case CauseKind::kPaperInconsistency: return "paper_inconsistency";
+    case CauseKind::kTypo: return "typo";
+    case CauseKind::kAssumption: return "assumption";
+  }
+  return "assumption";
+}
+
+namespace {
+
+std::string CauseText(const ReproductionRow& row) {
+  return row.cause ? std::string(ToString(row.cause->kind)) + ": " + row.cause->evidence : "";
+}
+
+std::string VerifiedText(const ReproductionRow& row) {
+  return row.verified ? (*row.verified ? "yes" : "no") : "";
+}
+
+/// " (unverified)" after the verification error of a row whose solution is not verified.
+std::string VerifiedMark(const ReproductionRow& row) {
+  return row.verified && !*row.verified ? " (unverified)" : "";
+}
+
+}  // namespace
+
 double RelativeDifference(double ours, double paper) {
   return paper == 0.0 ? ours - paper : (ours - paper) / paper;
 }
@@ -76,9 +114,21 @@ nlohmann::json ToJson(const PaperReproduction& reproduction) {
                     {"ours", Number(row.ours)},
                     {"rel_diff", Number(row.rel_diff)},
                     {"verification_error", Number(row.verification_error)},
+                    {"verified", row.verified ? nlohmann::json(*row.verified) : nlohmann::json()},
+                    {"kind", std::string(ToString(row.kind))},
+                    {"cause", row.cause ? nlohmann::json{{"kind", std::string(ToString(row.cause->kind))},
+                                                         {"evidence", row.cause->evidence}}
+                                        : nlohmann::json()},
                     {"note", row.note}});
   }
-  nlohmann::json json = {{"paper", reproduction.paper}, {"rows", rows}};
+  nlohmann::json counts = nlohmann::json::object();
+  for (RowKind kind : {RowKind::kResult, RowKind::kDerived, RowKind::kCalibrated,
+                       RowKind::kAlternative}) {
+    counts[std::string(ToString(kind))] =
+        std::count_if(reproduction.rows.begin(), reproduction.rows.end(),
+                      [kind](const ReproductionRow& row) { return row.kind == kind; });
+  }
+  nlohmann::json json = {{"paper", reproduction.paper}, {"rows", rows}, {"counts", counts}};
   for (const auto& [key, value] : reproduction.details.items()) json[key] = value;
   json["seconds"] = reproduction.seconds;
   return json;
@@ -107,38 +157,57 @@ void PrintReproduction(const PaperReproduction& reproduction, std::ostream& out)
     out << std::left << std::setw(cw) << CaseLabel(row.case_of) << std::setw(qw) << row.quantity
         << std::right << std::setw(13) << Significant(row.paper) << std::setw(13)
         << Significant(row.ours) << std::setw(10) << Percent(row.rel_diff) << std::setw(11)
-        << Significant(row.verification_error, 2) << "\n";
+        << Significant(row.verification_error, 2) << VerifiedMark(row)
+        << (row.kind == RowKind::kResult ? "" : "  [" + std::string(ToString(row.kind)) + "]")
+        << "\n";
+    if (row.cause) out << "    cause: " << CauseText(row) << "\n";
     if (!row.note.empty()) out << "    note: " << row.note << "\n";
   }
   if (!reproduction.extra_text.empty()) out << "\n" << reproduction.extra_text;
 }
 
 std::string SummaryLine(const PaperReproduction& reproduction) {
-  int within = 0, noted = 0;
+  int results = 0, within = 0, explained = 0, unpublished = 0;
+  int by_kind[4] = {0, 0, 0, 0};
   double worst_verification = 0.0;
   bool verified = false;
-  int total = 0;
   for (const auto& row : reproduction.rows) {
+    ++by_kind[static_cast<int>(row.kind)];
     if (std::isfinite(row.verification_error)) {
       verified = true;
       worst_verification = std::max(worst_verification, row.verification_error);
     }
-    if (!std::isfinite(row.paper)) continue;  // a row without a published value
-    ++total;
+    if (!std::isfinite(row.paper)) {
+      ++unpublished;
+      continue;
+    }
+    if (row.kind != RowKind::kResult) continue;
+    ++results;
     const bool close = std::abs(row.rel_diff) <= 0.05;
     within += close;
-    noted += !close && !row.note.empty();
+    explained += !close && row.cause.has_value();
   }
-  const int unpublished = static_cast<int>(reproduction.rows.size()) - total;
   std::ostringstream line;
-  line << std::setprecision(3) << reproduction.paper << ": " << total << " published values";
-  if (unpublished > 0) line << " (and " << unpublished << " rows the paper gives no value for)";
-  line << ", " << within << " within 5 % of the paper";
-  if (within < total) line << ", " << noted << " of the other " << total - within << " explained in a note";
+  line << std::setprecision(3) << reproduction.paper << ": " << results
+       << " results with a published value, " << within << " within 5 % of the paper";
+  if (within < results) {
+    line << ", " << explained << " of the other " << results - within << " explained by a cause";
+  }
+  line << "; rows by kind: " << by_kind[0] << " result, " << by_kind[1] << " derived, "
+       << by_kind[2] << " calibrated, " << by_kind[3] << " alternative";
+  if (unpublished > 0) line << " (" << unpublished << " without a published value)";
   line << "; worst verification error "
-       << (verified ? Significant(worst_verification, 2) : std::string("n/a")) << "; "
-       << reproduction.seconds << " s";
+       << (verified ? Significant(worst_verification, 2) : std::string("n/a"));
+  const int unverified = UnverifiedRows(reproduction);
+  if (unverified > 0) line << ", " << unverified << " rows from unverified solutions";
+  line << "; " << reproduction.seconds << " s";
   return line.str();
+}
+
+int UnverifiedRows(const PaperReproduction& reproduction) {
+  return static_cast<int>(std::count_if(
+      reproduction.rows.begin(), reproduction.rows.end(),
+      [](const ReproductionRow& row) { return row.verified.has_value() && !*row.verified; }));
 }
 
 void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,
@@ -153,13 +222,17 @@ void WriteRowTables(const PaperReproduction& reproduction, const std::string& di
     std::ofstream csv(fs::path(directory) / (stem + ".csv"));
     csv << "table,";
     for (const auto& key : keys) csv << key << ",";
-    csv << "quantity,paper,ours,rel_diff,verification_error,note\n" << std::setprecision(10);
+    csv << "quantity,paper,ours,rel_diff,verification_error,verified,kind,cause,note\n"
+        << std::setprecision(10);
     for (const auto& row : reproduction.rows) {
       csv << row.table << ",";
       for (const auto& key : keys) csv << CsvQuoted(case_value(row, key)) << ",";
       csv << row.quantity << "," << row.paper << "," << row.ours << "," << row.rel_diff << ","
-          << row.verification_error << "," << CsvQuoted(row.note) << "\n";
+          << row.verification_error << "," << VerifiedText(row) << "," << ToString(row.kind)
+          << "," << CsvQuoted(CauseText(row)) << "," << CsvQuoted(row.note) << "\n";
     }
+    csv.flush();
+    if (!csv) throw OutputError(directory + "/" + stem + ".csv: writing failed");
   }
   std::ofstream md(fs::path(directory) / (stem + ".md"));
   md << "# " << reproduction.paper << ": " << reproduction.citation << "\n";
@@ -171,16 +244,19 @@ void WriteRowTables(const PaperReproduction& reproduction, const std::string& di
       first = false;
       md << "\n## Table " << table << "\n\n|";
       for (const auto& key : keys) md << " " << key << " |";
-      md << " quantity | paper | ours | diff | verification | note |\n|";
-      for (size_t k = 0; k < keys.size() + 6; ++k) md << "---|";
+      md << " quantity | paper | ours | diff | verification | kind | cause | note |\n|";
+      for (size_t k = 0; k < keys.size() + 8; ++k) md << "---|";
       md << "\n";
     }
     md << "|";
     for (const auto& key : keys) md << " " << case_value(row, key) << " |";
     md << " " << row.quantity << " | " << Significant(row.paper) << " | "
        << Significant(row.ours) << " | " << Percent(row.rel_diff) << " | "
-       << Significant(row.verification_error, 2) << " | " << row.note << " |\n";
+       << Significant(row.verification_error, 2) << VerifiedMark(row) << " | "
+       << ToString(row.kind) << " | " << CauseText(row) << " | " << row.note << " |\n";
   }
+  md.flush();
+  if (!md) throw OutputError(directory + "/" + stem + ".md: writing failed");
 }
 
 }  // namespace ocplab::bench

@@ -1,22 +1,49 @@
 // What every paper reproduction of `ocplab reproduce` returns, and the common ways of
 // showing it: one row per published value, the paper's value beside ours with the relative
-// difference (ours - paper) / paper, the verification error of the solution the value comes
-// from (NaN where the value is not the output of a trajectory), and a note where we differ
-// by more than a few percent and know why.
+// difference (ours - paper) / paper, the verification error and verdict of the solution the
+// value comes from (none where the value is not the output of a trajectory), and a note.
+//
+// Each row has a kind, so that the summary counts independent results only: `result`,
+// `derived` (a fixed function of another row: fuel over 5 years as 5/3 of 3 years, the same
+// case printed in a second table), `calibrated` (an input fitted to the paper, such as the
+// densities the solar levels were calibrated from) or `alternative` (another reading of the
+// paper).  A row that differs from the paper counts as explained only with a `cause` naming
+// the evidence: a paper inconsistency shown by another of its tables, a typo, or an
+// assumption.
 #pragma once
 
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "ocplab/solvers/solver.h"
 
 namespace ocplab::bench {
 
 /// `paper` and `rel_diff` of a row whose quantity the paper states no value for (printed "-",
 /// null in JSON, left out of the summary's count of published values).
 inline constexpr double kNoPaperValue = std::numeric_limits<double>::quiet_NaN();
+
+/// What a row is (see the header comment).
+enum class RowKind { kResult, kDerived, kCalibrated, kAlternative };
+/// "result", "derived", "calibrated", "alternative".
+std::string_view ToString(RowKind kind);
+
+/// The kind of evidence that explains a difference from the paper.
+enum class CauseKind { kPaperInconsistency, kTypo, kAssumption };
+/// "paper_inconsistency", "typo", "assumption".
+std::string_view ToString(CauseKind kind);
+
+/// Why a row differs from the paper, and the evidence.
+struct RowCause {
+  CauseKind kind;
+  std::string evidence;  ///< e.g. "Table 5 gives 12.9 kg at 5 days, Table 7 22.9 at 10".
+};
 
 /// One published value beside ours.
 struct ReproductionRow {
@@ -28,6 +55,12 @@ struct ReproductionRow {
   double rel_diff = 0.0;  ///< (ours - paper) / paper; see RelativeDifference.
   double verification_error = std::numeric_limits<double>::quiet_NaN();
   std::string note;
+  RowKind kind = RowKind::kResult;
+  /// Set: the row's difference from the paper is explained by this evidence.
+  std::optional<RowCause> cause = std::nullopt;
+  /// Set for a value computed from a trajectory: whether that solution is verified
+  /// (solve/verdict.h).
+  std::optional<bool> verified = std::nullopt;
 };
 
 /// (ours - paper) / paper; ours - paper when the paper's value is zero.
@@ -46,15 +79,20 @@ struct PaperReproduction {
 };
 
 /// {"paper": ..., "rows": [{"table", "case", "quantity", "paper", "ours", "rel_diff",
-/// "verification_error", "note"}], ...details, "seconds": s}. NaN is written as null.
+/// "verification_error", "verified", "kind", "cause": {"kind", "evidence"}, "note"}],
+/// "counts": {per kind}, ...details, "seconds": s}.  NaN and unset values are null.
 nlohmann::json ToJson(const PaperReproduction& reproduction);
 
 /// The rows grouped by table, then extra_text.
 void PrintReproduction(const PaperReproduction& reproduction, std::ostream& out);
 
-/// One line: published values (rows with a finite paper value), how many within 5 %, worst
-/// verification error, time.
+/// One line: the results with a published value, how many within 5 % and how many of the
+/// others are explained by a cause; the rows per kind; the worst verification error and
+/// the rows from unverified solutions; time.
 std::string SummaryLine(const PaperReproduction& reproduction);
+
+/// Rows whose value comes from a solution that is not verified.
+int UnverifiedRows(const PaperReproduction& reproduction);
 
 /// Writes DIRECTORY/<stem>.csv and DIRECTORY/<stem>.md (case keys as columns).
 void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,
@@ -65,6 +103,8 @@ struct PaperRunOptions {
   /// Empty: compute only. Otherwise write the tables (WriteRowTables) and figures here.
   std::string out_directory;
   std::ostream* progress = nullptr;  ///< One line per solved case, when not null.
+  /// Set: passed to every solve (SolverOptions::progress) for progress during long solves.
+  std::function<void(const solvers::SolverProgress&)> solver_progress;
 };
 
 /// A reproduced paper: its command-line name and the function that reproduces it.

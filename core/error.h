@@ -1,7 +1,8 @@
 // Error reporting shared by every layer of ocplab.
 //
 // Bad user input (an unknown name, a value outside its range, a malformed number) raises
-// InvalidInput, whose message names the field, the value and what is allowed.  Broken
+// InvalidInput, whose message is one line naming the field, the value and what is allowed
+// ("FIELD: invalid value 'VALUE' (allowed: ...)", control characters escaped).  Broken
 // internal invariants are caught by OCPLAB_ASSERT, which stays on in release builds.
 #pragma once
 
@@ -21,6 +22,12 @@ class InvalidInput : public std::invalid_argument {
   std::string field_;
 };
 
+/// Thrown when results cannot be written (a full disk, a closed stream).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Thrown when an internal invariant does not hold (a bug in ocplab, not in the input).
 class InternalError : public std::logic_error {
  public:
@@ -31,6 +38,10 @@ class InternalError : public std::logic_error {
 
 /// Formats a double with 10 significant digits, for messages.
 std::string FormatNumber(double value);
+
+/// `text` with every control character written as an escape (\n, \t, \r, \xNN), so that
+/// a message stays on one line whatever a user typed.
+std::string EscapeControlCharacters(const std::string& text);
 
 }  // namespace ocplab
 

@@ -1,11 +1,10 @@
 #include "ocplab/core/parameters.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/number_text.h"
 
 namespace ocplab {
 
@@ -39,13 +38,27 @@ ParameterSpec ParameterSpec::Choice(std::string name, std::vector<std::string> c
   return spec;
 }
 
+ParameterSpec ParameterSpec::Or(double value, std::string meaning) const {
+  ParameterSpec spec = *this;
+  spec.special_value = value;
+  spec.special_meaning = std::move(meaning);
+  return spec;
+}
+
+bool ParameterSpec::Accepts(double value) const {
+  if (!std::isfinite(value)) return false;
+  if (special_value && value == *special_value) return true;
+  return value >= minimum && value <= maximum && (!integer || value == std::floor(value));
+}
+
 std::string ParameterSpec::AllowedText() const {
   if (is_choice()) {
     std::string text = "one of: ";
     for (size_t i = 0; i < choices.size(); ++i) text += (i > 0 ? ", " : "") + choices[i];
     return text;
   }
-  std::string text = std::string(integer ? "an integer" : "a number") + " in [" +
+  std::string text = special_value ? FormatNumber(*special_value) + " (" + special_meaning + ") or " : "";
+  text += std::string(integer ? "an integer" : "a number") + " in [" +
                      FormatNumber(minimum) + ", " + FormatNumber(maximum) + "]";
   if (!unit.empty()) text += " (" + unit + ")";
   return text;
@@ -57,6 +70,7 @@ ParameterValues::ParameterValues(std::vector<ParameterSpec> specs) : specs_(std:
                                         : spec.default_value);
     choices_.push_back(spec.default_choice);
   }
+  set_.assign(specs_.size(), 0);
 }
 
 int ParameterValues::IndexOf(const std::string& name) const {
@@ -80,20 +94,16 @@ void ParameterValues::Set(const std::string& name, const std::string& text) {
     for (const auto& choice : spec.choices) {
       if (choice == text) {
         choices_[index] = text;
+        set_[index] = 1;
         return;
       }
     }
     throw InvalidInput(field, text, spec.AllowedText());
   }
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  const bool parsed = !text.empty() && end == text.c_str() + text.size() && errno == 0;
-  if (!parsed || !std::isfinite(value) || value < spec.minimum || value > spec.maximum ||
-      (spec.integer && value != std::floor(value))) {
-    throw InvalidInput(field, text, spec.AllowedText());
-  }
-  numbers_[index] = value;
+  const std::optional<double> value = ReadDecimalReal(text);
+  if (!value || !spec.Accepts(*value)) throw InvalidInput(field, text, spec.AllowedText());
+  numbers_[index] = *value;
+  set_[index] = 1;
 }
 
 void ParameterValues::SetAssignment(const std::string& assignment) {
@@ -122,8 +132,31 @@ const std::string& ParameterValues::Choice(const std::string& name) const {
   return choices_[index];
 }
 
+bool ParameterValues::IsSet(const std::string& name) const {
+  const int index = IndexOf(name);
+  OCPLAB_ASSERT(index >= 0);
+  return set_[index] != 0;
+}
+
+std::string ParameterValues::Describe(const std::vector<std::string>& names) const {
+  std::string text;
+  for (const std::string& name : names) {
+    const int index = IndexOf(name);
+    OCPLAB_ASSERT(index >= 0);
+    text += (text.empty() ? "" : ", ") + name + "=" + Text(index) +
+            (set_[index] ? " (set)" : " (default)");
+  }
+  return text;
+}
+
 std::string ParameterValues::Text(int i) const {
   return specs_[i].is_choice() ? choices_[i] : FormatNumber(numbers_[i]);
+}
+
+std::string ParameterValues::Text(const std::string& name) const {
+  const int index = IndexOf(name);
+  OCPLAB_ASSERT(index >= 0);
+  return Text(index);
 }
 
 }  // namespace ocplab

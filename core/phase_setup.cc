@@ -79,6 +79,7 @@ void PhaseSetup::Validate(const Dimensions& dims) const {
   CheckBounds("path bounds", path, dims.path, false);
   CheckBounds("boundary bounds", boundary, dims.boundary, false);
   CheckScales("state scales", scales.states, dims.states);
+  CheckScales("state error scales", scales.state_errors, dims.states);
   CheckScales("control scales", scales.controls, dims.controls);
   CheckScales("parameter scales", scales.parameters, dims.parameters);
   if (!(scales.time > 0.0) || !(scales.objective > 0.0) || !std::isfinite(scales.time) ||

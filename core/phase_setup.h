@@ -68,12 +68,17 @@ struct InitialGuess {
 
 /// Characteristic magnitudes used to scale the NLP: variables are divided by them and
 /// defect rows by the state scales, so that well-posed scaled values are of order one.
+/// `state_errors` serves the verification instead (core/verification.h): the error of state
+/// i is measured relative to max(max_t |x_i(t)|, e_i), so e_i is the absolute size below
+/// which an error counts in full, e.g. 1 rad for a flight-path angle that passes through
+/// zero (the error of the velocity direction relative to the speed).
 struct Scales {
   std::vector<double> states;      ///< Empty: all 1.
   std::vector<double> controls;    ///< Empty: all 1.
   std::vector<double> parameters;  ///< Empty: all 1.
   double time = 1.0;               ///< Scale of t0 and tf.
   double objective = 1.0;          ///< The NLP minimises objective / this.
+  std::vector<double> state_errors{};  ///< e_i of the verification; empty: the state scales.
 };
 
 /// A published or analytic optimum with its source.

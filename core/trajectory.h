@@ -50,6 +50,9 @@ struct NodeValues {
   Eigen::MatrixXd states;    ///< One row per node.
   Eigen::MatrixXd controls;  ///< One row per node (interpolated where the method has none).
   Eigen::MatrixXd costates;  ///< One row per node when estimated from multipliers, else empty.
+  /// Per node: whether the NLP imposes the control bounds and path constraints there (a
+  /// Radau end node carries no control); empty: at every node.
+  std::vector<char> enforced;
 };
 
 struct Trajectory {

@@ -15,6 +15,7 @@ using State = std::vector<double>;
 double BoundViolation(const Bounds& bounds, std::span<const double> v) {
   double violation = 0.0;
   for (int i = 0; i < bounds.size(); ++i) {
+    if (std::isnan(v[i])) return kInfinity;
     violation = std::max({violation, bounds.lower[i] - v[i], v[i] - bounds.upper[i]});
   }
   return violation;
@@ -63,7 +64,7 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
   const SampleGrid grid = Samples(trajectory, options.samples_per_piece);
   const std::vector<double>& times = grid.times;
 
-  // The reported trajectory on the grid, and its component magnitudes.
+  // The reported trajectory on the grid, and the normalisers n_i.
   std::vector<State> reported(times.size(), State(dims.states));
   State magnitude(dims.states, 0.0);
   for (size_t s = 0; s < times.size(); ++s) {
@@ -72,24 +73,48 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
       magnitude[i] = std::max(magnitude[i], std::abs(reported[s][i]));
     }
   }
+  const std::vector<double>& error_scales =
+      setup.scales.state_errors.empty() ? setup.scales.states : setup.scales.state_errors;
+  report.state_errors.resize(dims.states);
   for (int i = 0; i < dims.states; ++i) {
-    const double scale = setup.scales.states.empty() ? 1.0 : setup.scales.states[i];
-    magnitude[i] = std::max(magnitude[i], scale);
+    StateError& e = report.state_errors[i];
+    e.name = setup.state_names[i];
+    e.scale = std::max(magnitude[i], error_scales.empty() ? 1.0 : error_scales[i]);
+    e.time = trajectory.t0;
   }
 
-  // Dense-grid constraint check on the interpolated solution.
-  State u(dims.controls), z(problem.point_size()), values(problem.point_outputs());
-  for (size_t s = 0; s < times.size(); ++s) {
-    trajectory.Control(times[s], u);
-    std::copy(reported[s].begin(), reported[s].end(), z.begin());
+  // Path constraints and bounds of one point, in the problem's units.
+  State z(problem.point_size()), values(problem.point_outputs());
+  const auto point_violation = [&](double t, std::span<const double> x,
+                                   std::span<const double> u) {
+    std::copy(x.begin(), x.end(), z.begin());
     std::copy(u.begin(), u.end(), z.begin() + dims.states);
     std::copy(p.begin(), p.end(), z.begin() + dims.states + dims.controls);
-    z[problem.point_time_index()] = times[s];
+    z[problem.point_time_index()] = t;
     problem.PointValues(z, values);
-    report.max_path_violation = std::max(
-        {report.max_path_violation, BoundViolation(setup.state, reported[s]),
-         BoundViolation(setup.control, u),
-         BoundViolation(setup.path, std::span<const double>(values).subspan(dims.states + 1))});
+    return std::max({BoundViolation(setup.control, u),
+                     BoundViolation(setup.path,
+                                    std::span<const double>(values).subspan(dims.states + 1))});
+  };
+  // At the nodes, where the NLP imposes them.
+  const NodeValues& nodes = trajectory.nodes;
+  State node_x(dims.states), node_u(dims.controls);
+  for (size_t j = 0; j < nodes.times.size(); ++j) {
+    for (int i = 0; i < dims.states; ++i) node_x[i] = nodes.states(j, i);
+    for (int i = 0; i < dims.controls; ++i) node_u[i] = nodes.controls(j, i);
+    double violation = BoundViolation(setup.state, node_x);
+    if (nodes.enforced.empty() || nodes.enforced[j]) {
+      violation = std::max(violation, point_violation(nodes.times[j], node_x, node_u));
+    }
+    report.max_path_violation = std::max(report.max_path_violation, violation);
+  }
+  // On the dense grid of the interpolated solution.
+  State u(dims.controls);
+  for (size_t s = 0; s < times.size(); ++s) {
+    trajectory.Control(times[s], u);
+    report.max_interpolation_overshoot =
+        std::max({report.max_interpolation_overshoot, BoundViolation(setup.state, reported[s]),
+                  point_violation(times[s], reported[s], u)});
   }
 
   // Re-propagation, one control piece at a time.
@@ -99,28 +124,54 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
     problem.Dynamics(t, x, control, p, xdot);
   };
   State x = reported.front();
-  double error = 0.0;
+  report.stopped_at = trajectory.tf;
   for (size_t k = 0; k + 1 < grid.first.size(); ++k) {
+    if (options.deadline && std::chrono::steady_clock::now() > *options.deadline) {
+      report.complete = false;
+      report.stopped_at = times[grid.first[k]];
+      break;
+    }
     const size_t first = grid.first[k], last = grid.first[k + 1];
     std::vector<double> piece_times(times.begin() + first, times.begin() + last + 1);
     auto stepper = odeint::make_controlled<odeint::runge_kutta_fehlberg78<State>>(
         options.absolute_tolerance, options.relative_tolerance);
     size_t sample = first;
-    odeint::integrate_times(stepper, system, x, piece_times.begin(), piece_times.end(),
+    bool integrated = true;
+    try {
+      odeint::integrate_times(stepper, system, x, piece_times.begin(), piece_times.end(),
                             (piece_times[1] - piece_times[0]) / 4,
                             [&](const State& propagated, double) {
                               for (int i = 0; i < dims.states; ++i) {
-                                error = std::max(error, std::abs(propagated[i] - reported[sample][i]) /
-                                                            magnitude[i]);
+                                StateError& e = report.state_errors[i];
+                                double d = std::abs(propagated[i] - reported[sample][i]);
+                                if (!std::isfinite(d)) d = kInfinity;
+                                e.absolute_error = std::max(e.absolute_error, d);
+                                if (d / e.scale > e.error) {
+                                  e.error = d / e.scale;
+                                  e.time = times[sample];
+                                }
                               }
                               ++sample;
                             });
-    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
-      error = std::numeric_limits<double>::infinity();
+    } catch (const std::exception&) {  // Odeint gives up on a step size it cannot control
+      integrated = false;
+    }
+    if (!integrated ||
+        !std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
+      for (StateError& e : report.state_errors) {
+        if (e.error < kInfinity) e.time = times[last];
+        e.error = e.absolute_error = kInfinity;
+      }
       break;
     }
   }
-  report.max_relative_state_error = error;
+  for (int i = 0; i < dims.states; ++i) {
+    if (report.state_errors[i].error > report.max_relative_state_error) {
+      report.max_relative_state_error = report.state_errors[i].error;
+      report.worst_state = i;
+    }
+  }
+  report.propagated_final_state = x;
   report.samples = static_cast<int>(times.size());
 
   // Boundary constraints with the propagated end state.

@@ -1,7 +1,6 @@
 #include "ocplab/papers/leo_reproduction.h"
 
 #include <algorithm>
-#include <boost/numeric/odeint.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -9,12 +8,12 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
-#include "ocplab/core/verification.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/leo/leo_altitude.h"
 #include "ocplab/solve/solve.h"
@@ -130,53 +129,99 @@ std::vector<PaperValue> PaperValues() {
   return v;
 }
 
+/// Why a row differs from the paper: a cause with its evidence, or a note.
+struct Explanation {
+  std::optional<bench::CauseKind> cause;
+  std::string text;
+};
+
 // Why a row differs from the paper, for the rows we can explain (|rel_diff| > 3%).
-std::string NoteFor(const PaperValue& p, double rel_diff) {
+Explanation ExplanationFor(const PaperValue& p, double rel_diff) {
+  using bench::CauseKind;
   const LeoCase& c = p.leo_case;
   if (p.table == "7" && c.altitude_km == 500.0 && c.solar == "max" &&
       c.strategy == "t-equals-drag" && p.quantity == "fuel_3y_kg") {
-    return "paper prints the cycle's 3-y value 12.343 in the T = Drag row (its 5-y 21.940 "
-           "x 3/5 = 13.164 would be the 3-y T = Drag value); copy error in Table 7";
+    return {CauseKind::kTypo,
+            "paper prints the cycle's 3-y value 12.343 in the T = Drag row (its 5-y 21.940 "
+            "x 3/5 = 13.164 would be the 3-y T = Drag value); copy error in Table 7"};
   }
   if (c.altitude_km == 500.0 && c.strategy == "cycle" && std::abs(rel_diff) > 0.03) {
-    return "500 km: the climb leaves the Kennewell model's 180-500 km range (formula "
-           "extrapolated); the paper's 500-km row is also internally inconsistent";
+    return {CauseKind::kAssumption,
+            "500 km: the climb leaves the Kennewell model's 180-500 km range (formula "
+            "extrapolated); the paper's 500-km row is also internally inconsistent"};
   }
   if (p.table == "7" && c.solar == "min" && std::abs(rel_diff) > 0.03) {
-    return "Table 7's solar-min column contradicts Table 5 (400 km min: 12.897 kg in 3 y "
-           "at 5.12 d there, 22.854 kg at 10 d here, though longer cycles save fuel); ours "
-           "uses the Table 5 density (1.388e-12 kg/m^3 at 400 km) and matches Table 5; "
-           "Table 7 min implies about 2.6e-12 (T about 1017 K)";
+    return {CauseKind::kPaperInconsistency,
+            "Table 7's solar-min column contradicts Table 5 (400 km min: 12.897 kg in 3 y "
+            "at 5.12 d there, 22.854 kg at 10 d here, though longer cycles save fuel); ours "
+            "uses the Table 5 density (1.388e-12 kg/m^3 at 400 km) and matches Table 5; "
+            "Table 7 min implies about 2.6e-12 (T about 1017 K)"};
   }
   if (p.table == "7" && c.strategy == "t-equals-drag" && std::abs(rel_diff) > 0.02) {
-    return "paper's T = Drag is 2.2% (400 km) to 4.3% (500 km) above D t/(Isp g0), growing "
-           "0.53% per 25 km; its own Table 4/6 'objective' (cycle / T = Drag) implies "
-           "27.187/0.957507 = 28.394 kg in 3 y at 450 km max, matching ours (28.400)";
+    return {CauseKind::kPaperInconsistency,
+            "paper's T = Drag is 2.2% (400 km) to 4.3% (500 km) above D t/(Isp g0), growing "
+            "0.53% per 25 km; its own Table 4/6 'objective' (cycle / T = Drag) implies "
+            "27.187/0.957507 = 28.394 kg in 3 y at 450 km max, matching ours (28.400)"};
   }
   if (p.table == "7" && c.strategy == "cycle" && std::abs(rel_diff) > 0.03) {
-    return "paper's Table 7 fuel does not follow from its own density calibration "
-           "(see the T = Drag rows)";
+    return {CauseKind::kPaperInconsistency,
+            "paper's Table 7 fuel does not follow from its own density calibration "
+            "(its T = Drag rows contradict its Table 4/6 'objective')"};
   }
   if (p.quantity == "objective" && std::abs(rel_diff) > 0.005) {
-    return "objective = fuel(cycle) / fuel(T = Drag) (paper, Sec. 6); the paper's "
-           "optimiser (fmincon, single LGL interval) may have stopped short";
+    return {std::nullopt,
+            "objective = fuel(cycle) / fuel(T = Drag) (paper, Sec. 6); the paper's "
+            "optimiser (fmincon, single LGL interval) may have stopped short"};
   }
   if (p.quantity == "max_altitude_km" && std::abs(rel_diff) > 0.002) {
-    return "our optimum climbs higher (longer full-thrust arc) for less fuel";
+    return {std::nullopt, "our optimum climbs higher (longer full-thrust arc) for less fuel"};
   }
-  return "";
+  return {};
+}
+
+/// The row's kind (LeoRow::kind); `earlier` says whether the same case and quantity were
+/// already printed in a previous table.
+bench::RowKind KindOf(const PaperValue& p, bool earlier) {
+  if (p.quantity == "density_kg_m3") return bench::RowKind::kCalibrated;
+  if (earlier || p.quantity == "fuel_5y_kg" || p.quantity == "resolution_m" ||
+      p.quantity == "objective") {
+    return bench::RowKind::kDerived;
+  }
+  return bench::RowKind::kResult;
 }
 
 // ---- Solving --------------------------------------------------------------------------------
 
+/// The generic verification of `outcome` read for a LEO solution: state 0 the radius,
+/// the mass at `mass_index`.
+LeoVerification LeoVerificationOf(const SolveResult& outcome, int mass_index) {
+  const VerificationReport& report = outcome.verification();
+  const NodeValues& nodes = outcome.trajectory().nodes;
+  LeoVerification v;
+  v.radius_relative_error = report.state_errors[0].error;
+  v.radius_error_m = report.state_errors[0].absolute_error * astro::kEarthRadiusKm * 1e3;
+  const double m0 = nodes.states(0, mass_index);
+  const double fuel = m0 - nodes.states(nodes.states.rows() - 1, mass_index);
+  const double propagated_fuel = m0 - report.propagated_final_state[mass_index];
+  v.fuel_relative_error = std::abs(propagated_fuel - fuel) / std::max(fuel, 1e-300);
+  v.max_path_violation = report.max_path_violation;
+  v.max_state_error = report.max_relative_state_error;
+  v.verified = outcome.verdict().verified;
+  v.verdict = outcome.verdict().reason;
+  return v;
+}
+
 LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoMethod& method,
-                        const std::string& solver) {
+                        const LeoReproductionOptions& leo_options) {
+  const std::string& solver = leo_options.solver;
   const problems::LeoAltitude model = ModelOf(c);
   std::vector<std::string> assignments = Assignments(c);
   assignments.push_back("guess=" + method.guess);
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(method.transcription);
   options.solver = solvers::MakeSolver(solver);
+  options.solver_options.progress = leo_options.solver_progress;
+  options.verdict.tolerance = leo_options.verification_tolerance;
   const bool full = problem == "leo-altitude";
   const bool pseudospectral = options.transcription->minimum_degree() > 0;
   int intervals = full ? 4 : 20;
@@ -202,8 +247,7 @@ LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoM
   result.constraints = outcome.nlp().num_constraints();
   result.solver_seconds = solved.times.total;
   result.evaluation_seconds = solved.times.evaluation;
-  result.verification = VerifyLeoRadius(outcome.problem(), outcome.trajectory(), full ? 3 : 1);
-  result.verification.max_path_violation = outcome.verification().max_path_violation;
+  result.verification = LeoVerificationOf(outcome, full ? 3 : 1);
   result.derived = outcome.derived();
   result.trajectory = outcome.trajectory();
   result.seconds =
@@ -230,61 +274,16 @@ LeoCaseResult SolveLeoCase(const LeoCase& c, const std::string& problem, LeoMeth
                         const LeoReproductionOptions& options) {
   constexpr int kMaxRefinements = 2;
   constexpr double kRefinementFactor = 1.5;
-  LeoCaseResult result = SolveOnce(c, problem, method, options.solver);
+  LeoCaseResult result = SolveOnce(c, problem, method, options);
   const bool refinable = problem == "leo-altitude" && c.strategy == "cycle";
-  while (refinable && result.refinements < kMaxRefinements &&
-         !(result.verification.radius_relative_error <= options.verification_tolerance)) {
+  while (refinable && result.refinements < kMaxRefinements && !result.verification.verified) {
     method.per_revolution *= kRefinementFactor;
-    LeoCaseResult finer = SolveOnce(c, problem, method, options.solver);
+    LeoCaseResult finer = SolveOnce(c, problem, method, options);
     finer.refinements = result.refinements + 1;
     finer.seconds += result.seconds;
     result = std::move(finer);
   }
   return result;
-}
-
-LeoVerification VerifyLeoRadius(const Problem& problem, const Trajectory& trajectory,
-                                int mass_index) {
-  namespace odeint = boost::numeric::odeint;
-  using State = std::vector<double>;
-  const int nx = problem.dimensions().states, nu = problem.dimensions().controls;
-  const PiecewisePolynomial& pieces =
-      trajectory.control.num_pieces() > 0 ? trajectory.control : trajectory.state;
-  const std::vector<double> breaks = pieces.Breaks();
-  const auto system = [&](const State& x, State& xdot, double t) {
-    State u(nu);
-    trajectory.Control(t, u);
-    problem.Dynamics(t, x, u, trajectory.parameters, xdot);
-  };
-  State x(nx), reported(nx);
-  trajectory.State(trajectory.t0, x);
-  const double m0 = x[mass_index];
-  LeoVerification v;
-  constexpr int kSamplesPerPiece = 12;
-  for (size_t k = 0; k + 1 < breaks.size(); ++k) {
-    std::vector<double> times;
-    for (int i = 0; i <= kSamplesPerPiece; ++i) {
-      times.push_back(breaks[k] + (breaks[k + 1] - breaks[k]) * i / kSamplesPerPiece);
-    }
-    auto stepper = odeint::make_controlled<odeint::runge_kutta_fehlberg78<State>>(1e-13, 1e-12);
-    odeint::integrate_times(stepper, system, x, times.begin(), times.end(),
-                            (times[1] - times[0]) / 4, [&](const State& propagated, double t) {
-                              trajectory.State(t, reported);
-                              const double error = std::abs(propagated[0] - reported[0]);
-                              v.radius_relative_error =
-                                  std::max(v.radius_relative_error, error / reported[0]);
-                              v.radius_error_m = std::max(
-                                  v.radius_error_m, error * astro::kEarthRadiusKm * 1e3);
-                            });
-    if (!std::isfinite(x[0])) {
-      v.radius_relative_error = v.radius_error_m = std::numeric_limits<double>::infinity();
-      return v;
-    }
-  }
-  trajectory.State(trajectory.tf, reported);
-  const double fuel = m0 - reported[mass_index];
-  v.fuel_relative_error = std::abs((m0 - x[mass_index]) - fuel) / std::max(fuel, 1e-300);
-  return v;
 }
 
 LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
@@ -307,16 +306,28 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
       }
     }
   }
-  const auto report = [progress](const LeoCaseResult& r) {
+  const auto elapsed = [start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto begin = [&](const LeoCase& c, const std::string& transcription) {
     if (!progress) return;
-    *progress << "  " << std::setw(34) << std::left << CaseText(r.leo_case) << std::right << " "
-              << r.transcription << ", " << r.status << ", " << r.iterations << " it, "
+    *progress << "  [" << std::fixed << std::setprecision(1) << elapsed() << std::defaultfloat
+              << " s] start " << CaseText(c) << " (" << transcription << ")\n"
+              << std::flush;
+  };
+  const auto report = [&](const LeoCaseResult& r) {
+    if (!progress) return;
+    *progress << "  [" << std::fixed << std::setprecision(1) << elapsed() << std::defaultfloat
+              << " s] done  " << std::setw(34) << std::left << CaseText(r.leo_case) << std::right
+              << " " << r.transcription << ", " << r.status << ", " << r.iterations << " it, "
               << r.variables << " vars, " << std::setprecision(3) << r.seconds
-              << " s, radius error " << r.verification.radius_relative_error;
+              << " s, radius error " << r.verification.radius_relative_error
+              << (r.verification.verified ? ", verified" : ", UNVERIFIED");
     if (r.refinements > 0) *progress << " (mesh refined " << r.refinements << "x)";
-    *progress << "\n";
+    *progress << "\n" << std::flush;
   };
   for (const auto& c : cases) {
+    begin(c, options.method.transcription);
     reproduction.cases.push_back(SolveLeoCase(c, "leo-altitude", options.method, options));
     report(reproduction.cases.back());
     if (options.averaged_comparison && c.strategy == "cycle") {
@@ -332,10 +343,12 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
                                            ? reproduction.cases[solved->second]
                                            : SolveLeoCase(c, "leo-altitude", options.method, options));
     for (const LeoMethod& method : options.cross_check_methods) {
+      begin(c, method.transcription);
       reproduction.cross_check.push_back(SolveLeoCase(c, "leo-altitude", method, options));
       report(reproduction.cross_check.back());
     }
   }
+  std::set<std::pair<CaseKey, std::string>> printed;  // case and quantity of earlier rows
   for (const auto& p : paper) {
     const LeoCaseResult& r = reproduction.cases[index.at(KeyOf(p.leo_case))];
     LeoRow row;
@@ -346,7 +359,14 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
     row.ours = ValueFor(r, p.quantity);
     row.rel_diff = (row.ours - row.paper) / row.paper;
     row.verification_error = r.verification.radius_relative_error;
-    row.note = NoteFor(p, row.rel_diff);
+    row.verified = r.verification.verified;
+    row.kind = KindOf(p, !printed.insert({KeyOf(p.leo_case), p.quantity}).second);
+    const Explanation explanation = ExplanationFor(p, row.rel_diff);
+    if (explanation.cause) {
+      row.cause = bench::RowCause{*explanation.cause, explanation.text};
+    } else {
+      row.note = explanation.text;
+    }
     reproduction.rows.push_back(row);
   }
   reproduction.seconds =
@@ -383,7 +403,10 @@ nlohmann::json ResultJson(const LeoCaseResult& r) {
            {{"radius_relative_error", r.verification.radius_relative_error},
             {"radius_error_m", r.verification.radius_error_m},
             {"fuel_relative_error", r.verification.fuel_relative_error},
-            {"max_path_violation", r.verification.max_path_violation}}},
+            {"max_path_violation", r.verification.max_path_violation},
+            {"max_state_error", r.verification.max_state_error},
+            {"verified", r.verification.verified},
+            {"verdict", r.verification.verdict}}},
           {"derived", derived}};
 }
 
@@ -432,8 +455,13 @@ bench::PaperReproduction ToPaperReproduction(const LeoReproduction& reproduction
   paper.citation = "Park, Park, Kim, Choi (2008), JASS 25(2), Tables 4-7 (" +
                    std::to_string(reproduction.cases.size()) + " cases)";
   for (const auto& row : reproduction.rows) {
-    paper.rows.push_back({row.table, CaseJson(row.leo_case), row.quantity, row.paper, row.ours,
-                          row.rel_diff, row.verification_error, row.note});
+    bench::ReproductionRow out{row.table, CaseJson(row.leo_case), row.quantity, row.paper,
+                               row.ours,  row.rel_diff,         row.verification_error,
+                               row.note};
+    out.kind = row.kind;
+    out.cause = row.cause;
+    out.verified = row.verified;
+    paper.rows.push_back(std::move(out));
   }
   nlohmann::json cases = nlohmann::json::array(), averaged = nlohmann::json::array();
   for (const auto& r : reproduction.cases) cases.push_back(ResultJson(r));
@@ -552,6 +580,7 @@ void WriteLeoReproduction(const LeoReproduction& reproduction, const std::string
 bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options) {
   LeoReproductionOptions leo_options;
   leo_options.figure_cases = !options.out_directory.empty();
+  leo_options.solver_progress = options.solver_progress;
   const LeoReproduction reproduction = ReproduceLeoAltitude(leo_options, options.progress);
   if (!options.out_directory.empty()) WriteLeoReproduction(reproduction, options.out_directory);
   return ToPaperReproduction(reproduction);

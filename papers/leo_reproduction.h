@@ -11,13 +11,17 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "ocplab/benchmarks/paper_reproduction.h"
 #include "ocplab/core/problem.h"
 #include "ocplab/core/trajectory.h"
 #include "ocplab/papers/paper_registry.h"
+#include "ocplab/solve/verdict.h"
+#include "ocplab/solvers/solver.h"
 
 namespace ocplab::papers {
 
@@ -29,22 +33,21 @@ struct LeoCase {
   std::string strategy = "cycle";  ///< "cycle" or "t-equals-drag".
 };
 
-/// Re-propagation of a LEO solution (state 0 the radius or mean radius [DU]) with an
-/// adaptive Runge-Kutta-Fehlberg 7(8) integrator through the solution's control:
-/// max |r_prop(t) - r(t)| / r(t) on a dense grid, and the same in metres.
+/// The verification of a LEO solution as the solve reports it (core/verification.h, the
+/// re-propagation of the control by RKF78): the radius (or mean radius) state's error
+/// relative to its largest value and in metres, the fuel of the propagated cycle, and the
+/// verdict on the whole solution (solve/verdict.h: every state, the constraints).
 struct LeoVerification {
   double radius_relative_error = 0.0;
   double radius_error_m = 0.0;
   /// |fuel_prop - fuel| / fuel over the cycle (fuel = m(0) - m(tau)).
   double fuel_relative_error = 0.0;
-  /// Generic verification (core/verification.h): path-bound violation on the dense grid.
+  /// Path constraints and bounds at the nodes.
   double max_path_violation = 0.0;
+  double max_state_error = 0.0;  ///< Every state's (the verdict's state error).
+  bool verified = false;
+  std::string verdict;  ///< Verdict::reason.
 };
-
-/// Re-propagates `trajectory` of `problem` (a leo-altitude or leo-altitude-averaged problem:
-/// radius first, mass at `mass_index`). Restarts the integrator at every control piece.
-LeoVerification VerifyLeoRadius(const Problem& problem, const Trajectory& trajectory,
-                                int mass_index);
 
 /// A transcription and its mesh density for the cycle cases of the full model:
 /// pseudospectral methods take ceil(revolutions x per_revolution) intervals of `nodes`
@@ -89,15 +92,24 @@ struct LeoRow {
   double ours = 0.0;
   double rel_diff = 0.0;  ///< (ours - paper) / paper.
   double verification_error = 0.0;  ///< radius_relative_error of the case.
+  bool verified = false;            ///< The case's verdict.
+  /// derived: fuel_5y_kg (5/3 of fuel_3y_kg), resolution_m (IFOV x maximum altitude),
+  /// objective (fuel_3y_kg over the analytic T = Drag fuel) and a case and quantity already
+  /// printed in an earlier table; calibrated: Table 5's densities (the solar levels were
+  /// fitted to them); result: the others.
+  bench::RowKind kind = bench::RowKind::kResult;
+  std::optional<bench::RowCause> cause;  ///< The evidence for a difference, when known.
   std::string note;
 };
 
 struct LeoReproductionOptions {
   LeoMethod method;  ///< LGR, 2 intervals of 6 points per revolution.
   std::string solver = "ipopt";
-  /// A cycle solution whose re-propagated radius differs from the reported one by more than
-  /// this (relative) is solved again on a mesh 1.5 times finer, at most twice.
-  double verification_tolerance = 1e-6;
+  /// The verdict's tolerance (solve/verdict.h): a cycle solution that is not verified is
+  /// solved again on a mesh 1.5 times finer, at most twice.
+  double verification_tolerance = kDefaultVerificationTolerance;
+  /// Set: passed to every solve (SolverOptions::progress).
+  std::function<void(const solvers::SolverProgress&)> solver_progress;
   /// The case solved again by other transcriptions, whose fuel must agree with `method`'s.
   LeoCase cross_check_case{450.0, "max", 1.03, "cycle"};
   /// LGL from the circular guess stalls (problems/leo/leo_altitude.h): climb-coast.
@@ -110,7 +122,7 @@ struct LeoReproductionOptions {
 };
 
 /// Solves one case of `problem` ("leo-altitude" or "leo-altitude-averaged") with `method`
-/// and options.solver, and verifies it; a full-model cycle whose radius verification exceeds
+/// and options.solver, and verifies it; a full-model cycle that is not verified at
 /// options.verification_tolerance is solved again on a mesh 1.5 times finer (at most twice;
 /// `refinements` says how often). `seconds` is the time of all its solves.
 LeoCaseResult SolveLeoCase(const LeoCase& leo_case, const std::string& problem,

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev coinor-libipopt-dev libceres-dev libmetis-dev libnlopt-cxx-dev libboost-dev
-  catch2 libcli11-dev nlohmann-json3-dev gnuplot-nox
+  catch2 nlohmann-json3-dev gnuplot-nox
 )
 
 missing=()

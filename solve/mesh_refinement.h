@@ -65,6 +65,8 @@ struct MeshIteration {
   double objective = 0.0;
   std::string status;
   int solver_iterations = 0;
+  double verification_error = 0.0;  ///< VerificationReport::max_relative_state_error.
+  bool verified = false;            ///< Verdict::verified.
   double seconds = 0.0;  ///< Transcription, solve and estimate.
 };
 

@@ -1,9 +1,15 @@
 #include "ocplab/solve/solve.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "ocplab/core/error.h"
 #include "ocplab/solvers/ceres_solver.h"
@@ -31,6 +37,42 @@ InitialGuess GuessFrom(const Trajectory& previous) {
   return guess;
 }
 
+/// Physical memory, or the address-space limit of the process when lower [bytes].
+double AvailableMemoryBytes() {
+  double bytes = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGESIZE);
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    bytes = std::min(bytes, static_cast<double>(limit.rlim_cur));
+  }
+  return bytes;
+}
+
+/// Largest violation of the constraints and variable bounds of `nlp` at x, in the problem's
+/// units (NaN when the NLP cannot be evaluated there).
+double ProblemUnitsViolation(const transcriptions::TranscribedNlp& nlp, const Eigen::VectorXd& x) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (x.size() != nlp.num_variables()) return nan;
+  auto work = nlp.MakeWorkspace();
+  Eigen::VectorXd c(nlp.num_constraints());
+  if (!nlp.Constraints(AsSpan(x), *work, AsSpan(c))) return nan;
+  double violation = 0.0;
+  for (int i = 0; i < nlp.num_variables(); ++i) {
+    violation = std::max({violation, (nlp.variable_lower()[i] - x[i]) * nlp.variable_scales()[i],
+                          (x[i] - nlp.variable_upper()[i]) * nlp.variable_scales()[i]});
+  }
+  for (int r = 0; r < nlp.num_constraints(); ++r) {
+    violation = std::max({violation, (nlp.constraint_lower()[r] - c[r]) / nlp.constraint_scales()[r],
+                          (c[r] - nlp.constraint_upper()[r]) / nlp.constraint_scales()[r]});
+  }
+  return violation;
+}
+
+std::string Brief(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  return buffer;
+}
+
 }  // namespace
 
 SolveOptions::SolveOptions()
@@ -44,87 +86,198 @@ transcriptions::Mesh SolveOptions::InitialMesh() const {
 void SolveOptions::Validate() const {
   if (!transcription) throw InvalidInput("transcription", "none", "a transcription");
   if (!solver) throw InvalidInput("solver", "none", "a solver");
-  InitialMesh().Validate(transcription->minimum_degree());
+  InitialMesh().Validate(transcription->minimum_degree(), transcription->maximum_degree());
   solver_options.Validate();
   if (refinement) refinement->Validate();
+  verdict.Validate();
+  if (!(memory_limit_bytes >= 0.0)) {
+    throw InvalidInput("memory_limit_bytes", FormatNumber(memory_limit_bytes), ">= 0");
+  }
 }
 
-/// The loop of Solve, filling a SolveResult (whose members it may set).
+namespace {
+
+/// Refuses `mesh` when its NLP would not fit in memory, by its size estimate.
+void CheckMeshFits(const Problem& problem, const SolveOptions& options,
+                   const transcriptions::Mesh& mesh) {
+  const transcriptions::NlpSizeEstimate size =
+      options.transcription->EstimateSize(problem.dimensions(), mesh);
+  const double limit =
+      options.memory_limit_bytes > 0.0 ? options.memory_limit_bytes : AvailableMemoryBytes();
+  if (size.memory_bytes() > limit) {
+    std::string value = options.transcription->specification() + ", " +
+                        std::to_string(mesh.intervals()) + " intervals";
+    if (!mesh.degrees.empty()) {
+      value += " of up to " +
+               std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
+               " nodes";
+    }
+    throw InvalidInput("mesh", value,
+                       "an NLP that fits in " + Brief(limit / 1e9) +
+                           " GB of memory; this one would have " + size.Describe());
+  }
+}
+
+}  // namespace
+
+void CheckNlpFits(const Problem& problem, const SolveOptions& options) {
+  options.Validate();
+  CheckMeshFits(problem, options, options.InitialMesh());
+}
+
+/// The loop of Solve, filling SolveResults (whose members it may set).
 class SolveRun {
  public:
-  SolveRun(std::shared_ptr<const Problem> problem, const SolveOptions& options) {
-    result_.problem_ = std::move(problem);
-    result_.options_ = options;
-  }
+  SolveRun(std::shared_ptr<const Problem> problem, const SolveOptions& options)
+      : problem_(std::move(problem)), options_(options) {}
 
   SolveResult Run() && {
-    const SolveOptions& options = result_.options_;
-    transcriptions::Mesh mesh = options.InitialMesh();
+    transcriptions::Mesh mesh = options_.InitialMesh();
     const auto loop_start = std::chrono::steady_clock::now();
+    // The kept solve: the latest verified one, else the converged one with the least
+    // verification error, else (nothing converged) the last.
+    std::optional<SolveResult> verified, closest, failed;
+    std::optional<Trajectory> previous;  // the last solve's, which starts the next one
+    std::vector<MeshIteration> history;
+    int total_iterations = 0;
+    std::string note;
     for (int iteration = 0;; ++iteration) {
       const auto start = std::chrono::steady_clock::now();
-      const std::optional<Trajectory> previous =
-          iteration == 0 ? std::nullopt : std::optional<Trajectory>(result_.trajectory_);
-      SolveOnMesh(mesh, previous ? &*previous : nullptr);
-      if (!options.refinement) return std::move(result_);
-      const MeshRefinementOptions& refinement = *options.refinement;
-      result_.interval_errors_ =
-          EstimateIntervalErrors(*result_.problem_, result_.trajectory_, mesh);
+      SolveResult attempt = SolveOnMesh(mesh, previous ? &*previous : nullptr);
+      total_iterations += attempt.solver_result_.iterations;
+      if (!options_.refinement) {
+        attempt.total_iterations_ = total_iterations;
+        return attempt;
+      }
+      const MeshRefinementOptions& refinement = *options_.refinement;
+      attempt.interval_errors_ = EstimateIntervalErrors(*problem_, attempt.trajectory_, mesh);
+      attempt.kept_iteration_ = iteration;
       MeshIteration step;
       step.iteration = iteration;
       step.intervals = mesh.intervals();
-      step.nodes = static_cast<int>(result_.trajectory_.nodes.times.size());
+      step.nodes = static_cast<int>(attempt.trajectory_.nodes.times.size());
       step.estimated_error =
-          *std::max_element(result_.interval_errors_.begin(), result_.interval_errors_.end());
-      step.objective = result_.solver_result_.objective;
-      step.status = std::string(solvers::ToString(result_.solver_result_.status));
-      step.solver_iterations = result_.solver_result_.iterations;
+          *std::max_element(attempt.interval_errors_.begin(), attempt.interval_errors_.end());
+      step.objective = attempt.solver_result_.objective;
+      step.status = std::string(solvers::ToString(attempt.solver_result_.status));
+      step.solver_iterations = attempt.solver_result_.iterations;
+      step.verification_error = attempt.verification_.max_relative_state_error;
+      step.verified = attempt.verdict_.verified;
       step.seconds = SecondsSince(start);
-      result_.mesh_history_.push_back(step);
-      if (!solvers::IsSuccess(result_.solver_result_.status) ||
-          step.estimated_error < refinement.tolerance ||
-          iteration >= refinement.max_iterations) {
+      history.push_back(step);
+      const bool converged = attempt.verdict_.converged;
+      previous = attempt.trajectory_;
+      const std::vector<double> interval_errors = attempt.interval_errors_;
+      if (attempt.verdict_.verified) {
+        verified = std::move(attempt);
+      } else if (converged && (!closest || step.verification_error <
+                                               closest->verification_.max_relative_state_error)) {
+        closest = std::move(attempt);
+      } else if (!converged) {
+        failed = std::move(attempt);
+      }  // else a converged, unverified solve no closer than `closest`: not kept
+      if (!converged) {
+        note = "mesh " + std::to_string(iteration) + " did not converge (" + step.status + ")";
         break;
       }
-      transcriptions::Mesh next = RefineMesh(mesh, result_.interval_errors_,
-                                             options.transcription->order(), refinement);
-      if (next.intervals() > refinement.max_intervals) break;
+      if (step.estimated_error < refinement.tolerance) {
+        note = "the estimated error is below the mesh tolerance";
+        break;
+      }
+      if (iteration >= refinement.max_iterations) {
+        note = "the most mesh iterations (" + std::to_string(refinement.max_iterations) +
+               ") are done";
+        break;
+      }
+      if (PastDeadline()) {
+        note = "the time limit ended the refinement";
+        break;
+      }
+      transcriptions::Mesh next = RefineMesh(mesh, interval_errors,
+                                             options_.transcription->order(), refinement);
+      if (next.intervals() > refinement.max_intervals) {
+        note = "the next mesh would exceed " + std::to_string(refinement.max_intervals) +
+               " intervals";
+        break;
+      }
       mesh = std::move(next);
     }
-    result_.times_.refinement = SecondsSince(loop_start);
-    return std::move(result_);
+    SolveResult result = std::move(verified ? *verified : closest ? *closest : *failed);
+    if (result.kept_iteration_ != history.back().iteration) {
+      const MeshIteration& kept = history[result.kept_iteration_];
+      note += "; kept the solution of mesh " + std::to_string(kept.iteration) +
+              (kept.verified ? ", the last verified one"
+                             : ", the least verification error (" +
+                                   Brief(kept.verification_error) + ")");
+    }
+    result.mesh_history_ = std::move(history);
+    result.total_iterations_ = total_iterations;
+    result.refinement_note_ = note;
+    result.times_.refinement = SecondsSince(loop_start);
+    return result;
   }
 
  private:
-  /// Transcribes on `mesh` (started from `previous` when not null), solves, recovers and
-  /// verifies.
-  void SolveOnMesh(const transcriptions::Mesh& mesh, const Trajectory* previous) {
-    const SolveOptions& options = result_.options_;
-    const auto start = std::chrono::steady_clock::now();
-    result_.nlp_.reset();  // refers to the problem only; released before the next is built
-    result_.nlp_ = options.transcription->Transcribe(*result_.problem_, mesh);
-    if (previous) result_.nlp_->StartFrom(GuessFrom(*previous));
-    result_.mesh_ = mesh;
-    result_.times_.transcription = SecondsSince(start);
-
-    result_.warm_start_.reset();
-    result_.times_.warm_start = 0.0;
-    if (options.feasibility_warm_start) {
-      // The feasible point (or Ceres' best point if it stopped early) starts the solver.
-      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, options.solver_options);
-      result_.nlp_->SetInitialPoint(result_.warm_start_->x);
-      result_.times_.warm_start = result_.warm_start_->times.total;
-    }
-    result_.solver_result_ = options.solver->Solve(*result_.nlp_, options.solver_options);
-    const auto verify_start = std::chrono::steady_clock::now();
-    result_.trajectory_ = result_.nlp_->Recover(
-        AsSpan(result_.solver_result_.x), AsSpan(result_.solver_result_.constraint_multipliers));
-    result_.verification_ = Verify(*result_.problem_, result_.trajectory_, options.verification);
-    result_.derived_ = result_.problem_->Derived(result_.trajectory_);
-    result_.times_.verification = SecondsSince(verify_start);
+  bool PastDeadline() const {
+    return options_.deadline && std::chrono::steady_clock::now() > *options_.deadline;
   }
 
-  SolveResult result_;
+  /// Transcribes on `mesh` (started from `previous` when not null), solves, recovers,
+  /// verifies and judges.
+  SolveResult SolveOnMesh(const transcriptions::Mesh& mesh, const Trajectory* previous) {
+    CheckMeshFits(*problem_, options_, mesh);
+    SolveResult result;
+    result.problem_ = problem_;
+    result.options_ = options_;
+    const auto start = std::chrono::steady_clock::now();
+    result.nlp_ = options_.transcription->Transcribe(*problem_, mesh);
+    if (previous) result.nlp_->StartFrom(GuessFrom(*previous));
+    result.mesh_ = mesh;
+    result.times_.transcription = SecondsSince(start);
+
+    solvers::SolverOptions solver_options = options_.solver_options;
+    if (options_.deadline) {
+      const double remaining = std::chrono::duration<double>(
+                                   *options_.deadline - std::chrono::steady_clock::now())
+                                   .count();
+      solver_options.max_seconds = std::min(solver_options.max_seconds, remaining);
+    }
+    if (!(solver_options.max_seconds > 0.0)) {
+      result.solver_result_.status = solvers::SolverStatus::kTimeLimit;
+      result.solver_result_.message = "the time limit passed before the solver started";
+      result.solver_result_.x = result.nlp_->initial_point();
+    } else {
+      if (options_.feasibility_warm_start) {
+        // The feasible point (or Ceres' best point if it stopped early) starts the solver.
+        result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, solver_options);
+        result.nlp_->SetInitialPoint(result.warm_start_->x);
+        result.times_.warm_start = result.warm_start_->times.total;
+        solver_options.max_seconds -= result.times_.warm_start;
+      }
+      if (solver_options.max_seconds > 0.0) {
+        result.solver_result_ = options_.solver->Solve(*result.nlp_, solver_options);
+      } else {
+        result.solver_result_.status = solvers::SolverStatus::kTimeLimit;
+        result.solver_result_.message = "the time limit passed during the warm start";
+        result.solver_result_.x = result.nlp_->initial_point();
+      }
+    }
+    const auto verify_start = std::chrono::steady_clock::now();
+    result.violation_problem_units_ = ProblemUnitsViolation(*result.nlp_, result.solver_result_.x);
+    result.trajectory_ = result.nlp_->Recover(
+        AsSpan(result.solver_result_.x), AsSpan(result.solver_result_.constraint_multipliers));
+    VerificationOptions verification = options_.verification;
+    if (options_.deadline) verification.deadline = options_.deadline;
+    result.verification_ = Verify(*problem_, result.trajectory_, verification);
+    result.verdict_ =
+        JudgeSolution(result.solver_result_.status, result.verification_, options_.verdict);
+    result.derived_ = problem_->Derived(result.trajectory_);
+    result.times_.verification = SecondsSince(verify_start);
+    return result;
+  }
+
+  std::shared_ptr<const Problem> problem_;
+  SolveOptions options_;
 };
 
 SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options) {

@@ -22,11 +22,20 @@
 
 namespace ocplab {
 
-/// Solves `problem` as `options` say.  Invalid options throw InvalidInput before any work;
-/// a solver failure is a status in the result, never an exception.  With refinement the loop
-/// stops when max e_k < tolerance, after max_iterations mesh updates, when a solve does not
-/// succeed, or when the next mesh would exceed max_intervals.
+/// Solves `problem` as `options` say and judges the solution (SolveResult::verdict()).
+/// Invalid options and a mesh whose NLP would not fit in memory throw InvalidInput before any
+/// work; a solver failure is a status in the result, never an exception.  With refinement the
+/// loop stops when max e_k < tolerance, after max_iterations mesh updates, when a solve does
+/// not converge, at the deadline, or when the next mesh would exceed max_intervals; the
+/// result is the latest verified solve, else the converged one with the least verification
+/// error, else the failed one, so that refinement never makes a solution worse
+/// (SolveResult::refinement_note() says which was kept and why the loop ended).
 SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options = {});
+
+/// Throws InvalidInput (field "mesh", with the estimate) when the NLP of the first mesh of
+/// `options` would not fit in options.memory_limit_bytes (transcriptions/nlp_size.h), before
+/// anything is allocated; Solve checks every mesh of its loop the same way.
+void CheckNlpFits(const Problem& problem, const SolveOptions& options);
 
 /// The problem of model M (automatic differentiation, core/autodiff_problem.h) under `name`,
 /// with `values` reported as its parameters.

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <stdexcept>
 
 #include "ocplab/core/error.h"
 
@@ -32,6 +33,9 @@ nlohmann::json ToJson(const SolveResult& outcome) {
                         : "limited-memory";
   json["status"] = std::string(solvers::ToString(result.status));
   json["message"] = result.message;
+  json["verdict"] = {{"verified", outcome.verdict().verified},
+                     {"reason", outcome.verdict().reason},
+                     {"tolerance", outcome.verdict().tolerance}};
   json["objective"] = Number(result.objective);
   json["objective_minimised"] = outcome.objective_minimised();
   if (setup.reference && outcome.objective_minimised()) {
@@ -44,7 +48,7 @@ nlohmann::json ToJson(const SolveResult& outcome) {
   } else {
     json["reference"] = nullptr;
   }
-  json["iterations"] = result.iterations;
+  json["iterations"] = outcome.total_iterations();
   // A warm start's time counts in the total and the setup.
   const double warm_seconds = outcome.times().warm_start;
   if (outcome.warm_start_result()) {
@@ -67,12 +71,32 @@ nlohmann::json ToJson(const SolveResult& outcome) {
                  {"constraints", nlp.num_constraints()},
                  {"jacobian_nonzeros", nlp.jacobian_pattern().nonzeros()},
                  {"hessian_nonzeros", nlp.hessian_pattern().nonzeros()}};
-  json["max_constraint_violation"] = Number(result.max_constraint_violation);
+  json["max_constraint_violation_scaled"] = Number(result.max_constraint_violation);
+  json["max_constraint_violation_problem_units"] = Number(outcome.max_violation_problem_units());
   const VerificationReport& v = outcome.verification();
+  nlohmann::json state_errors = nlohmann::json::array();
+  for (const StateError& e : v.state_errors) {
+    state_errors.push_back({{"state", e.name},
+                            {"error", Number(e.error)},
+                            {"absolute_error", Number(e.absolute_error)},
+                            {"time", Number(e.time)},
+                            {"scale", Number(e.scale)}});
+  }
+  nlohmann::json propagated = nlohmann::json::object();
+  for (size_t i = 0; i < v.propagated_final_state.size() && i < setup.state_names.size(); ++i) {
+    propagated[setup.state_names[i]] = Number(v.propagated_final_state[i]);
+  }
   json["verification"] = {{"integrator", v.integrator},
                           {"max_relative_state_error", Number(v.max_relative_state_error)},
+                          {"worst_state", v.state_errors.empty()
+                                              ? nlohmann::json(nullptr)
+                                              : nlohmann::json(v.state_errors[v.worst_state].name)},
+                          {"state_errors", state_errors},
                           {"max_path_violation", Number(v.max_path_violation)},
+                          {"max_interpolation_overshoot", Number(v.max_interpolation_overshoot)},
                           {"max_boundary_violation", Number(v.max_boundary_violation)},
+                          {"propagated_final_state", propagated},
+                          {"complete", v.complete},
                           {"samples", v.samples}};
   nlohmann::json parameters = nlohmann::json::object();
   const ParameterValues& values = outcome.problem().parameters();
@@ -88,12 +112,16 @@ nlohmann::json ToJson(const SolveResult& outcome) {
   // Only with refinement (--mesh-tol): the final mesh and every solve of the loop.
   if (!outcome.mesh_history().empty()) {
     const MeshIteration& last = outcome.mesh_history().back();
+    const MeshIteration& kept = outcome.mesh_history()[outcome.kept_iteration()];
     json["mesh"] = {{"iterations", last.iteration},
-                    {"intervals", last.intervals},
-                    {"nodes", last.nodes},
-                    {"estimated_error", Number(last.estimated_error)},
+                    {"kept_iteration", kept.iteration},
+                    {"intervals", kept.intervals},
+                    {"nodes", kept.nodes},
+                    {"estimated_error", Number(kept.estimated_error)},
                     {"tolerance", outcome.options().refinement->tolerance},
-                    {"converged", last.estimated_error < outcome.options().refinement->tolerance},
+                    {"converged", kept.estimated_error < outcome.options().refinement->tolerance},
+                    {"solver_iterations", kept.solver_iterations},
+                    {"note", outcome.refinement_note()},
                     {"total_s", outcome.times().refinement}};
     nlohmann::json history = nlohmann::json::array();
     for (const MeshIteration& step : outcome.mesh_history()) {
@@ -104,6 +132,8 @@ nlohmann::json ToJson(const SolveResult& outcome) {
                          {"objective", Number(step.objective)},
                          {"status", step.status},
                          {"solver_iterations", step.solver_iterations},
+                         {"verification_error", Number(step.verification_error)},
+                         {"verified", step.verified},
                          {"time_s", step.seconds}});
     }
     json["mesh_history"] = history;
@@ -122,26 +152,38 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
     out << " x " << outcome.options().nodes << " nodes";
   }
   out << " | " << outcome.options().solver->name() << "\n";
-  out << "  status      " << solvers::ToString(result.status) << " after " << result.iterations
-      << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
+  out << "  verdict     " << (outcome.verdict().verified ? "verified: " : "UNVERIFIED: ")
+      << outcome.verdict().reason << "\n";
+  out << "  status      " << solvers::ToString(result.status) << " after "
+      << outcome.total_iterations() << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
   out << "  objective   " << result.objective;
   if (!outcome.objective_minimised()) {
     out << "   (not minimised: " << outcome.options().solver->name() << " seeks a feasible point only)";
   } else if (setup.reference) {
     const double error = std::abs(result.objective - setup.reference->objective);
-    out << "   reference " << setup.reference->objective << "   relative error "
-        << std::setprecision(3) << error / std::abs(setup.reference->objective)
-        << std::setprecision(10) << "\n              (" << setup.reference->source << ")";
+    out << "   reference " << setup.reference->objective << std::setprecision(3);
+    if (setup.reference->objective != 0.0) {
+      out << "   relative error " << error / std::abs(setup.reference->objective);
+    } else {
+      out << "   absolute error " << error;
+    }
+    out << std::setprecision(10) << "\n              (" << setup.reference->source << ")";
   }
   out << "\n";
   out << std::setprecision(3);
-  out << "  verified    state error " << outcome.verification().max_relative_state_error
-      << " (relative, " << outcome.verification().integrator << "), path violation "
-      << outcome.verification().max_path_violation << ", boundary violation "
-      << outcome.verification().max_boundary_violation << "\n";
+  const VerificationReport& v = outcome.verification();
+  out << "  verified    state error " << v.max_relative_state_error;
+  if (!v.state_errors.empty()) {
+    const StateError& worst = v.state_errors[v.worst_state];
+    out << " (" << worst.name << " at t = " << worst.time << ")";
+  }
+  out << ", path violation at the nodes " << v.max_path_violation
+      << ", interpolation overshoot " << v.max_interpolation_overshoot
+      << ", boundary violation " << v.max_boundary_violation << " (" << v.integrator << ")\n";
   out << "  NLP         " << outcome.nlp().num_variables() << " variables, "
       << outcome.nlp().num_constraints() << " constraints, max violation "
-      << result.max_constraint_violation << "\n";
+      << result.max_constraint_violation << " (scaled), "
+      << outcome.max_violation_problem_units() << " (problem units)\n";
   const double warm_seconds = outcome.times().warm_start;
   if (outcome.warm_start_result()) {
     out << "  warm start  ceres: "
@@ -155,10 +197,12 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
       << result.times.evaluation << ", solver " << result.times.solver << ")\n";
   if (!outcome.mesh_history().empty()) {
     const MeshIteration& last = outcome.mesh_history().back();
-    out << "  mesh        " << last.iteration << " refinements, " << last.intervals
-        << " intervals, " << last.nodes << " nodes, estimated error " << last.estimated_error
-        << " (tolerance " << outcome.options().refinement->tolerance << "), "
-        << outcome.times().refinement << " s in all\n";
+    const MeshIteration& kept = outcome.mesh_history()[outcome.kept_iteration()];
+    out << "  mesh        " << last.iteration << " refinements, kept mesh " << kept.iteration
+        << ": " << kept.intervals << " intervals, " << kept.nodes << " nodes, estimated error "
+        << kept.estimated_error << " (tolerance " << outcome.options().refinement->tolerance
+        << "), " << outcome.times().refinement << " s in all; " << outcome.refinement_note()
+        << "\n";
   }
   for (const auto& d : outcome.derived()) {
     out << "  " << d.name << " = " << std::setprecision(10) << d.value << "\n";
@@ -188,6 +232,9 @@ void WriteOutputs(const SolveResult& outcome, const std::string& directory) {
   }
   std::ofstream json(std::filesystem::path(directory) / "solution.json");
   json << ToJson(outcome).dump(2) << "\n";
+  csv.flush();
+  json.flush();
+  if (!csv || !json) throw OutputError("--out " + directory + ": writing the files failed");
 }
 
 }  // namespace ocplab

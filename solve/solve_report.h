@@ -10,8 +10,10 @@
 
 namespace ocplab {
 
-/// problem, transcription, solver, nodes, status, objective, reference, iterations, time_s,
-/// nlp, max_constraint_violation, verification, parameters, derived.
+/// problem, transcription, solver, nodes, status, message, verdict, objective, reference,
+/// iterations (every solve's), time_s, nlp, max_constraint_violation_scaled and
+/// _problem_units, verification (with state_errors), parameters, derived; with refinement
+/// mesh and mesh_history.  No NaN or infinity: such numbers are null.
 nlohmann::json ToJson(const SolveResult& outcome);
 
 /// A few lines for a person: status, objective beside the reference, verification, times.

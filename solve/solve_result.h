@@ -13,6 +13,7 @@
 #include "ocplab/core/verification.h"
 #include "ocplab/solve/mesh_refinement.h"
 #include "ocplab/solve/solve_options.h"
+#include "ocplab/solve/verdict.h"
 #include "ocplab/solvers/solver.h"
 #include "ocplab/transcriptions/mesh.h"
 #include "ocplab/transcriptions/transcription.h"
@@ -45,15 +46,27 @@ class SolveResult {
   const transcriptions::TranscribedNlp& nlp() const { return *nlp_; }
   const Trajectory& trajectory() const { return trajectory_; }
   const VerificationReport& verification() const { return verification_; }
+  /// Whether the solution is verified (solve/verdict.h), and why.
+  const Verdict& verdict() const { return verdict_; }
+  /// The final point's largest violation of the NLP's constraints and variable bounds in
+  /// the problem's units (defects in state units, bounds in the variables' units); the
+  /// scaled NLP's own is solver_result().max_constraint_violation, the one the solver met.
+  double max_violation_problem_units() const { return violation_problem_units_; }
+  /// Solver iterations of every solve (with refinement, the sum over the loop).
+  int total_iterations() const { return total_iterations_; }
   const std::vector<DerivedValue>& derived() const { return derived_; }
   /// With a feasibility warm start: the solve whose final point started solver_result().
   const std::optional<solvers::SolverResult>& warm_start_result() const { return warm_start_; }
   const SolveTimes& times() const { return times_; }
 
-  /// With refinement only: every solve of the loop, the last being this result, and the
-  /// final per-interval error estimates e_k.
+  /// With refinement only: every solve of the loop and the per-interval error estimates e_k
+  /// of this result's mesh.
   const std::vector<MeshIteration>& mesh_history() const { return mesh_history_; }
   const std::vector<double>& interval_errors() const { return interval_errors_; }
+  /// With refinement: the iteration of mesh_history() this result is (the best solve when a
+  /// later one failed or verified worse), and why the loop ended.
+  int kept_iteration() const { return kept_iteration_; }
+  const std::string& refinement_note() const { return refinement_note_; }
 
  private:
   friend class SolveRun;
@@ -66,10 +79,15 @@ class SolveResult {
   std::optional<solvers::SolverResult> warm_start_;
   Trajectory trajectory_;
   VerificationReport verification_;
+  Verdict verdict_;
+  double violation_problem_units_ = 0.0;
+  int total_iterations_ = 0;
   std::vector<DerivedValue> derived_;
   SolveTimes times_;
   std::vector<MeshIteration> mesh_history_;
   std::vector<double> interval_errors_;
+  int kept_iteration_ = 0;
+  std::string refinement_note_;
 };
 
 }  // namespace ocplab

@@ -262,7 +262,7 @@ SolverResult CeresLeastSquaresSolver::DoSolve(const Nlp& nlp, const SolverOption
   solver_options.use_nonmonotonic_steps = true;  // over the kinks of the distances
   solver_options.logging_type =
       options.verbosity > 0 ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
-  solver_options.minimizer_progress_to_stdout = options.verbosity > 0;
+  solver_options.minimizer_progress_to_stdout = false;  // stdout carries results; glog: stderr
 
   SolverResult result;
   std::vector<double> c(m);

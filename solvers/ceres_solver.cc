@@ -301,7 +301,7 @@ SolverResult CeresSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
   solver_options.max_solver_time_in_seconds = options.max_seconds;
   solver_options.logging_type =
       options.verbosity > 0 ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
-  solver_options.minimizer_progress_to_stdout = options.verbosity > 0;
+  solver_options.minimizer_progress_to_stdout = false;  // stdout carries results; glog: stderr
   // Non-monotonic steps (Conn, Gould and Toint, Trust-Region Methods, SIAM 2000, sec. 10.1)
   // ride over the kinks of the distance residuals: measured at 20 intervals, goddard with
   // Hermite-Simpson stalled at violation 8e-5 after 1232 monotonic iterations and became

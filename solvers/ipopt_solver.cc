@@ -91,12 +91,16 @@ void CheckDimensions(const Nlp& nlp) {
 class TnlpAdapter final : public Ipopt::TNLP {
  public:
   TnlpAdapter(NlpEvaluator& evaluator, bool exact_hessian, Clock::time_point start,
-              SolverResult& result)
+              const SolverOptions& options, SolverResult& result)
       : evaluator_(evaluator),
         nlp_(evaluator.nlp()),
         exact_hessian_(exact_hessian),
         start_(start),
+        options_(options),
         result_(result) {}
+
+  /// True when the wall-clock limit (options.max_seconds) stopped Ipopt.
+  bool timed_out() const { return timed_out_; }
 
   /// Seconds from `start` to Ipopt's first evaluation, if there was one.
   std::optional<double> setup_seconds() const { return setup_seconds_; }
@@ -178,11 +182,20 @@ class TnlpAdapter final : public Ipopt::TNLP {
     });
   }
 
-  /// Stops Ipopt (User_Requested_Stop) once a callback has caught an exception.
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+  /// Reports progress; stops Ipopt (User_Requested_Stop) once a callback has caught an
+  /// exception or the wall-clock limit has passed (Ipopt 3.11 limits CPU time only).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iteration, Number objective,
+                             Number infeasibility, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    return !failure_;
+    if (options_.progress) {
+      Guard([&] {
+        options_.progress({iteration, objective, infeasibility, SecondsSince(start_)});
+        return true;
+      });
+    }
+    timed_out_ = SecondsSince(start_) > options_.max_seconds;
+    return !failure_ && !timed_out_;
   }
 
  private:
@@ -216,7 +229,9 @@ class TnlpAdapter final : public Ipopt::TNLP {
   const Nlp& nlp_;
   const bool exact_hessian_;
   const Clock::time_point start_;
+  const SolverOptions& options_;
   SolverResult& result_;
+  bool timed_out_ = false;
   std::optional<double> setup_seconds_;
   std::exception_ptr failure_;
 };
@@ -252,9 +267,11 @@ SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
   result.x = nlp.initial_point();
   const bool exact_hessian = options.exact_hessian && nlp.has_hessian();
   const Ipopt::SmartPtr<TnlpAdapter> adapter =
-      new TnlpAdapter(evaluator, exact_hessian, start, result);
+      new TnlpAdapter(evaluator, exact_hessian, start, options, result);
 
-  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication();
+  // Ipopt's log goes to stderr (stdout carries the results), at print_level.
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  app->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
   Ipopt::OptionsList& ipopt_options = *app->Options();
   const bool options_accepted =
       ipopt_options.SetNumericValue("tol", options.tolerance) &&
@@ -266,6 +283,11 @@ SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
       ipopt_options.SetStringValue("hessian_approximation",
                                    exact_hessian ? "exact" : "limited-memory") &&
       ipopt_options.SetStringValue("mu_strategy", "adaptive") &&
+      // The point Ipopt converged on, not its projection onto the unrelaxed bounds: the
+      // projection moves a node by up to bound_relax_factor |bound| (1e-8 relative), which on
+      // leo-altitude (a flight-path-angle defect row scaled by 1/1e-5) made the returned
+      // point violate a defect by 3e-3 where Ipopt had converged to 2e-9.
+      ipopt_options.SetStringValue("honor_original_bounds", "no") &&
       ipopt_options.SetStringValue("linear_solver", "mumps") &&
       // Approximate minimum degree ordering: on the banded KKT systems of collocation it
       // halved MUMPS' time against Ipopt's automatic choice (Bryson-Denham, Hermite-Simpson,
@@ -277,8 +299,9 @@ SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
   adapter->RethrowFailure();
 
-  result.status = MapIpoptStatus(status);
-  result.message = "Ipopt: " + std::string(StatusName(status));
+  result.status = adapter->timed_out() ? SolverStatus::kTimeLimit : MapIpoptStatus(status);
+  result.message = "Ipopt: " + std::string(StatusName(status)) +
+                   (adapter->timed_out() ? " at the wall-clock limit" : "");
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   result.times.setup = adapter->setup_seconds().value_or(SecondsSince(start));
   return result;

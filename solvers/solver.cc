@@ -61,6 +61,12 @@ std::string CapabilityMismatch(const Nlp& nlp, const SolverCapabilities& can) {
     return "the NLP has " + std::to_string(inequalities) +
            " inequality constraints and this solver accepts none";
   }
+  if (equalities > nlp.num_variables()) {
+    return "the NLP has " + std::to_string(equalities) + " equality constraints for " +
+           std::to_string(nlp.num_variables()) +
+           " variables (fewer degrees of freedom than equations; refine the mesh differently "
+           "or use another transcription)";
+  }
   if (can.needs_residual_objective && nlp.num_residuals() == 0) {
     return "its objective is not stated as a sum of squares (no residual form, core/nlp.h), and "
            "this least-squares solver minimises only such objectives (a collocation "

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -17,6 +18,14 @@
 
 namespace ocplab::solvers {
 
+/// A solver's state after one of its iterations, for progress reports.
+struct SolverProgress {
+  int iteration = 0;
+  double objective = 0.0;
+  double infeasibility = 0.0;  ///< The solver's own (scaled) constraint violation.
+  double seconds = 0.0;        ///< Since the solve started.
+};
+
 /// Options every solver takes; each adapter maps them to its own.
 struct SolverOptions {
   double tolerance = 1e-8;          ///< Optimality (dual infeasibility) tolerance, relative.
@@ -25,6 +34,8 @@ struct SolverOptions {
   double max_seconds = 600.0;       ///< Time limit of the solve (Ipopt 3.11 counts CPU time).
   bool exact_hessian = true;        ///< False: the solver's quasi-Newton approximation.
   int verbosity = 0;                ///< 0 silent; higher values pass the solver's own output.
+  /// Set: called after every iteration (Ipopt); must not throw.
+  std::function<void(const SolverProgress&)> progress;
 
   /// Throws InvalidInput naming the first field out of range.
   void Validate() const;

@@ -525,6 +525,7 @@ Trajectory CollocationProgram::Recover(std::span<const double> x,
   trajectory.nodes.times = solution.times;
   trajectory.nodes.states = solution.states;
   trajectory.nodes.controls = solution.controls;
+  trajectory.nodes.enforced = scheme_.path;
   scheme_.interpolate(scheme_, solution, trajectory);
   if (static_cast<int>(multipliers.size()) == num_constraints()) {
     trajectory.nodes.costates = Eigen::MatrixXd::Zero(n, nx_);

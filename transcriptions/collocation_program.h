@@ -45,6 +45,8 @@ class CollocationProgram final : public TranscribedNlp {
   Trajectory Recover(std::span<const double> x,
                      std::span<const double> multipliers = {}) const override;
   std::unique_ptr<NlpWorkspace> MakeWorkspace() const override;
+  const Eigen::VectorXd& variable_scales() const override { return layout_.scale(); }
+  const Eigen::VectorXd& constraint_scales() const override { return constraint_scale_; }
 
   const CollocationScheme& scheme() const { return scheme_; }
 

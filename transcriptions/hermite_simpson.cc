@@ -67,4 +67,11 @@ CollocationScheme HermiteSimpson::Scheme(const Mesh& mesh) const {
   return scheme;
 }
 
+SchemeShape HermiteSimpson::Shape(const Mesh& mesh) const {
+  const double k = mesh.intervals();
+  return {.nodes = 2 * k + 1, .evaluated = 2 * k + 1, .defect_rows = 2 * k,
+          .state_coefficients = 5 * k, .rate_coefficients = 5 * k, .largest_interval = 3,
+          .block_sum_squares = 9 * k};
+}
+
 }  // namespace ocplab::transcriptions

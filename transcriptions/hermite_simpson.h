@@ -20,6 +20,7 @@ class HermiteSimpson final : public CollocationTranscription {
   }
   int order() const override { return 4; }
   CollocationScheme Scheme(const Mesh& mesh) const override;
+  SchemeShape Shape(const Mesh& mesh) const override;
 };
 
 }  // namespace ocplab::transcriptions

@@ -1,5 +1,7 @@
 #include "ocplab/transcriptions/legendre_gauss_lobatto.h"
 
+#include <algorithm>
+
 #include "ocplab/core/lagrange_interpolation.h"
 #include "ocplab/core/nlp.h"  // AsSpan
 #include "ocplab/transcriptions/legendre_points.h"
@@ -49,6 +51,22 @@ CollocationScheme LobattoPseudospectral::Scheme(const Mesh& mesh) const {
   scheme.path = scheme.evaluated;
   scheme.interpolate = Interpolate;
   return scheme;
+}
+
+SchemeShape LobattoPseudospectral::Shape(const Mesh& mesh) const {
+  SchemeShape shape;
+  shape.nodes = 1;
+  for (const int degree : mesh.degrees) {
+    const double n = degree;
+    shape.nodes += n - 1;
+    shape.defect_rows += n;
+    shape.state_coefficients += n * n;
+    shape.rate_coefficients += n;
+    shape.largest_interval = std::max(shape.largest_interval, n);
+    shape.block_sum_squares += n * n;
+  }
+  shape.evaluated = shape.nodes;
+  return shape;
 }
 
 }  // namespace ocplab::transcriptions

@@ -29,6 +29,7 @@
 #pragma once
 
 #include "ocplab/transcriptions/collocation_transcription.h"
+#include "ocplab/transcriptions/legendre_points.h"
 
 namespace ocplab::transcriptions {
 
@@ -42,7 +43,9 @@ class LobattoPseudospectral final : public CollocationTranscription {
     return "Legendre-Gauss-Lobatto pseudospectral (--nodes per interval, --segments intervals)";
   }
   int minimum_degree() const override { return 3; }
+  int maximum_degree() const override { return kMaxCollocationPoints; }
   CollocationScheme Scheme(const Mesh& mesh) const override;
+  SchemeShape Shape(const Mesh& mesh) const override;
 };
 
 }  // namespace ocplab::transcriptions

@@ -1,5 +1,6 @@
 #include "ocplab/transcriptions/legendre_gauss_radau.h"
 
+#include <algorithm>
 #include <span>
 #include <utility>
 
@@ -56,6 +57,22 @@ CollocationScheme RadauPseudospectral::Scheme(const Mesh& mesh) const {
   scheme.path = scheme.evaluated;
   scheme.interpolate = Interpolate;
   return scheme;
+}
+
+SchemeShape RadauPseudospectral::Shape(const Mesh& mesh) const {
+  SchemeShape shape;
+  shape.nodes = 1;
+  for (const int degree : mesh.degrees) {
+    const double n = degree;
+    shape.nodes += n;
+    shape.evaluated += n;
+    shape.defect_rows += n;
+    shape.state_coefficients += n * (n + 1);
+    shape.rate_coefficients += n;
+    shape.largest_interval = std::max(shape.largest_interval, n + 1);
+    shape.block_sum_squares += (n + 1) * (n + 1);
+  }
+  return shape;
 }
 
 }  // namespace ocplab::transcriptions

@@ -7,6 +7,9 @@
 
 namespace ocplab::transcriptions {
 
+/// Most intervals of a mesh.
+inline constexpr int kMaxMeshIntervals = 100000;
+
 struct Mesh {
   std::vector<double> breaks;
   std::vector<int> degrees;  ///< Nodes per interval; empty for local methods.
@@ -14,9 +17,10 @@ struct Mesh {
   /// K equal intervals, each with `nodes_per_interval` nodes (0: local method).
   static Mesh Uniform(int intervals, int nodes_per_interval = 0);
   int intervals() const { return static_cast<int>(breaks.size()) - 1; }
-  /// Throws InvalidInput unless the breaks increase strictly from 0 to 1 and the degrees
-  /// (if any) are one per interval and at least `minimum_degree`.
-  void Validate(int minimum_degree) const;
+  /// Throws InvalidInput unless there are 1 to kMaxMeshIntervals intervals, the breaks
+  /// increase strictly from 0 to 1 and the degrees (if any) are one per interval in
+  /// [minimum_degree, maximum_degree].
+  void Validate(int minimum_degree, int maximum_degree) const;
 };
 
 }  // namespace ocplab::transcriptions

@@ -503,6 +503,20 @@ std::string MultipleShooting::specification() const {
                                                                   : ":control=linear");
 }
 
+NlpSizeEstimate MultipleShooting::EstimateSize(const Dimensions& dims, const Mesh& mesh) const {
+  const double k = mesh.intervals(), nx = dims.states, nu = dims.controls, np = dims.parameters;
+  const double controls = options_.control == ShootingControl::kPiecewiseLinear ? k + 1 : k;
+  NlpSizeEstimate size;
+  size.variables = (k + 1) * nx + controls * nu + np + 2;
+  size.constraints = k * nx + (k + 1) * dims.path + dims.boundary;
+  // Each continuity row depends on its interval's states, controls, parameters and times.
+  size.jacobian_nonzeros = k * nx * (2 * nx + 2 * nu + np + 2) +
+                           (k + 1) * dims.path * (nx + nu + np + 2) +
+                           dims.boundary * (2 * nx + np + 2);
+  size.factor_bytes = 8.0 * 20.0 * (2 * nx + nu) * (size.variables + size.constraints);
+  return size;
+}
+
 std::unique_ptr<TranscribedNlp> MultipleShooting::DoTranscribe(const Problem& problem,
                                                                const Mesh& mesh) const {
   return std::make_unique<MultipleShootingProgram>(problem, mesh, options_);

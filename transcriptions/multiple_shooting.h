@@ -88,6 +88,8 @@ class MultipleShootingProgram final : public TranscribedNlp {
   Trajectory Recover(std::span<const double> x,
                      std::span<const double> multipliers = {}) const override;
   std::unique_ptr<NlpWorkspace> MakeWorkspace() const override;
+  const Eigen::VectorXd& variable_scales() const override { return layout_.scale(); }
+  const Eigen::VectorXd& constraint_scales() const override { return constraint_scale_; }
 
   int intervals() const { return static_cast<int>(tau_.size()) - 1; }
   const MultipleShootingOptions& options() const { return options_; }
@@ -172,6 +174,7 @@ class MultipleShooting final : public Transcription {
     return options_.control == ShootingControl::kPiecewiseConstant ? 1 : 2;
   }
   const MultipleShootingOptions& options() const { return options_; }
+  NlpSizeEstimate EstimateSize(const Dimensions& dims, const Mesh& mesh) const override;
 
  protected:
   std::unique_ptr<TranscribedNlp> DoTranscribe(const Problem& problem,

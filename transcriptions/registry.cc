@@ -1,6 +1,7 @@
 #include "ocplab/transcriptions/registry.h"
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/number_text.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
 #include "ocplab/transcriptions/legendre_gauss_lobatto.h"
 #include "ocplab/transcriptions/legendre_gauss_radau.h"
@@ -23,17 +24,8 @@ std::vector<std::string> SplitSpecification(const std::string& specification) {
 }
 
 int ParseSubsteps(const std::string& value) {
-  size_t used = 0;
-  int substeps = 0;
-  try {
-    substeps = std::stoi(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || value.empty() || substeps < 1 || substeps > 1000) {
-    throw InvalidInput("multiple-shooting substeps", value, "an integer in [1, 1000]");
-  }
-  return substeps;
+  return static_cast<int>(
+      ParseInteger("multiple-shooting substeps", value, 1, 1000, "an integer in [1, 1000]"));
 }
 
 }  // namespace

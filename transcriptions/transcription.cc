@@ -17,7 +17,7 @@ Mesh Transcription::DefaultMesh(int nodes, int segments) const {
 
 std::unique_ptr<TranscribedNlp> Transcription::Transcribe(const Problem& problem,
                                                           const Mesh& mesh) const {
-  mesh.Validate(minimum_degree());
+  mesh.Validate(minimum_degree(), maximum_degree());
   if (minimum_degree() > 0 && mesh.degrees.empty()) {
     throw InvalidInput("mesh degrees", "none",
                        std::string(name()) + " needs the number of nodes of each interval");

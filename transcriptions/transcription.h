@@ -11,6 +11,7 @@
 #include "ocplab/core/problem.h"
 #include "ocplab/core/trajectory.h"
 #include "ocplab/transcriptions/mesh.h"
+#include "ocplab/transcriptions/nlp_size.h"
 
 namespace ocplab::transcriptions {
 
@@ -29,6 +30,12 @@ class TranscribedNlp : public Nlp {
   /// Replaces the starting point by `guess` sampled as the problem's own guess is (a warm
   /// start, e.g. from the solution on a previous mesh).
   void StartFrom(const InitialGuess& guess) { SetInitialPoint(InitialPointFrom(guess)); }
+
+  /// The NLP's scaling: variable c is the problem's quantity divided by variable_scales()[c]
+  /// and constraint row r the problem's row (defect, path or boundary) times
+  /// constraint_scales()[r].
+  virtual const Eigen::VectorXd& variable_scales() const = 0;
+  virtual const Eigen::VectorXd& constraint_scales() const = 0;
 
  protected:
   /// The NLP point (scaled) of `guess`.
@@ -50,6 +57,17 @@ class Transcription {
   virtual std::string specification() const { return std::string(name()); }
   /// Smallest number of nodes per interval the method accepts (0: local method).
   virtual int minimum_degree() const { return 0; }
+  /// Largest number of nodes per interval the method accepts (0: local method).
+  virtual int maximum_degree() const { return 0; }
+  /// The `--nodes` values the method accepts: [1, kMaxMeshIntervals] intervals of a local
+  /// method, [minimum_degree, maximum_degree] nodes per interval of a pseudospectral one.
+  int min_nodes() const { return minimum_degree() > 0 ? minimum_degree() : 1; }
+  int max_nodes() const { return minimum_degree() > 0 ? maximum_degree() : kMaxMeshIntervals; }
+  /// The `--segments` values: 1 for a local method, [1, kMaxMeshIntervals] otherwise.
+  int max_segments() const { return minimum_degree() > 0 ? kMaxMeshIntervals : 1; }
+  /// The size of the NLP that Transcribe(problem, mesh) would build, by arithmetic only
+  /// (transcriptions/nlp_size.h); `mesh` must be valid.
+  virtual NlpSizeEstimate EstimateSize(const Dimensions& dims, const Mesh& mesh) const = 0;
   /// Algebraic order p of a local method (the global error falls as h^p), which mesh
   /// refinement uses to size a split; 0 for a pseudospectral method, whose error falls
   /// exponentially with the number of nodes of an interval.

@@ -43,4 +43,10 @@ CollocationScheme Trapezoidal::Scheme(const Mesh& mesh) const {
   return scheme;
 }
 
+SchemeShape Trapezoidal::Shape(const Mesh& mesh) const {
+  const double k = mesh.intervals();
+  return {.nodes = k + 1, .evaluated = k + 1, .defect_rows = k, .state_coefficients = 2 * k,
+          .rate_coefficients = 2 * k, .largest_interval = 2, .block_sum_squares = 4 * k};
+}
+
 }  // namespace ocplab::transcriptions

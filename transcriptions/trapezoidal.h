@@ -17,6 +17,7 @@ class Trapezoidal final : public CollocationTranscription {
   }
   int order() const override { return 2; }
   CollocationScheme Scheme(const Mesh& mesh) const override;
+  SchemeShape Shape(const Mesh& mesh) const override;
 };
 
 }  // namespace ocplab::transcriptions

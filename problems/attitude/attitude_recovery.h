@@ -69,6 +69,10 @@ class AttitudeRecovery {
                                        {final_.begin(), final_.end()}, {0.7, 0.7, 0.7, 0.7},
                                        {0.7, 0.7, 0.7, 0.7});
     setup.scales.states = {0.1, 0.1, 0.1, 0.005, 0.005, 0.005};
+    // Verification: the angles in radians (the slew moves pitch by 20 deg = 0.35 rad); the
+    // body rates, which start and end near 0, against 0.005 rad/s, the order of the slew's
+    // rate.
+    setup.scales.state_errors = {1.0, 1.0, 1.0, 0.005, 0.005, 0.005};
     setup.scales.time = 100.0;
     setup.scales.objective = 100.0;
     return setup;

@@ -81,8 +81,10 @@ class LeoAltitude {
                             "reference altitude h_ref (Kennewell model valid 180-500 km)"),
         ParameterSpec::Choice("solar", {"max", "mean", "min"}, "max",
                               "solar activity level (calibrated F10.7, Ap)"),
-        ParameterSpec::Real("f107", 0.0, 0.0, 400.0, "sfu",
-                            "F10.7 override, 50-400 (0: use the solar level)"),
+        ParameterSpec::Real("f107", 0.0, astro::KennewellAtmosphere::kMinF107,
+                            astro::KennewellAtmosphere::kMaxF107, "sfu",
+                            "F10.7 override of the solar level")
+            .Or(0.0, "use the solar level"),
         ParameterSpec::Real("ap", 15.0, 0.0, 400.0, "", "Ap, used only when f107 > 0"),
         ParameterSpec::Real("period_days", 1.03, 0.05, 30.0, "day", "cycle length tau"),
         ParameterSpec::Real("cd", 3.4, 0.5, 10.0, "", "drag coefficient Cd"),
@@ -127,9 +129,27 @@ class LeoAltitude {
     thrust_max_ = thrust_max_n_ / force_n_;
     drag_ref_ = Drag(r_ref_, v_ref_);
     if (strategy_ == LeoStrategy::kCycle && !(thrust_max_ > drag_ref_)) {
-      throw InvalidInput("--set thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
-                         "more than the drag at the reference orbit, " +
-                             FormatNumber(1e3 * drag_ref_ * force_n_) + " mN");
+      // Name the settings that conflict: the thrust against the drag's inputs that were set.
+      const std::string drag_mn = FormatNumber(1e3 * drag_ref_ * force_n_) + " mN";
+      std::vector<std::string> drag_inputs = {"altitude_km", "solar", "f107", "ap", "cd",
+                                              "area_m2", "mass_kg"};
+      std::vector<std::string> set;
+      for (const auto& name : drag_inputs) {
+        if (values.IsSet(name)) set.push_back(name);
+      }
+      if (values.IsSet("thrust_max_mN") || set.empty()) {
+        throw InvalidInput("--set thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
+                           "more than the drag at the reference orbit, " + drag_mn + ", of " +
+                               values.Describe(set.empty() ? drag_inputs : set));
+      }
+      std::string field, value;
+      for (const auto& name : set) {
+        field += (field.empty() ? "" : ",") + name;
+        value += (value.empty() ? "" : ",") + values.Text(name);
+      }
+      throw InvalidInput("--set " + field, value,
+                         "settings whose drag at the reference orbit (here " + drag_mn +
+                             ") is below " + values.Describe({"thrust_max_mN"}));
     }
   }
 
@@ -182,6 +202,11 @@ class LeoAltitude {
       };
     }
     setup.scales.states = {1.0, 1.0, 1e-5, 1.0, std::max(1.0, MeanMotion() * tau_)};
+    // Verification: r, v and m relative to their values; the flight-path angle, which stays
+    // near 0 (1e-5 rad), absolutely in radians, i.e. as the error of the velocity's direction
+    // relative to the speed (its NLP scale 1e-5 would weigh a 5e-8 rad error as 5e-3); theta
+    // relative to the angle swept (the along-track error relative to the revolutions).
+    setup.scales.state_errors = {1.0, v_ref_, 1.0, 1.0, 1.0};
     setup.scales.controls = {thrust_max_, 1.0};
     setup.scales.time = tau_;
     setup.scales.objective = BaselineObjective();
@@ -329,10 +354,6 @@ class LeoAltitude {
     const double f107 = values.Real("f107");
     if (f107 == 0.0) {
       return astro::KennewellAtmosphere(astro::SolarInputsFromName(values.Choice("solar")));
-    }
-    if (f107 < astro::KennewellAtmosphere::kMinF107) {
-      throw InvalidInput("--set f107", FormatNumber(f107),
-                         "0 (use the solar level) or a number in [50, 400] (sfu)");
     }
     return astro::KennewellAtmosphere(astro::SolarInputs{.f107_sfu = f107, .ap = values.Real("ap")});
   }

@@ -66,6 +66,8 @@ class LeoAltitudeAveraged {
       u[0] = drag;
     };
     setup.scales.controls = {full_.thrust_max()};
+    // Verification: the mean radius and the mass relative to their values (r_ref, m0 = 1).
+    setup.scales.state_errors = {1.0, 1.0};
     setup.scales.time = tau;
     setup.scales.objective = full_.BaselineObjective();
     return setup;

@@ -80,6 +80,9 @@ inline PhaseSetup Brachistochrone::Setup() const {
   setup.guess = InitialGuess::Linear(0.0, 2.0, {0.0, 10.0, 0.0}, {xf_, yf_, speed}, {0.1},
                                      {1.75});
   setup.scales.states = {10.0, 10.0, 10.0};
+  // Verification: positions against the 10 m drop, the speed against its 10 m/s order (x and
+  // v start at 0).
+  setup.scales.state_errors = {10.0, 10.0, 10.0};
   setup.reference = Reference{tf, "cycloid through the end point (Bryson and Ho 1975, sec. 2.7)"};
   return setup;
 }

@@ -33,6 +33,9 @@ class BrysonDenham {
     setup.final_state = Bounds::Fixed({0.0, -1.0});
     setup.control = Bounds::Free(1);
     setup.guess = InitialGuess::Linear(0.0, 1.0, {0.0, 1.0}, {0.0, -1.0}, {-2.0}, {-2.0});
+    // Verification: the position against its bound l, the speed against |v(0)| = 1 (both
+    // pass through 0).
+    setup.scales.state_errors = {l_, 1.0};
     const double optimum = l_ <= 1.0 / 6.0   ? 4.0 / (9.0 * l_)
                            : l_ <= 1.0 / 4.0 ? 8.0 / (27.0 * l_)
                                              : 2.0;

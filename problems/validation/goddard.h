@@ -49,6 +49,9 @@ class Goddard {
       u[0] = thrust;
     };
     setup.scales.states = {1.0, 0.1, 1.0};
+    // Verification: h and m against h0 = m0 = 1, the speed (from 0) against 0.1, the order
+    // of its largest value (0.13).
+    setup.scales.state_errors = {1.0, 0.1, 1.0};
     if (thrust_ratio_ == 3.5 && final_mass_ == 0.6) {
       setup.reference = Reference{-1.01283, "COPS 3.0 (Dolan, More, Munson 2004), problem 10"};
     }

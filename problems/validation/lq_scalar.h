@@ -32,6 +32,8 @@ class LqScalar {
     setup.initial_state = Bounds::Fixed({x0_});
     setup.control = Bounds::Free(1);
     setup.guess = InitialGuess::Linear(0.0, 1.0, {x0_}, {x0_}, {0.0}, {0.0});
+    // Verification: x decays from x0 (as 1/cosh(1) at t = 1); x0 = 0 is judged absolutely.
+    setup.scales.state_errors = {x0_ != 0.0 ? std::abs(x0_) : 1.0};
     setup.reference = Reference{0.5 * std::tanh(1.0) * x0_ * x0_,
                                 "Riccati solution P(t) = tanh(1 - t): J = tanh(1) x0^2 / 2"};
     return setup;

@@ -55,6 +55,9 @@ class OrbitRaising {
     setup.boundary = Bounds::Fixed({0.0});
     setup.guess = InitialGuess::Linear(0.0, tf_, {1.0, 0.0, 0.0, 1.0}, {1.5, 3.0, 0.0, 0.8},
                                        {0.5, 0.85}, {-0.75, 0.65});
+    // Verification: the radius and the speeds against the initial orbit's (r = s = 1), the
+    // radial speed w, which starts and ends at 0, against the same speed unit; theta in rad.
+    setup.scales.state_errors = {1.0, 1.0, 1.0, 1.0};
     if (thrust_ == 0.1405 && mdot_ == 0.0749 && tf_ == 3.32) {
       setup.reference = Reference{-1.5252777, "Bryson and Ho (1975), sec. 2.5: r(tf) = 1.5252777"};
     }

@@ -39,10 +39,11 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
                        "60", "--json"});
   REQUIRE(run.code == 0);
   const auto json = nlohmann::json::parse(run.out);
-  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "objective",
-                            "reference", "iterations", "time_s", "nlp",
-                            "max_constraint_violation", "verification", "parameters",
-                            "derived"}) {
+  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "verdict",
+                            "objective", "reference", "iterations", "time_s", "nlp",
+                            "max_constraint_violation_scaled",
+                            "max_constraint_violation_problem_units", "verification",
+                            "parameters", "derived"}) {
     INFO(field);
     CHECK(json.contains(field));
   }
@@ -61,7 +62,17 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
   CHECK(json["nlp"]["variables"] == 121 * 3);
   CHECK(json["nlp"]["constraints"] == 60 * 2 * 2);
   CHECK(json["verification"]["max_relative_state_error"].get<double>() < 1e-5);
-  CHECK(json["max_constraint_violation"].get<double>() < 1e-8);
+  // Ipopt's bound relaxation, 1e-8 max(1, |l|), is the most the converged point may violate.
+  CHECK(json["max_constraint_violation_scaled"].get<double>() <= 1e-8 * 1.001);
+  CHECK(json["verdict"]["verified"] == true);
+  CHECK(json["verdict"]["tolerance"] == 1e-6);
+  const auto& errors = json["verification"]["state_errors"];
+  REQUIRE(errors.size() == 2);
+  CHECK(errors[0]["state"] == "x");
+  CHECK(errors[1]["state"] == "v");
+  CHECK(json["verification"].contains("max_interpolation_overshoot"));
+  CHECK(json["verification"]["propagated_final_state"]["v"].get<double>() ==
+        Approx(-1.0).margin(1e-5));
 }
 
 TEST_CASE("cli: --set changes a parameter and the reference follows it") {
@@ -102,7 +113,7 @@ TEST_CASE("cli: bad input gives a one-line error naming field and value, exit co
   RequireOneLineError(Cli({"solve", "lq-scalar", "--tol", "nan"}), {"tol", "nan"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--max-iter", "0"}), {"max-iter", "0"});
   RequireOneLineError(Cli({"frobnicate"}), {"command", "frobnicate", "solve"});
-  RequireOneLineError(Cli({}), {"subcommand"});
+  RequireOneLineError(Cli({}), {"command", "list, solve"});
 }
 
 TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a crash") {
@@ -113,9 +124,10 @@ TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a cr
   CHECK(json["iterations"] == 2);
 }
 
-TEST_CASE("cli: validate solves every reference problem beside its optimum") {
+TEST_CASE("cli: validate solves every reference problem beside its optimum, with its verdict") {
   const Run run = Cli({"validate", "--nodes", "100", "--json"});
-  REQUIRE(run.code == 0);
+  // Goddard's interpolated bang-singular-bang thrust leaves its solution unverified: exit 3.
+  REQUIRE(run.code == ocplab::kExitUnverified);
   const auto rows = nlohmann::json::parse(run.out)["validation"];
   REQUIRE(rows.size() == 5);
   for (const auto& row : rows) {
@@ -124,7 +136,11 @@ TEST_CASE("cli: validate solves every reference problem beside its optimum") {
     // Hermite-Simpson at 100 intervals: every reference to 1e-4 relative (Goddard's singular
     // arc and Bryson-Denham's junctions are the least accurate, about 1e-5).
     CHECK(row["reference"]["relative_error"].get<double>() < 1e-4);
+    CHECK(row["verdict"]["verified"] == (row["problem"] != "goddard"));
   }
+  const Run table = Cli({"validate", "--nodes", "100"});
+  CHECK(table.out.find("| verdict |") != std::string::npos);
+  CHECK(table.out.find("| goddard | converged | unverified: state error") != std::string::npos);
 }
 
 TEST_CASE("cli: bench keeps the single-problem form and rejects bad lists with exit code 2") {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ocplab/problems/leo/leo_altitude.h"
 #include "tests/support/registered_problems.h"
 
 namespace ocplab {
@@ -34,6 +35,7 @@ PiecewisePolynomial Sampled(double t0, double tf, int pieces, int samples, int d
   return poly;
 }
 
+/// The trajectory of x and u sampled as Sampled does, its nodes at the sample times.
 Trajectory Build(double t0, double tf, int pieces, int samples, int nx, const Function& x,
                  int nu, const Function& u) {
   Trajectory trajectory;
@@ -41,6 +43,17 @@ Trajectory Build(double t0, double tf, int pieces, int samples, int nx, const Fu
   trajectory.tf = tf;
   trajectory.state = Sampled(t0, tf, pieces, samples, nx, x);
   trajectory.control = Sampled(t0, tf, pieces, samples, nu, u);
+  NodeValues& nodes = trajectory.nodes;
+  const int count = pieces * (samples - 1) + 1;
+  nodes.states.resize(count, nx);
+  nodes.controls.resize(count, nu);
+  for (int j = 0; j < count; ++j) {
+    const double t = j + 1 == count ? tf : t0 + (tf - t0) * j / (count - 1);
+    nodes.times.push_back(t);
+    const std::vector<double> xj = x(t), uj = u(t);
+    for (int i = 0; i < nx; ++i) nodes.states(j, i) = xj[i];
+    for (int i = 0; i < nu; ++i) nodes.controls(j, i) = uj[i];
+  }
   return trajectory;
 }
 
@@ -87,7 +100,9 @@ TEST_CASE("Verify: Bryson-Denham's unconstrained arc exceeds l by 1/4 - 1/9") {
       [](double) { return std::vector<double>{-2.0}; });
   const VerificationReport report = Verify(*problem, trajectory);
   CHECK(report.samples == 10 * 8 + 1);  // 8 parts per piece: t = 1/2 is sample 40
+  // t = 1/2 is a node, so the violation is one at the nodes, and on the dense grid too.
   CHECK(report.max_path_violation == Approx(0.25 - 1.0 / 9.0).epsilon(1e-12));
+  CHECK(report.max_interpolation_overshoot == Approx(0.25 - 1.0 / 9.0).epsilon(1e-12));
   CHECK(report.max_boundary_violation < 1e-12);
   CHECK(report.max_relative_state_error < 1e-10);
 }
@@ -133,6 +148,68 @@ TEST_CASE("Verify: a control outside its bounds is a path violation") {
             [](double) { return std::vector<double>{4.0}; });
   const VerificationReport report = Verify(*problem, trajectory);
   CHECK(report.max_path_violation == Approx(0.5).epsilon(1e-12));
+  CHECK(report.max_interpolation_overshoot == Approx(0.5).epsilon(1e-12));
+}
+
+TEST_CASE("Verify: an interpolated control that overshoots between exact nodes is not a node "
+          "violation") {
+  // Goddard thrust in [0, 3.5], one quadratic piece through (0, 3.5), (0.1, 3.5), (0.2, 0):
+  // every node on the bounds, the polynomial 3.5 - 7 s (s - 1/2) (s = t / 0.2) peaks at
+  // s = 1/4 (a grid sample) with 3.5 + 7/16, as a bang-bang switch between nodes does.
+  const auto problem = test::MakeRegisteredProblem("goddard");
+  Trajectory trajectory =
+      Build(0.0, 0.2, 1, 3, 3, [](double) { return std::vector<double>{1.01, 0.1, 0.8}; }, 1,
+            [](double t) { return std::vector<double>{t < 0.15 ? 3.5 : 0.0}; });
+  const VerificationReport report = Verify(*problem, trajectory);
+  CHECK(report.max_path_violation == 0.0);
+  CHECK(report.max_interpolation_overshoot == Approx(7.0 / 16.0).epsilon(1e-12));
+}
+
+TEST_CASE("Verify: each state's error with its time, scale and the propagated end state") {
+  // lq-scalar with u + delta: x_prop - x = delta t, largest at t = 1, relative to
+  // max(max |x|, e) = max(1, |x0| = 1) = 1.
+  const auto problem = test::MakeRegisteredProblem("lq-scalar");
+  constexpr double kDelta = 1e-3;
+  const Trajectory trajectory =
+      Build(0.0, 1.0, 20, 6, 1, [](double t) { return std::vector<double>{LqState(t)}; }, 1,
+            [](double t) { return std::vector<double>{LqControl(t) + kDelta}; });
+  const VerificationReport report = Verify(*problem, trajectory);
+  REQUIRE(report.state_errors.size() == 1);
+  const StateError& e = report.state_errors[0];
+  CHECK(e.name == "x");
+  CHECK(e.error == Approx(kDelta).epsilon(1e-6));
+  CHECK(e.absolute_error == Approx(kDelta).epsilon(1e-6));
+  CHECK(e.time == Approx(1.0));
+  CHECK(e.scale == Approx(1.0));
+  CHECK(report.worst_state == 0);
+  CHECK(report.complete);
+  REQUIRE(report.propagated_final_state.size() == 1);
+  CHECK(report.propagated_final_state[0] == Approx(LqState(1.0) + kDelta).epsilon(1e-8));
+}
+
+TEST_CASE("Verify: a state's error scale floors its normaliser") {
+  // leo-altitude's circular reference orbit with T = D is an exact solution (r' = v' =
+  // gamma' = 0, problems/leo/leo_altitude.h).  The reported flight-path angle is off by
+  // 1e-7 t / tf rad; its error scale is 1 rad (the velocity's direction), so E_gamma =
+  // 1e-7 at tf, where the NLP scale 1e-5 would have made it 1e-2.
+  ParameterValues values(problems::LeoAltitude::Parameters());
+  const problems::LeoAltitude model(values);
+  const auto problem = test::MakeRegisteredProblem("leo-altitude");
+  REQUIRE(problem->setup().scales.state_errors.at(2) == 1.0);
+  const double r = model.reference_radius(), v = model.reference_speed(), n = model.MeanMotion();
+  const double d = model.reference_drag(), ve = model.exhaust_speed(), tf = model.period();
+  const Trajectory trajectory = Build(
+      0.0, tf, 4, 2, 5,
+      [=](double t) { return std::vector<double>{r, v, 1e-7 * t / tf, 1.0 - d * t / ve, n * t}; },
+      2, [=](double) { return std::vector<double>{d, 0.0}; });
+  const VerificationReport report = Verify(*problem, trajectory);
+  const StateError& gamma = report.state_errors[2];
+  CHECK(gamma.name == "gamma");
+  CHECK(gamma.scale == 1.0);
+  CHECK(gamma.error == Approx(1e-7).epsilon(1e-4));
+  CHECK(gamma.time == Approx(tf));
+  CHECK(report.state_errors[0].error < 1e-10);  // the radius stays on the orbit
+  CHECK(report.worst_state == 2);
 }
 
 }  // namespace

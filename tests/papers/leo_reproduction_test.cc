@@ -36,7 +36,7 @@ TEST_CASE("leo reproduction: lgr, lgl and hermite-simpson agree on the fuel of a
 TEST_CASE("leo reproduction: a mesh too coarse for the tolerance is refined until it holds") {
   LeoReproductionOptions options;
   const LeoMethod coarse{"lgr", 4, 1.0, "circular"};
-  options.verification_tolerance = 1.0;  // accept the first solve as it is
+  options.verification_tolerance = 0.5;  // accept the first solve as it is
   const LeoCaseResult first = SolveLeoCase(kShortCycle, "leo-altitude", coarse, options);
   REQUIRE(first.refinements == 0);
   options.verification_tolerance = 0.1 * first.verification.radius_relative_error;

@@ -69,7 +69,7 @@ TEST_CASE("mesh refinement: RefineMesh splits local intervals and raises pseudos
   const auto raised = ocplab::RefineMesh(ps, {1e-4, 1.0}, 0, options);
   REQUIRE(raised.intervals() == 4);
   CHECK(raised.degrees == std::vector<int>{11, 4, 4, 4});
-  raised.Validate(1);
+  raised.Validate(1, 1000);
 }
 
 TEST_CASE("mesh refinement: bryson-denham with hermite-simpson from 10 intervals") {

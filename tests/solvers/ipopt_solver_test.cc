@@ -129,9 +129,10 @@ TEST_CASE("ipopt_solver: HS71 reaches the published optimum") {
   CHECK(result.message == "Ipopt: Solve_Succeeded");
   CHECK(result.objective == Approx(HockSchittkowski71::kOptimalObjective).margin(1e-6));
   CHECK((result.x - HockSchittkowski71::OptimalPoint()).lpNorm<Eigen::Infinity>() < 1e-6);
-  // Ipopt relaxes the bounds by bound_relax_factor = 1e-8 and projects x back onto them at
-  // the end; the shift of x1 by up to 1e-8 moves c2 = |x|^2 by 2e-8.
-  CHECK(result.max_constraint_violation < 1e-7);
+  // Ipopt relaxes every bound by bound_relax_factor max(1, |bound|) = 1e-8 max(1, |bound|)
+  // and returns the point it converged on (honor_original_bounds no): the active c1 >= 25
+  // is met to 1e-8 x 25.
+  CHECK(result.max_constraint_violation <= 1e-8 * 25.0 * (1.0 + 1e-6));
   CHECK(result.iterations > 0);
   CHECK(result.iterations < 50);
 

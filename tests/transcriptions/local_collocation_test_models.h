@@ -155,21 +155,27 @@ inline void CheckLqScalarOrder(const transcriptions::Transcription& method, doub
 struct ReferenceCase {
   std::string name;
   int intervals;
-  double objective_tolerance, state_tolerance, path_tolerance, boundary_tolerance;
+  /// overshoot: the interpolated solution's violation on the dense grid (between nodes).
+  double objective_tolerance, state_tolerance, overshoot_tolerance, boundary_tolerance;
 };
 
-/// Checks each case solved by `method` (Solve, tolerance 1e-8): converged, constraint
-/// violation below 1e-8, |J - J_ref| and the verification report within the case's bounds.
+/// Checks each case solved by `method` (Solve, tolerance 1e-8): converged, constraint and
+/// node violations within Ipopt's bound relaxation, |J - J_ref| and the verification report within the case's bounds.
 inline void CheckReferences(const transcriptions::Transcription& method,
                             const std::vector<ReferenceCase>& cases) {
   for (const ReferenceCase& c : cases) {
     CAPTURE(c.name);
     const Solved s = Solve(method, c.name, c.intervals);
     CHECK(s.result.status == solvers::SolverStatus::kConverged);
-    CHECK(s.result.max_constraint_violation < 1e-8);
+    // At the nodes, at most Ipopt's bound relaxation: it relaxes each bound by
+    // bound_relax_factor max(1, |bound|) = 1e-8 max(1, |bound|) (the largest active bound
+    // here is Goddard's T_max = 3.5) and returns the point it converged on.
+    constexpr double kRelaxation = 1e-8 * 3.5 * 1.001;
+    CHECK(s.result.max_constraint_violation <= kRelaxation);
+    CHECK(s.report.max_path_violation <= kRelaxation);
     CHECK(std::abs(s.error) < c.objective_tolerance);
     CHECK(s.report.max_relative_state_error < c.state_tolerance);
-    CHECK(s.report.max_path_violation < c.path_tolerance);
+    CHECK(s.report.max_interpolation_overshoot < c.overshoot_tolerance);
     CHECK(s.report.max_boundary_violation < c.boundary_tolerance);
   }
 }

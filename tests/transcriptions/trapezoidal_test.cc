@@ -109,12 +109,14 @@ TEST_CASE("Trapezoidal: the validation problems reach their references") {
   //   brachistochrone  50: 8.96e-5 (2.28e-5 at 100),          state error 2.7e-4
   //   orbit-raising   200: 3.19e-5 (1.27e-4 at 100),          state error 3.5e-5
   //   goddard         100: -2.0e-6, below the 6-digit reference's rounding (5e-6) plus the
-  //                         singular arc's slow convergence (-5.7e-6 at 200); state error 2.2e-4
+  //                         singular arc's slow convergence (-5.7e-6 at 200); state error 2.2e-4;
+  //                         the linear control stays within its nodes' values, which lie on
+  //                         T >= 0 relaxed by Ipopt (7.9e-9 below it)
   const std::vector<test::ReferenceCase> cases{
       {"bryson-denham", 100, 5e-3, 1e-3, 2e-6, 1e-12},
       {"brachistochrone", 50, 2e-4, 1e-3, 1e-12, 5e-3},
       {"orbit-raising", 200, 1e-4, 1e-4, 5e-2, 2e-5},
-      {"goddard", 100, 3e-5, 5e-4, 1e-12, 1e-8},
+      {"goddard", 100, 3e-5, 5e-4, 1e-8, 1e-8},
   };
   test::CheckReferences(Trapezoidal(), cases);
 }

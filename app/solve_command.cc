@@ -1,0 +1,175 @@
+#include "ocplab/app/solve_command.h"
+
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "ocplab/app/exit_codes.h"
+#include "ocplab/app/option_values.h"
+#include "ocplab/app/progress.h"
+#include "ocplab/app/time_limit.h"
+#include "ocplab/core/error.h"
+#include "ocplab/solve/output_directory.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/solve/solve_report.h"
+#include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
+
+namespace ocplab::cli {
+namespace {
+
+const RealRange kVerifyToleranceRange{0.0, 1.0, true, true};
+
+/// What the watchdog writes when the command is still running at its limit.
+void WriteTimeLimitOutcome(const std::string& problem, const std::string& transcription,
+                           const std::string& solver, int nodes, int segments, double seconds,
+                           int iterations, double elapsed, bool json, std::ostream& out,
+                           std::ostream& err) {
+  const std::string message = "--max-seconds " + FormatNumber(seconds) +
+                              " reached before the solve could stop (after " +
+                              std::to_string(iterations) + " solver iterations)";
+  if (json) {
+    const nlohmann::json object = {
+        {"problem", problem},
+        {"transcription", transcription},
+        {"solver", solver},
+        {"nodes", nodes},
+        {"segments", segments},
+        {"status", "time_limit"},
+        {"message", message},
+        {"verdict", {{"verified", false}, {"reason", message}, {"tolerance", nullptr}}},
+        {"iterations", iterations},
+        {"time_s", {{"total", elapsed}}}};
+    out << object.dump(2) << "\n";
+  } else {
+    out << problem << " | " << transcription << " | " << solver << "\n  verdict     UNVERIFIED: "
+        << message << "\n  status      time_limit\n";
+  }
+  out.flush();
+  err << "error: " << message << "\n";
+  err.flush();
+}
+
+}  // namespace
+
+CommandSpec SolveCommandSpec() {
+  std::string solvers;
+  for (const auto& name : solvers::SolverNames()) solvers += (solvers.empty() ? "" : ", ") + name;
+  return {
+      "solve",
+      "transcribe and solve a problem, verify the solution and judge it",
+      {{"problem", "problem name (see `ocplab list`)"}},
+      {{"--transcription", "NAME", "transcription, e.g. lgr or multiple-shooting:substeps=4",
+        false, "hermite-simpson"},
+       {"--nodes", "N", NodeRangesText(), false, "100"},
+       {"--segments", "K",
+        "intervals of lgl and lgr: [1, " + std::to_string(transcriptions::kMaxMeshIntervals) +
+            "]; 1 for the local methods",
+        false, "1"},
+       {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
+       {"--tol", "X", "optimality tolerance, " + kToleranceRange.Text(), false, "1e-08"},
+       {"--max-iter", "N", "iteration limit, " + kMaxIterRange.Text(), false, "3000"},
+       {"--max-seconds", "S",
+        "time limit of the whole command (setup, solves, verification), " +
+            kMaxSecondsRange.Text(),
+        false, "600"},
+       {"--set", "NAME=VALUE", "problem parameter (see `ocplab list` for names and ranges)",
+        true, ""},
+       {"--hessian", "KIND", "exact or limited-memory (quasi-Newton)", false, "exact"},
+       {"--verbose", "N", "solver log level on stderr, " + kVerboseRange.Text(), false, "0"},
+       {"--warm-start", "ceres", "start the solver at a feasible point found by Ceres", false,
+        ""},
+       {"--mesh-tol", "X",
+        "refine the mesh until the estimated relative error is below X, " +
+            kToleranceRange.Text(),
+        false, "off"},
+       {"--mesh-iterations", "N", "most mesh refinements, " + kMeshIterationsRange.Text(), false,
+        "8"},
+       {"--verify-tol", "X",
+        "verification tolerance of the verdict (relative state error, violations), " +
+            kVerifyToleranceRange.Text(),
+        false, FormatNumber(kDefaultVerificationTolerance)},
+       {"--accept-acceptable", "", "count Ipopt's acceptable stop as converged when verified",
+        false, ""},
+       {"--json", "", "print one JSON object instead of the summary", false, ""},
+       {"--out", "DIR", "write trajectory.csv and solution.json in DIR", false, ""},
+       {"--quiet", "", "no progress lines on stderr", false, ""}}};
+}
+
+int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                    std::ostream& out, std::ostream& err, const CommandContext& context) {
+  const ProblemEntry& entry = registry.Find(arguments.positionals().front());
+  const std::string specification =
+      arguments.Value("--transcription").value_or("hermite-simpson");
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription(specification);
+  const transcriptions::Transcription& transcription = *options.transcription;
+  options.nodes = NodesOption(arguments, "--nodes", 100, transcription);
+  options.segments = SegmentsOption(arguments, 1, transcription);
+  const std::string solver_name = arguments.Value("--solver").value_or("ipopt");
+  options.solver = solvers::MakeSolver(solver_name);
+  solvers::SolverOptions& solver = options.solver_options;
+  solver.tolerance = RealOption(arguments, "--tol", solver.tolerance, kToleranceRange);
+  solver.max_iterations =
+      IntegerOption(arguments, "--max-iter", solver.max_iterations, kMaxIterRange);
+  solver.max_seconds = RealOption(arguments, "--max-seconds", solver.max_seconds,
+                                  kMaxSecondsRange);
+  solver.verbosity = IntegerOption(arguments, "--verbose", 0, kVerboseRange);
+  solver.exact_hessian =
+      ChoiceOption(arguments, "--hessian", "exact", {"exact", "limited-memory"}) == "exact";
+  options.feasibility_warm_start = ChoiceOption(arguments, "--warm-start", "", {"ceres"}) == "ceres";
+  if (arguments.Has("--mesh-tol") || arguments.Has("--mesh-iterations")) {
+    MeshRefinementOptions refinement;
+    refinement.tolerance =
+        RealOption(arguments, "--mesh-tol", refinement.tolerance, kToleranceRange);
+    refinement.max_iterations = IntegerOption(arguments, "--mesh-iterations",
+                                              refinement.max_iterations, kMeshIterationsRange);
+    options.refinement = refinement;
+  }
+  options.verdict.tolerance =
+      RealOption(arguments, "--verify-tol", options.verdict.tolerance, kVerifyToleranceRange);
+  options.verdict.accept_acceptable = arguments.Has("--accept-acceptable");
+  const bool json = arguments.Has("--json");
+  const std::optional<std::string> out_directory = arguments.Value("--out");
+
+  std::shared_ptr<const Problem> problem = entry.Make(arguments.Values("--set"));
+  CheckNlpFits(*problem, options);  // every remaining check, before any allocation
+  if (out_directory) PrepareOutputDirectory("--out", *out_directory);
+
+  // Every solve of the command shares the limit; the watchdog covers what cannot stop.
+  const double seconds = solver.max_seconds;
+  options.deadline = context.start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                         std::chrono::duration<double>(seconds));
+  const Progress progress(context.quiet ? nullptr : &err);
+  auto iterations = std::make_shared<std::atomic<int>>(0);
+  const auto report = progress.SolverCallback();
+  solver.progress = [iterations, report](const solvers::SolverProgress& state) {
+    iterations->store(state.iteration);
+    if (report) report(state);
+  };
+  std::optional<Watchdog> watchdog;
+  if (context.owns_process) {
+    watchdog.emplace(WatchdogDeadline(context.start, seconds), [&, iterations] {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
+      WriteTimeLimitOutcome(entry.name, specification, solver_name, options.nodes,
+                            options.segments, seconds, iterations->load(), elapsed, json, out,
+                            err);
+      std::_Exit(kExitSolverFailure);
+    });
+  }
+  const SolveResult outcome = Solve(std::move(problem), options);
+  if (watchdog) watchdog->Disarm();
+  if (out_directory) WriteOutputs(outcome, *out_directory);
+  if (json) {
+    out << ToJson(outcome).dump(2) << "\n";
+  } else {
+    PrintSummary(outcome, out);
+  }
+  return ExitCodeOf(outcome.verdict());
+}
+
+}  // namespace ocplab::cli
