@@ -69,10 +69,13 @@ std::vector<int> IntegerListOption(const ParsedArguments& arguments, const std::
   if (!text) return fallback;
   std::vector<int> values;
   for (const std::string& part : Split(*text)) {
-    values.push_back(static_cast<int>(
-        ParseInteger(option, part, range.minimum, range.maximum,
-                     "comma-separated integers, each in [" + std::to_string(range.minimum) +
-                         ", " + std::to_string(range.maximum) + "]")));
+    const std::optional<long long> value = ReadDecimalInteger(part);
+    if (!value || *value < range.minimum || *value > range.maximum) {
+      throw InvalidInput(option, *text,
+                         "comma-separated integers, each in [" + std::to_string(range.minimum) +
+                             ", " + std::to_string(range.maximum) + "]");
+    }
+    values.push_back(static_cast<int>(*value));
   }
   return values;
 }

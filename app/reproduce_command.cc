@@ -43,6 +43,7 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
   if (out_directory) {
+    PrepareOutputDirectory("--out", *out_directory);
     for (const bench::PaperEntry* entry : selected) {
       PrepareOutputDirectory("--out", (std::filesystem::path(*out_directory) / entry->name).string());
     }

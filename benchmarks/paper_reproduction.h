@@ -104,7 +104,7 @@ struct PaperRunOptions {
   std::string out_directory;
   std::ostream* progress = nullptr;  ///< One line per solved case, when not null.
   /// Set: passed to every solve (SolverOptions::progress) for progress during long solves.
-  std::function<void(const solvers::SolverProgress&)> solver_progress;
+  std::function<void(const solvers::SolverProgress&)> solver_progress = {};
 };
 
 /// A reproduced paper: its command-line name and the function that reproduces it.

@@ -328,6 +328,8 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
       reproduction.rows.push_back({"2", case_of, quantity, pair.first, pair.second,
                                    bench::RelativeDifference(pair.second, pair.first), mismatch,
                                    TableTwoNote(row)});
+      // The sum is a fixed function of the two rows before it.
+      if (std::string(quantity) == "dm_sum_g") reproduction.rows.back().kind = bench::RowKind::kDerived;
     }
     table_two.push_back(
         {{"alpha", row.alpha},
@@ -347,13 +349,17 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
   reproduction.rows.push_back(
       {"eq-21", {{"scenario", 1}, {"n", "mean motion"}}, "ydot0_m_s", kPaperAlongTrackRateMS,
        ydot_ms, bench::RelativeDifference(ydot_ms, kPaperAlongTrackRateMS), kNaN,
-       "energy matching with xdot0 = 0.0002 n a, n = sqrt(mu/a^3) as the paper defines it; the "
-       "paper's -0.1817 follows when n is the chief's angular rate thetadot_c at f = 30 deg "
-       "(next row); Table 2 hardly changes (details: with_chief_angular_rate)"});
+       "Table 2 hardly changes with the other reading (details: with_chief_angular_rate)"});
+  reproduction.rows.back().cause = bench::RowCause{
+      bench::CauseKind::kPaperInconsistency,
+      "energy matching with xdot0 = 0.0002 n a, n = sqrt(mu/a^3) as the paper defines it, "
+      "gives -0.1258; the paper's -0.1817 follows to its four digits when n is the chief's "
+      "angular rate thetadot_c at f = 30 deg (the alternative row)"};
   reproduction.rows.push_back(
       {"eq-21", {{"scenario", 1}, {"n", "thetadot_c"}}, "ydot0_m_s", kPaperAlongTrackRateMS,
        ydot_chief_rate_ms, bench::RelativeDifference(ydot_chief_rate_ms, kPaperAlongTrackRateMS), kNaN,
        "xdot0 = 0.0002 thetadot_c a: the printed value to its four digits"});
+  reproduction.rows.back().kind = bench::RowKind::kAlternative;
 
   // ---- Scenario 1 trajectory --------------------------------------------------------------------
   const auto balanced = formation::ScenarioOneImpulseFor(setup, 0.5, 0.5);

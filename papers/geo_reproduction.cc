@@ -376,7 +376,15 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
     paper.rows.push_back({"1y", case_of, "ew_dv_m_s", PaperEastWest(run.longitude),
                           run.result.ew_dv_m_s,
                           bench::RelativeDifference(run.result.ew_dv_m_s, PaperEastWest(run.longitude)),
-                          verification, ew_note});
+                          verification, ""});
+    if (node_rule) {
+      paper.rows.back().cause = bench::RowCause{bench::CauseKind::kPaperInconsistency, ew_note};
+    } else {
+      // The E/W plan does not depend on the N/S strategy: the node rule's row again (the
+      // N/S burns move it by 1e-6 relative).
+      paper.rows.back().kind = bench::RowKind::kDerived;
+      paper.rows.back().note = "the node rule's E/W plan (within 1e-6: the N/S burns barely move it)";
+    }
     const double ns_paper = PaperNorthSouth(run.strategy);
     std::string note = ns_note;
     if (run.result.mft_failures > 0) {

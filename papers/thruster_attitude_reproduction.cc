@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -75,7 +76,10 @@ nlohmann::json AllocationComparison(const std::vector<const attitude::Allocator*
 // The minimum-time recovery (problems/attitude/attitude_recovery.h) by one transcription.
 struct RecoveryRun {
   std::string transcription;
+  std::string mesh;  ///< "100 intervals, refined to 1e-7" or "20 x 5".
   std::string status;
+  bool verified = false;
+  std::string verdict;
   double tf = kNaN;
   double dv_efficiency = kNaN;  // during the recovery
   double fuel_kg = kNaN;
@@ -86,19 +90,33 @@ struct RecoveryRun {
   std::vector<std::array<double, 8>> samples;
 };
 
+/// The recovery by `transcription` on `nodes` x `segments`, refined until the estimated mesh
+/// error is below `mesh_tolerance` when that is set.
 RecoveryRun SolveRecovery(const std::string& transcription, int nodes, int segments,
-                          const attitude::ThrusterSet& thrusters, double isp) {
+                          std::optional<double> mesh_tolerance,
+                          const attitude::ThrusterSet& thrusters, double isp,
+                          const bench::PaperRunOptions& run_options) {
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(transcription);
   options.nodes = nodes;
   options.segments = segments;
+  options.solver_options.progress = run_options.solver_progress;
+  if (mesh_tolerance) {
+    options.refinement = MeshRefinementOptions{};
+    options.refinement->tolerance = *mesh_tolerance;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const SolveResult outcome =
       Solve(PaperProblems().Find("thruster-attitude-recovery").Make(), options);
   RecoveryRun run;
   run.transcription = transcription;
   run.status = std::string(solvers::ToString(outcome.status()));
-  run.iterations = outcome.solver_result().iterations;
+  run.verified = outcome.verdict().verified;
+  run.verdict = outcome.verdict().reason;
+  run.mesh = std::to_string(outcome.mesh().intervals()) + " intervals" +
+             (outcome.mesh().degrees.empty() ? "" : " x " + std::to_string(nodes) + " nodes");
+  if (mesh_tolerance) run.mesh += ", refined to " + FormatNumber(*mesh_tolerance);
+  run.iterations = outcome.total_iterations();
   run.verification = outcome.verification();
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!solvers::IsSuccess(outcome.status())) return run;
@@ -297,28 +315,35 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
                             modulated == 3 ? "" : "paper: three modulated, one always on"));
   }
   paper.rows.insert(paper.rows.end(), fig4_rows.begin(), fig4_rows.end());
-  // Beyond the paper: the minimum-time recovery as an optimal-control problem, two
-  // transcriptions, beside the feedback law's settling.
+  // Beyond the paper: the minimum-time recovery as an optimal-control problem, beside the
+  // feedback law's settling.  The rows come from Hermite-Simpson refined until verified; LGR
+  // solves it again as a cross-check (text only): its degree-4 control polynomial through the
+  // bang-bang firing overshoots the thrust bounds between nodes and is not verified.
   const std::vector<RecoveryRun> recoveries = {
-      SolveRecovery("hermite-simpson", 100, 1, thrusters, loop.specific_impulse_s),
-      SolveRecovery("lgr", 5, 20, thrusters, loop.specific_impulse_s)};
+      SolveRecovery("hermite-simpson", 100, 1, 1e-7, thrusters, loop.specific_impulse_s, options),
+      SolveRecovery("lgr", 5, 20, std::nullopt, thrusters, loop.specific_impulse_s, options)};
   for (const auto& rec : recoveries) {
     if (options.progress) {
       *options.progress << "  recovery " << rec.transcription << ": " << rec.status << ", tf "
-                        << rec.tf << " s (" << rec.seconds << " s)\n";
+                        << rec.tf << " s, " << (rec.verified ? "verified" : "UNVERIFIED") << " ("
+                        << rec.seconds << " s)\n";
     }
+  }
+  {
+    const RecoveryRun& rec = recoveries.front();
     const nlohmann::json c = {{"method", "minimum-time"}, {"transcription", rec.transcription}};
     const std::string beyond = "beyond the paper";
-    bench::ReproductionRow time_row = Row("recovery", c, "recovery_time_s", kNaN, rec.tf,
-                                   beyond + "; " + rec.status);
-    time_row.verification_error = rec.verification.max_relative_state_error;
-    paper.rows.push_back(time_row);
-    bench::ReproductionRow dv_row = Row("recovery", c, "dv_efficiency", kNaN, rec.dv_efficiency, beyond);
-    dv_row.verification_error = rec.verification.max_relative_state_error;
-    paper.rows.push_back(dv_row);
-    bench::ReproductionRow fuel_row = Row("recovery", c, "fuel_kg", kNaN, rec.fuel_kg, beyond);
-    fuel_row.verification_error = rec.verification.max_relative_state_error;
-    paper.rows.push_back(fuel_row);
+    for (auto [quantity, value] : {std::pair{"recovery_time_s", rec.tf},
+                                   std::pair{"dv_efficiency", rec.dv_efficiency},
+                                   std::pair{"fuel_kg", rec.fuel_kg}}) {
+      bench::ReproductionRow row = Row("recovery", c, quantity, kNaN, value,
+                                       beyond + (std::string(quantity) == "recovery_time_s"
+                                                     ? "; " + rec.status + ", " + rec.mesh
+                                                     : ""));
+      row.verification_error = rec.verification.max_relative_state_error;
+      row.verified = rec.verified;
+      paper.rows.push_back(row);
+    }
   }
   for (const auto& run : runs) {
     paper.rows.push_back(Row("recovery", {{"method", "feedback"}, {"allocator", run.name}},
@@ -331,7 +356,10 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
   nlohmann::json recovery_json = nlohmann::json::array();
   for (const auto& rec : recoveries) {
     recovery_json.push_back({{"transcription", rec.transcription},
+                             {"mesh", rec.mesh},
                              {"status", rec.status},
+                             {"verified", rec.verified},
+                             {"verdict", rec.verdict},
                              {"iterations", rec.iterations},
                              {"tf_s", rec.tf},
                              {"verification_state_error", rec.verification.max_relative_state_error},
@@ -344,12 +372,13 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
   text << std::setprecision(4) << "Recovery of the delta-V attitude from Table 1: feedback law "
        << "(null-space allocation) settles into the 2 % band in " << runs[0].result.settling_time_s
        << " s; the minimum-time optimal control takes " << recoveries[0].tf << " s ("
-       << recoveries[0].transcription << ") / " << recoveries[1].tf << " s ("
-       << recoveries[1].transcription << "), verification state error "
-       << recoveries[0].verification.max_relative_state_error << " / "
-       << recoveries[1].verification.max_relative_state_error
-       << "; its bang-bang firing keeps a burn efficiency of " << recoveries[0].dv_efficiency
-       << " against " << runs[0].result.dv_efficiency << " for the feedback run.\n";
+       << recoveries[0].transcription << ", " << recoveries[0].mesh << ", verified, state error "
+       << recoveries[0].verification.max_relative_state_error << "); its bang-bang firing keeps "
+       << "a burn efficiency of " << recoveries[0].dv_efficiency << " against "
+       << runs[0].result.dv_efficiency << " for the feedback run.\nCross-check: "
+       << recoveries[1].transcription << " (" << recoveries[1].mesh << ") gives tf "
+       << recoveries[1].tf << " s, " << (recoveries[1].verified ? "verified" : "not verified")
+       << ": " << recoveries[1].verdict << "\n";
   paper.extra_text = text.str();
   // Variants of the null-space closed loop: pulse placement, remainder carrying, a coarser
   // threshold, a minimum pulse longer than the shortest off-pulse (thruster 4, about 0.19 s

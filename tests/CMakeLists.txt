@@ -16,6 +16,9 @@ foreach(folder ${test_folders})
   catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: ")
 endforeach()
 
+# The README's quoted numbers are checked against the code (tests/papers/readme_numbers_test.cc).
+target_compile_definitions(papers_tests PRIVATE OCPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The app tests also run the `ocplab` program as a child process (tests/support/child_process.h).
 target_compile_definitions(app_tests PRIVATE OCPLAB_PROGRAM_PATH="$<TARGET_FILE:ocplab>")
 add_dependencies(app_tests ocplab)

@@ -1,8 +1,11 @@
-// The climb/coast initial guess of the LEO model, and compile-time checks that the LEO
-// models satisfy the Model concept (core/model.h).
+// The climb/coast initial guess of the LEO model, the message for a thrust that cannot beat
+// the drag, and compile-time checks that the LEO models satisfy the Model concept
+// (core/model.h).
 #include "ocplab/problems/leo/leo_altitude.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "ocplab/problems/leo/leo_altitude_averaged.h"
 
@@ -12,6 +15,33 @@ namespace {
 using Sample = std::array<double, 4>;  // t, a, m, theta
 
 }  // namespace
+
+void LeoAltitude::ThrowThrustNotAboveDrag(const ParameterValues& values) const {
+  const std::string drag_mn = FormatNumber(1e3 * drag_ref_ * force_n_) + " mN";
+  const std::vector<std::string> drag_inputs = {"altitude_km", "solar", "f107", "ap",
+                                                "cd",          "area_m2", "mass_kg"};
+  std::vector<std::string> set;
+  for (const auto& name : drag_inputs) {
+    if (values.IsSet(name)) set.push_back(name);
+  }
+  if (values.IsSet("thrust_max_mN") || set.empty()) {
+    throw InvalidInput("--set thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
+                       "more than the drag at the reference orbit, " + drag_mn + ", of " +
+                           values.Describe(set.empty() ? drag_inputs : set));
+  }
+  std::string field = "--set ", value;
+  for (size_t i = 0; i < set.size(); ++i) {
+    if (i > 0) {
+      field += ",";
+      value += ",";
+    }
+    field += set[i];
+    value += values.Text(set[i]);
+  }
+  throw InvalidInput(field, value,
+                     "settings whose drag at the reference orbit (here " + drag_mn +
+                         ") is below " + values.Describe({"thrust_max_mN"}));
+}
 
 LeoAltitude::ClimbCoastProfile LeoAltitude::ClimbCoast(int steps) const {
   // y = [t, a, m, theta] under constant thrust T along the velocity.

@@ -129,27 +129,7 @@ class LeoAltitude {
     thrust_max_ = thrust_max_n_ / force_n_;
     drag_ref_ = Drag(r_ref_, v_ref_);
     if (strategy_ == LeoStrategy::kCycle && !(thrust_max_ > drag_ref_)) {
-      // Name the settings that conflict: the thrust against the drag's inputs that were set.
-      const std::string drag_mn = FormatNumber(1e3 * drag_ref_ * force_n_) + " mN";
-      std::vector<std::string> drag_inputs = {"altitude_km", "solar", "f107", "ap", "cd",
-                                              "area_m2", "mass_kg"};
-      std::vector<std::string> set;
-      for (const auto& name : drag_inputs) {
-        if (values.IsSet(name)) set.push_back(name);
-      }
-      if (values.IsSet("thrust_max_mN") || set.empty()) {
-        throw InvalidInput("--set thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
-                           "more than the drag at the reference orbit, " + drag_mn + ", of " +
-                               values.Describe(set.empty() ? drag_inputs : set));
-      }
-      std::string field, value;
-      for (const auto& name : set) {
-        field += (field.empty() ? "" : ",") + name;
-        value += (value.empty() ? "" : ",") + values.Text(name);
-      }
-      throw InvalidInput("--set " + field, value,
-                         "settings whose drag at the reference orbit (here " + drag_mn +
-                             ") is below " + values.Describe({"thrust_max_mN"}));
+      ThrowThrustNotAboveDrag(values);
     }
   }
 
@@ -350,6 +330,10 @@ class LeoAltitude {
   double BaselineObjective() const { return drag_ref_ / exhaust_speed_; }
 
  private:
+  /// Throws InvalidInput naming the settings that conflict: the thrust against the drag
+  /// inputs that were set (or the thrust, when it was set or none of them was).
+  [[noreturn]] void ThrowThrustNotAboveDrag(const ParameterValues& values) const;
+
   static astro::KennewellAtmosphere SolarFrom(const ParameterValues& values) {
     const double f107 = values.Real("f107");
     if (f107 == 0.0) {

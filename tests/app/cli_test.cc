@@ -1,36 +1,15 @@
 // The `ocplab` command as a user runs it: JSON fields, exit codes, one-line errors.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ocplab/app/cli.h"
-#include "tests/support/program_cli.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Run Cli(const std::vector<std::string>& arguments) {
-  std::ostringstream out, err;
-  const int code = ocplab::test::RunProgram(arguments, out, err);
-  return {code, out.str(), err.str()};
-}
-
-/// A one-line error message that names every given word.
-void RequireOneLineError(const Run& run, const std::vector<std::string>& words) {
-  CHECK(run.code == ocplab::kExitBadInput);
-  CHECK(run.out.empty());
-  REQUIRE(!run.err.empty());
-  CHECK(run.err.find('\n') == run.err.size() - 1);
-  for (const auto& word : words) {
-    INFO(run.err);
-    CHECK(run.err.find(word) != std::string::npos);
-  }
-}
+using ocplab::test::Cli;
+using ocplab::test::RequireOneLineError;
+using Run = ocplab::test::CliRun;
 
 }  // namespace
 

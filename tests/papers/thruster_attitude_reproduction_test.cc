@@ -56,12 +56,19 @@ TEST_CASE("thruster-attitude reproduction: rows, fields and agreement of the exa
     CHECK(value["lp"][q] == Approx(value["null-space"][q]).epsilon(1e-5));
     CHECK(value["qp"][q] == Approx(value["null-space"][q]).epsilon(1e-5));
   }
-  // The minimum-time recovery: two transcriptions, verified, both about 70 s.
+  // The minimum-time recovery: Hermite-Simpson refined until verified (the rows), LGR as a
+  // cross-check of tf (its interpolated bang-bang thrust is not verified), both about 70 s.
   REQUIRE(json["recovery"].size() == 2);
+  CHECK(json["recovery"][0]["verified"] == true);
+  CHECK(json["recovery"][0]["verification_state_error"].get<double>() < 1e-6);
   for (const auto& rec : json["recovery"]) {
     CHECK(rec["status"] == "converged");
-    CHECK(rec["verification_state_error"].get<double>() < 1e-2);
     CHECK(rec["tf_s"].get<double>() == Approx(json["recovery"][0]["tf_s"].get<double>()).epsilon(1e-3));
+  }
+  for (const auto& row : json["rows"]) {
+    if (row["table"] == "recovery" && row["case"]["method"] == "minimum-time") {
+      CHECK(row["verified"] == true);
+    }
   }
   for (const char* file : {"fig3_null-space.csv", "fig4_off_duty.csv", "thruster_attitude.gp"}) {
     CHECK(std::filesystem::exists(std::filesystem::path(dir) / file));

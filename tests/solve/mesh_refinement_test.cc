@@ -145,3 +145,37 @@ TEST_CASE("mesh refinement: --mesh-tol adds mesh and mesh_history, bad values ex
     CHECK(err.find(bad[0]) != std::string::npos);
   }
 }
+
+TEST_CASE("mesh refinement: iterations count every solve, the last one's count is in mesh") {
+  std::ostringstream out, err;
+  REQUIRE(RunCli({"solve", "orbit-raising", "--nodes", "20", "--mesh-tol", "1e-7", "--json"},
+                 out, err) == ocplab::kExitSuccess);
+  const auto json = nlohmann::json::parse(out.str());
+  REQUIRE(json["mesh_history"].size() >= 2);
+  int sum = 0;
+  for (const auto& step : json["mesh_history"]) sum += step["solver_iterations"].get<int>();
+  CHECK(json["iterations"] == sum);
+  const int kept = json["mesh"]["kept_iteration"];
+  CHECK(json["mesh"]["solver_iterations"] == json["mesh_history"][kept]["solver_iterations"]);
+  CHECK(json["mesh_history"][kept]["verified"] == true);
+}
+
+TEST_CASE("mesh refinement: a step that fails does not replace the solution it started from") {
+  // Goddard on 20 Hermite-Simpson intervals converges in 21 iterations; the refined mesh
+  // needs more than 25 (measured: iteration limit).  The result is the first mesh's solve,
+  // and the note says why.
+  ocplab::SolveOptions options = Options("hermite-simpson", 20, 1);
+  options.refinement = MeshRefinementOptions{};
+  options.refinement->tolerance = 1e-7;
+  options.solver_options.max_iterations = 25;
+  const auto outcome = Solve("goddard", options);
+  REQUIRE(outcome.mesh_history().size() == 2);
+  CHECK(outcome.mesh_history()[1].status == "iteration_limit");
+  CHECK(outcome.kept_iteration() == 0);
+  CHECK(outcome.status() == ocplab::solvers::SolverStatus::kConverged);
+  CHECK(outcome.mesh().intervals() == 20);
+  CHECK(outcome.total_iterations() ==
+        outcome.mesh_history()[0].solver_iterations + outcome.mesh_history()[1].solver_iterations);
+  CHECK(outcome.refinement_note().find("mesh 1 did not converge (iteration_limit); kept the "
+                                       "solution of mesh 0") != std::string::npos);
+}

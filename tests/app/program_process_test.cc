@@ -1,0 +1,118 @@
+// The `ocplab` program as a child process (tests/support/child_process.h): no shell ever
+// sees a user's path, a full or closed stdout is an error, and --max-seconds bounds the
+// whole command.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "ocplab/app/exit_codes.h"
+#include "tests/support/child_process.h"
+
+namespace ocplab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ocplab_program_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Every path under `root`.
+std::set<std::string> Tree(const fs::path& root) {
+  std::set<std::string> paths;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    paths.insert(fs::relative(entry.path(), root).string());
+  }
+  return paths;
+}
+
+TEST_CASE("program: an --out directory named with quotes, ;, $(), backquotes and newlines is "
+          "written to and executes nothing") {
+  const fs::path scratch = Scratch("injection");
+  // Each piece would create a file named PWNED if a shell saw the path.
+  const std::string name = "q'; touch PWNED; echo '$(touch PWNED)`touch PWNED`\n\"; touch PWNED";
+  ChildLimits limits;
+  limits.directory = scratch.string();
+  const ChildResult bench = RunChild(ProgramPath(), {"bench", "lq-scalar", "--nodes", "4",
+                                                     "--repeat", "1", "--out", name, "--quiet"},
+                                     limits);
+  INFO(bench.err);
+  REQUIRE(bench.exit_code == kExitSuccess);
+  const ChildResult reproduce =
+      RunChild(ProgramPath(), {"reproduce", "formation-keeping", "--out", name, "--quiet"}, limits);
+  INFO(reproduce.err);
+  REQUIRE(reproduce.exit_code == kExitSuccess);
+  const fs::path out = scratch / name;
+  CHECK(fs::exists(out / "results.csv"));
+  CHECK(fs::exists(out / "report.md"));
+  CHECK(fs::exists(out / "formation-keeping" / "tables.csv"));
+  // gnuplot ran in that directory (when it is installed, it drew the plots there).
+  if (fs::exists("/usr/bin/gnuplot")) {
+    CHECK(fs::exists(out / "profile.png"));
+    CHECK(fs::exists(out / "formation-keeping" / "fig4_fuel_vs_alpha.png"));
+  }
+  // Nothing outside that directory, and no PWNED anywhere.
+  for (const std::string& path : Tree(scratch)) {
+    INFO(path);
+    CHECK(path.rfind(name, 0) == 0);
+    CHECK(fs::path(path).filename() != "PWNED");
+  }
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("program: the solver's log goes to stderr, stdout is one JSON object") {
+  const ChildResult run =
+      RunChild(ProgramPath(), {"solve", "lq-scalar", "--nodes", "10", "--verbose", "5", "--json"});
+  REQUIRE(run.exit_code == kExitSuccess);
+  CHECK(nlohmann::json::parse(run.out).is_object());
+  CHECK(run.err.find("inf_pr") != std::string::npos);  // Ipopt's iteration table
+}
+
+TEST_CASE("program: a full or closed stdout exits 4 with a message, not 0") {
+  for (const bool closed : {false, true}) {
+    ChildLimits limits;
+    if (closed) {
+      limits.close_stdout = true;
+    } else {
+      limits.stdout_path = "/dev/full";
+    }
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"list"}, {"solve", "lq-scalar", "--nodes", "4", "--json"}}) {
+      const ChildResult run = RunChild(ProgramPath(), command, limits);
+      INFO(command.front() << (closed ? ", stdout closed" : ", stdout /dev/full"));
+      CHECK(run.signal == 0);
+      CHECK(run.exit_code == kExitOutputError);
+      CHECK(run.err.find("error: the results could not be written") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("program: --max-seconds bounds the whole command, one dense factorisation included") {
+  // Two LGR intervals of 1000 nodes: one MUMPS factorisation of a dense block takes far
+  // longer than the limit (the command ran 97 s with --max-seconds 5).  The limit plus the
+  // watchdog's grace (max(0.2 s, 2 %)) plus the program's start must bound it.
+  constexpr double kLimit = 2.0;
+  const fs::path scratch = Scratch("time_limit");
+  ChildLimits limits;
+  limits.directory = scratch.string();
+  limits.seconds = 30.0;
+  const ChildResult run = RunChild(
+      ProgramPath(),
+      {"solve", "leo-altitude", "--transcription", "lgr", "--nodes", "1000", "--segments", "2",
+       "--max-seconds", std::to_string(kLimit), "--json", "--quiet"},
+      limits);
+  INFO(run.err);
+  CHECK(run.exit_code == kExitSolverFailure);
+  CHECK(run.seconds < kLimit + 0.2 + 0.5);
+  const auto json = nlohmann::json::parse(run.out);
+  CHECK(json["status"] == "time_limit");
+  CHECK(json["verdict"]["verified"] == false);
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace ocplab::test

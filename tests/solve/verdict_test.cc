@@ -1,0 +1,137 @@
+// The verdict (solve/verdict.h): each criterion alone decides, with its reason; and through
+// ocplab::Solve, a solve that converges to a solution that does not re-propagate is
+// unverified, at every problem alike.
+#include "ocplab/solve/verdict.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "ocplab/core/error.h"
+#include "ocplab/solve/solve.h"
+#include "ocplab/solve/solve_report.h"
+#include "ocplab/transcriptions/registry.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/registered_problems.h"
+
+namespace ocplab {
+namespace {
+
+using solvers::SolverStatus;
+using Catch::Matchers::Contains;
+
+VerificationReport Clean() {
+  VerificationReport report;
+  report.state_errors = {{"x", 1e-9, 1e-9, 0.5, 1.0}, {"v", 3e-8, 3e-8, 0.25, 1.0}};
+  report.max_relative_state_error = 3e-8;
+  report.worst_state = 1;
+  report.max_path_violation = 1e-9;
+  report.max_interpolation_overshoot = 0.3;  // not judged
+  report.max_boundary_violation = 2e-9;
+  return report;
+}
+
+TEST_CASE("verdict: a converged solve within the tolerance is verified, whatever it overshoots") {
+  const Verdict verdict = JudgeSolution(SolverStatus::kConverged, Clean(), VerdictOptions{});
+  CHECK(verdict.verified);
+  CHECK(verdict.converged);
+  CHECK(verdict.tolerance == kDefaultVerificationTolerance);
+  CHECK_THAT(verdict.reason, Contains("state error 3e-08 (v at t = 0.25)") && Contains("within 1e-06"));
+}
+
+TEST_CASE("verdict: each criterion alone makes it unverified, and says so") {
+  const VerdictOptions options;
+  VerificationReport state = Clean();
+  state.state_errors[0].error = state.max_relative_state_error = 2e-6;
+  state.worst_state = 0;
+  Verdict v = JudgeSolution(SolverStatus::kConverged, state, options);
+  CHECK_FALSE(v.verified);
+  CHECK(v.converged);
+  CHECK_THAT(v.reason, Contains("state error 2e-06 (x at t = 0.5) above 1e-06"));
+
+  VerificationReport path = Clean();
+  path.max_path_violation = 5e-6;
+  v = JudgeSolution(SolverStatus::kConverged, path, options);
+  CHECK_FALSE(v.verified);
+  CHECK_THAT(v.reason, Contains("path violation at the nodes 5e-06 above 1e-06"));
+
+  VerificationReport boundary = Clean();
+  boundary.max_boundary_violation = 0.29;
+  v = JudgeSolution(SolverStatus::kConverged, boundary, options);
+  CHECK_FALSE(v.verified);
+  CHECK_THAT(v.reason, Contains("boundary violation 0.29"));
+
+  VerificationReport incomplete = Clean();
+  incomplete.complete = false;
+  incomplete.stopped_at = 0.75;
+  v = JudgeSolution(SolverStatus::kConverged, incomplete, options);
+  CHECK_FALSE(v.verified);
+  CHECK_THAT(v.reason, Contains("stopped at the time limit at t = 0.75"));
+
+  v = JudgeSolution(SolverStatus::kIterationLimit, Clean(), options);
+  CHECK_FALSE(v.verified);
+  CHECK_FALSE(v.converged);
+  CHECK_THAT(v.reason, Contains("did not converge (iteration_limit)"));
+}
+
+TEST_CASE("verdict: an acceptable stop converges only when asked, and only verified counts") {
+  VerdictOptions options;
+  Verdict v = JudgeSolution(SolverStatus::kAcceptable, Clean(), options);
+  CHECK_FALSE(v.converged);
+  CHECK_FALSE(v.verified);
+  CHECK_THAT(v.reason, Contains("acceptable point, not converged"));
+  options.accept_acceptable = true;
+  v = JudgeSolution(SolverStatus::kAcceptable, Clean(), options);
+  CHECK(v.converged);
+  CHECK(v.verified);
+  options.tolerance = 1e-9;
+  v = JudgeSolution(SolverStatus::kAcceptable, Clean(), options);
+  CHECK(v.converged);
+  CHECK_FALSE(v.verified);
+}
+
+TEST_CASE("verdict: --verify-tol is checked") {
+  for (const double bad : {0.0, 1.0, -1e-6}) {
+    VerdictOptions options;
+    options.tolerance = bad;
+    CHECK_THROWS_AS(options.Validate(), InvalidInput);
+  }
+}
+
+TEST_CASE("verdict: a solve that converges to a solution that does not re-propagate is "
+          "unverified, exit 3") {
+  // The brachistochrone on 4 trapezoidal intervals, like a hanging chain on too coarse a
+  // mesh: the NLP converges, but the propagated descent misses its end point (measured: state
+  // error 4.2e-2 in y, boundary violation 0.42).
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription("trapezoidal");
+  options.nodes = 4;
+  const SolveResult coarse = Solve(test::MakeRegisteredProblem("brachistochrone"), options);
+  CHECK(coarse.status() == SolverStatus::kConverged);
+  CHECK_FALSE(coarse.verdict().verified);
+  CHECK(coarse.verification().max_relative_state_error > 1e-2);
+  CHECK(coarse.verification().max_boundary_violation > 0.1);
+  const nlohmann::json json = ToJson(coarse);
+  CHECK(json["verdict"]["verified"] == false);
+  CHECK(json["verdict"]["tolerance"] == 1e-6);
+  CHECK_THAT(json["verdict"]["reason"].get<std::string>(),
+             Contains("state error") && Contains("boundary violation"));
+  // The same numbers pass a tolerance above them.
+  options.verdict.tolerance = 0.5;
+  CHECK(Solve(test::MakeRegisteredProblem("brachistochrone"), options).verdict().verified);
+
+  // The command line: Goddard's default solve converges, its interpolated bang-singular-bang
+  // thrust does not re-propagate to its state (2e-4): exit 3, the reason first in the summary.
+  const test::CliRun run = test::Cli({"solve", "goddard", "--json"});
+  CHECK(run.code == kExitUnverified);
+  const auto goddard = nlohmann::json::parse(run.out);
+  CHECK(goddard["status"] == "converged");
+  CHECK(goddard["verdict"]["verified"] == false);
+  const test::CliRun text = test::Cli({"solve", "goddard"});
+  CHECK(text.out.find("  verdict     UNVERIFIED: state error") != std::string::npos);
+  CHECK(text.out.find("verdict") < text.out.find("status"));
+  // --verify-tol above its error verifies it.
+  CHECK(test::Cli({"solve", "goddard", "--verify-tol", "1e-3"}).code == kExitSuccess);
+}
+
+}  // namespace
+}  // namespace ocplab
