@@ -9,8 +9,8 @@
 //     strict parser: no NaN or Infinity literals, nothing after the object);
 //   - nothing is created outside the case's scratch directory, and no file named PWNED (the
 //     injection probes in --out names would create one if a shell saw them).
-// Usage: cli_fuzz [--cases N] [--seed S] [--verbose]; prints the counts by class and exits 1
-// when any case fails.  The suite runs 300 cases (seed 1, about 30 s).
+// Usage: cli_fuzz [--cases N] [--seed S] [--program PATH] [--verbose]; prints the counts by
+// class and exits 1 when any case fails.  The suite runs 300 cases (seed 1, about 30 s).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -278,16 +278,19 @@ int main(int argc, char** argv) {
   int cases = 300;
   unsigned seed = 1;
   bool verbose = false;
+  std::string program = ocplab::test::ProgramPath();
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
     if (word == "--cases" && i + 1 < argc) {
       cases = std::atoi(argv[++i]);
     } else if (word == "--seed" && i + 1 < argc) {
       seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
+    } else if (word == "--program" && i + 1 < argc) {
+      program = argv[++i];
     } else if (word == "--verbose") {
       verbose = true;
     } else {
-      std::cerr << "usage: cli_fuzz [--cases N] [--seed S] [--verbose]\n";
+      std::cerr << "usage: cli_fuzz [--cases N] [--seed S] [--program PATH] [--verbose]\n";
       return 2;
     }
   }
@@ -309,10 +312,9 @@ int main(int argc, char** argv) {
     ocplab::test::ChildLimits limits;
     limits.directory = work.string();
     limits.seconds = c.expect == Expect::kRuns ? 30.0 : 5.0;
-    limits.memory_bytes = 3e9;
     if (c.stdout_full) limits.stdout_path = "/dev/full";
     const ocplab::test::ChildResult run =
-        ocplab::test::RunChild(ocplab::test::ProgramPath(), c.arguments, limits);
+        ocplab::test::RunChild(program, c.arguments, limits);
     ++exits[run.exit_code];
     std::vector<std::string> problems;
     if (run.signal != 0) problems.push_back("crash: signal " + std::to_string(run.signal));

@@ -94,12 +94,13 @@ TEST_CASE("program: a full or closed stdout exits 4 with a message, not 0") {
 TEST_CASE("program: --max-seconds bounds the whole command, one dense factorisation included") {
   // Two LGR intervals of 1000 nodes: one MUMPS factorisation of a dense block takes far
   // longer than the limit (the command ran 97 s with --max-seconds 5).  The limit plus the
-  // watchdog's grace (max(0.2 s, 2 %)) plus the program's start must bound it.
+  // watchdog's grace (max(0.2 s, 2 %)) plus the program's start and exit must bound it.
   constexpr double kLimit = 2.0;
   const fs::path scratch = Scratch("time_limit");
   ChildLimits limits;
   limits.directory = scratch.string();
   limits.seconds = 30.0;
+  const double start_and_exit = RunChild(ProgramPath(), {"list"}, limits).seconds;
   const ChildResult run = RunChild(
       ProgramPath(),
       {"solve", "leo-altitude", "--transcription", "lgr", "--nodes", "1000", "--segments", "2",
@@ -107,7 +108,7 @@ TEST_CASE("program: --max-seconds bounds the whole command, one dense factorisat
       limits);
   INFO(run.err);
   CHECK(run.exit_code == kExitSolverFailure);
-  CHECK(run.seconds < kLimit + 0.2 + 0.5);
+  CHECK(run.seconds < kLimit + 0.2 + 2.0 * start_and_exit + 0.1);
   const auto json = nlohmann::json::parse(run.out);
   CHECK(json["status"] == "time_limit");
   CHECK(json["verdict"]["verified"] == false);

@@ -21,9 +21,17 @@ namespace ocplab::test {
 /// The program built beside the tests (CMake passes its path).
 inline std::string ProgramPath() { return OCPLAB_PROGRAM_PATH; }
 
+/// The children's address-space limit: none under AddressSanitizer, whose shadow memory
+/// reserves terabytes of address space.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr double kChildMemoryLimit = 0.0;
+#else
+inline constexpr double kChildMemoryLimit = 3e9;
+#endif
+
 struct ChildLimits {
-  double seconds = 60.0;                  ///< Wall time, then SIGKILL.
-  double memory_bytes = 4e9;              ///< RLIMIT_AS of the child.
+  double seconds = 60.0;                        ///< Wall time, then SIGKILL.
+  double memory_bytes = kChildMemoryLimit;      ///< RLIMIT_AS of the child; 0: none.
   std::string directory = ".";            ///< Working directory of the child.
   std::optional<std::string> stdout_path;  ///< Set: stdout goes to this file instead.
   bool close_stdout = false;               ///< True: the child starts with stdout closed.
@@ -51,9 +59,11 @@ inline ChildResult RunChild(const std::string& program, const std::vector<std::s
   const pid_t child = fork();
   if (child == 0) {
     if (chdir(limits.directory.c_str()) != 0) _exit(125);
-    const rlimit memory{static_cast<rlim_t>(limits.memory_bytes),
-                        static_cast<rlim_t>(limits.memory_bytes)};
-    setrlimit(RLIMIT_AS, &memory);
+    if (limits.memory_bytes > 0.0) {
+      const rlimit memory{static_cast<rlim_t>(limits.memory_bytes),
+                          static_cast<rlim_t>(limits.memory_bytes)};
+      setrlimit(RLIMIT_AS, &memory);
+    }
     if (limits.close_stdout) {
       close(1);
     } else if (limits.stdout_path) {
