@@ -71,8 +71,9 @@ ParsedArguments ParseArguments(const CommandSpec& command, std::span<const std::
     const size_t equals = word.find('=');
     const std::string name = word.substr(0, equals);
     const OptionSpec* option = FindOption(command, name);
-    if (!option) throw InvalidInput("option", word, "one of the options of " + where + ": " +
-                                                        OptionNames(command));
+    if (!option)
+      throw InvalidInput("option", word,
+                         "one of the options of " + where + ": " + OptionNames(command));
     std::vector<std::string>& values = parsed.values_[name];
     if (!values.empty() && !option->repeatable) {
       throw InvalidInput(name, word, "the option once (it is given more than once)");

@@ -18,10 +18,10 @@ namespace ocplab::cli {
 
 /// One option of a command.
 struct OptionSpec {
-  std::string name;        ///< "--nodes".
-  std::string value_name;  ///< "N"; empty for a flag.
-  std::string help;        ///< What it does and the values it accepts.
-  bool repeatable = false;  ///< May be given more than once (--set).
+  std::string name;          ///< "--nodes".
+  std::string value_name;    ///< "N"; empty for a flag.
+  std::string help;          ///< What it does and the values it accepts.
+  bool repeatable = false;   ///< May be given more than once (--set).
   std::string default_text;  ///< Shown in the help; empty: none.
 };
 

@@ -48,11 +48,10 @@ CommandSpec BenchCommandSpec() {
            {"--set", "NAME=VALUE", "problem parameter (every problem)", true, ""},
            {"--tol", "X", "optimality tolerance, " + kToleranceRange.Text(), false, "1e-08"},
            {"--max-iter", "N", "iteration limit, " + kMaxIterRange.Text(), false, "3000"},
-           {"--max-seconds", "S", "time limit per solve, " + kMaxSecondsRange.Text(), false,
-            "600"},
+           {"--max-seconds", "S", "time limit per solve, " + kMaxSecondsRange.Text(), false, "600"},
            {"--hessian", "KIND", "exact or limited-memory (quasi-Newton)", false, "exact"},
-           {"--warm-start", "ceres", "start every solver at a feasible point found by Ceres",
-            false, ""},
+           {"--warm-start", "ceres", "start every solver at a feasible point found by Ceres", false,
+            ""},
            {"--out", "DIR", "write results.csv, results.json, report.md and the plots in DIR",
             false, ""},
            {"--json", "", "print the results JSON instead of the report", false, ""},
@@ -73,9 +72,9 @@ void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
   for (const auto& transcription : transcriptions::AllTranscriptions()) {
     out << "  " << transcription->name() << "  -  " << transcription->description() << "  (--nodes "
         << transcription->min_nodes() << " to " << transcription->max_nodes()
-        << (transcription->minimum_degree() > 0 ? " per interval, --segments 1 to " +
-                                                      std::to_string(transcription->max_segments())
-                                                : std::string(" intervals"))
+        << (transcription->minimum_degree() > 0
+                ? " per interval, --segments 1 to " + std::to_string(transcription->max_segments())
+                : std::string(" intervals"))
         << ")\n";
   }
   out << "solvers:\n";
@@ -99,8 +98,7 @@ int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& argume
   }
   const char* transcriptions_option =
       arguments.Has("--transcription") ? "--transcription" : "--transcriptions";
-  request.transcriptions =
-      NameListOption(arguments, transcriptions_option, request.transcriptions);
+  request.transcriptions = NameListOption(arguments, transcriptions_option, request.transcriptions);
   request.solvers = NameListOption(arguments, arguments.Has("--solver") ? "--solver" : "--solvers",
                                    request.solvers);
   request.nodes = IntegerListOption(arguments, "--nodes", request.nodes,
@@ -135,12 +133,15 @@ std::string CommandNames(const std::vector<CommandSpec>& commands) {
 }
 
 std::string ProgramHelp(const std::vector<CommandSpec>& commands) {
-  std::string text = "ocplab: optimal-control problems, transcriptions and NLP solvers\n\n"
-                     "usage: ocplab COMMAND [arguments] [options]   (ocplab COMMAND --help)\n\n"
-                     "commands:\n";
-  for (const CommandSpec& command : commands) text += "  " + command.name + "  -  " + command.summary + "\n";
-  text += "\nexit codes: 0 success, 1 solver failure, 2 bad input, 3 converged but not "
-          "verified, 4 output not written\n";
+  std::string text =
+      "ocplab: optimal-control problems, transcriptions and NLP solvers\n\n"
+      "usage: ocplab COMMAND [arguments] [options]   (ocplab COMMAND --help)\n\n"
+      "commands:\n";
+  for (const CommandSpec& command : commands)
+    text += "  " + command.name + "  -  " + command.summary + "\n";
+  text +=
+      "\nexit codes: 0 success, 1 solver failure, 2 bad input, 3 converged but not "
+      "verified, 4 output not written\n";
   return text;
 }
 
@@ -188,8 +189,8 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
   try {
     try {
       if (arguments.empty()) {
-        throw InvalidInput("command", "", "one of: " + CommandNames(commands) +
-                                              " (see ocplab --help)");
+        throw InvalidInput("command", "",
+                           "one of: " + CommandNames(commands) + " (see ocplab --help)");
       }
       if (arguments.front() == "--help" || arguments.front() == "-h") {
         out << ProgramHelp(commands);

@@ -80,8 +80,7 @@ std::vector<int> IntegerListOption(const ParsedArguments& arguments, const std::
   return values;
 }
 
-std::vector<std::string> NameListOption(const ParsedArguments& arguments,
-                                        const std::string& option,
+std::vector<std::string> NameListOption(const ParsedArguments& arguments, const std::string& option,
                                         const std::vector<std::string>& fallback) {
   const std::optional<std::string> text = arguments.Value(option);
   if (!text) return fallback;
@@ -111,8 +110,8 @@ int NodesOption(const ParsedArguments& arguments, const std::string& option, int
   const std::optional<std::string> text = arguments.Value(option);
   if (!text) return fallback;
   const IntegerRange range{transcription.min_nodes(), transcription.max_nodes()};
-  const std::string meaning = transcription.minimum_degree() > 0 ? "nodes per interval"
-                                                                 : "intervals";
+  const std::string meaning =
+      transcription.minimum_degree() > 0 ? "nodes per interval" : "intervals";
   return static_cast<int>(
       ParseInteger(option, *text, range.minimum, range.maximum,
                    range.Text() + " (" + meaning + " of " + transcription.specification() + ")"));

@@ -23,7 +23,7 @@ struct RealRange {
   double maximum;
   bool minimum_open = true;
   bool maximum_open = false;
-  std::string unit = "";  ///< "s" or empty.
+  std::string unit = "";     ///< "s" or empty.
   std::string Text() const;  ///< "a number in (0, 1e+06] (s)"
   bool Contains(double x) const;
 };
@@ -49,8 +49,7 @@ std::string ChoiceOption(const ParsedArguments& arguments, const std::string& op
 std::vector<int> IntegerListOption(const ParsedArguments& arguments, const std::string& option,
                                    const std::vector<int>& fallback, const IntegerRange& range);
 /// A comma-separated list of names ("ipopt,nlopt-slsqp"); `fallback` when not given.
-std::vector<std::string> NameListOption(const ParsedArguments& arguments,
-                                        const std::string& option,
+std::vector<std::string> NameListOption(const ParsedArguments& arguments, const std::string& option,
                                         const std::vector<std::string>& fallback);
 
 /// "intervals of trapezoidal, hermite-simpson, multiple-shooting: [1, 100000]; nodes per

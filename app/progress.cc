@@ -25,8 +25,8 @@ std::function<void(const solvers::SolverProgress&)> Progress::SolverCallback(dou
     *next = state.seconds + every;
     char text[160];
     std::snprintf(text, sizeof text,
-                  "  solver iteration %d, infeasibility %.3g, objective %.10g, %.1f s", state.iteration,
-                  state.infeasibility, state.objective, state.seconds);
+                  "  solver iteration %d, infeasibility %.3g, objective %.10g, %.1f s",
+                  state.iteration, state.infeasibility, state.objective, state.seconds);
     copy.Line(text);
   };
 }

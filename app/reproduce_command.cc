@@ -20,8 +20,7 @@ CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
           "reproduce a paper's tables (or all papers) beside ours",
           {{"paper", names + "or all"}},
           {{"--json", "", "print one JSON object instead of the tables", false, ""},
-           {"--out", "DIR", "write the tables (CSV, Markdown) and figures in DIR/PAPER", false,
-            ""},
+           {"--out", "DIR", "write the tables (CSV, Markdown) and figures in DIR/PAPER", false, ""},
            {"--quiet", "", "no progress lines on stderr", false, ""}}};
 }
 
@@ -36,16 +35,17 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
   if (selected.empty()) {
     std::string allowed = "all";
     for (const auto& entry : papers) allowed += ", " + entry.name;
-    throw InvalidInput("paper", paper,
-                       papers.empty() ? "none: this program reproduces no paper"
-                                      : "one of: " + allowed);
+    throw InvalidInput(
+        "paper", paper,
+        papers.empty() ? "none: this program reproduces no paper" : "one of: " + allowed);
   }
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
   if (out_directory) {
     PrepareOutputDirectory("--out", *out_directory);
     for (const bench::PaperEntry* entry : selected) {
-      PrepareOutputDirectory("--out", (std::filesystem::path(*out_directory) / entry->name).string());
+      PrepareOutputDirectory("--out",
+                             (std::filesystem::path(*out_directory) / entry->name).string());
     }
   }
   const Progress progress(context.quiet ? nullptr : &err);

@@ -45,8 +45,8 @@ void WriteTimeLimitOutcome(const std::string& problem, const std::string& transc
         {"time_s", {{"total", elapsed}}}};
     out << object.dump(2) << "\n";
   } else {
-    out << problem << " | " << transcription << " | " << solver << "\n  verdict     UNVERIFIED: "
-        << message << "\n  status      time_limit\n";
+    out << problem << " | " << transcription << " | " << solver
+        << "\n  verdict     UNVERIFIED: " << message << "\n  status      time_limit\n";
   }
   out.flush();
   err << "error: " << message << "\n";
@@ -62,8 +62,8 @@ CommandSpec SolveCommandSpec() {
       "solve",
       "transcribe and solve a problem, verify the solution and judge it",
       {{"problem", "problem name (see `ocplab list`)"}},
-      {{"--transcription", "NAME", "transcription, e.g. lgr or multiple-shooting:substeps=4",
-        false, "hermite-simpson"},
+      {{"--transcription", "NAME", "transcription, e.g. lgr or multiple-shooting:substeps=4", false,
+        "hermite-simpson"},
        {"--nodes", "N", NodeRangesText(), false, "100"},
        {"--segments", "K",
         "intervals of lgl and lgr: [1, " + std::to_string(transcriptions::kMaxMeshIntervals) +
@@ -73,18 +73,15 @@ CommandSpec SolveCommandSpec() {
        {"--tol", "X", "optimality tolerance, " + kToleranceRange.Text(), false, "1e-08"},
        {"--max-iter", "N", "iteration limit, " + kMaxIterRange.Text(), false, "3000"},
        {"--max-seconds", "S",
-        "time limit of the whole command (setup, solves, verification), " +
-            kMaxSecondsRange.Text(),
+        "time limit of the whole command (setup, solves, verification), " + kMaxSecondsRange.Text(),
         false, "600"},
-       {"--set", "NAME=VALUE", "problem parameter (see `ocplab list` for names and ranges)",
-        true, ""},
+       {"--set", "NAME=VALUE", "problem parameter (see `ocplab list` for names and ranges)", true,
+        ""},
        {"--hessian", "KIND", "exact or limited-memory (quasi-Newton)", false, "exact"},
        {"--verbose", "N", "solver log level on stderr, " + kVerboseRange.Text(), false, "0"},
-       {"--warm-start", "ceres", "start the solver at a feasible point found by Ceres", false,
-        ""},
+       {"--warm-start", "ceres", "start the solver at a feasible point found by Ceres", false, ""},
        {"--mesh-tol", "X",
-        "refine the mesh until the estimated relative error is below X, " +
-            kToleranceRange.Text(),
+        "refine the mesh until the estimated relative error is below X, " + kToleranceRange.Text(),
         false, "off"},
        {"--mesh-iterations", "N", "most mesh refinements, " + kMeshIterationsRange.Text(), false,
         "8"},
@@ -102,8 +99,7 @@ CommandSpec SolveCommandSpec() {
 int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
                     std::ostream& out, std::ostream& err, const CommandContext& context) {
   const ProblemEntry& entry = registry.Find(arguments.positionals().front());
-  const std::string specification =
-      arguments.Value("--transcription").value_or("hermite-simpson");
+  const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(specification);
   const transcriptions::Transcription& transcription = *options.transcription;
@@ -115,12 +111,12 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   solver.tolerance = RealOption(arguments, "--tol", solver.tolerance, kToleranceRange);
   solver.max_iterations =
       IntegerOption(arguments, "--max-iter", solver.max_iterations, kMaxIterRange);
-  solver.max_seconds = RealOption(arguments, "--max-seconds", solver.max_seconds,
-                                  kMaxSecondsRange);
+  solver.max_seconds = RealOption(arguments, "--max-seconds", solver.max_seconds, kMaxSecondsRange);
   solver.verbosity = IntegerOption(arguments, "--verbose", 0, kVerboseRange);
   solver.exact_hessian =
       ChoiceOption(arguments, "--hessian", "exact", {"exact", "limited-memory"}) == "exact";
-  options.feasibility_warm_start = ChoiceOption(arguments, "--warm-start", "", {"ceres"}) == "ceres";
+  options.feasibility_warm_start =
+      ChoiceOption(arguments, "--warm-start", "", {"ceres"}) == "ceres";
   if (arguments.Has("--mesh-tol") || arguments.Has("--mesh-iterations")) {
     MeshRefinementOptions refinement;
     refinement.tolerance =
@@ -141,8 +137,9 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
 
   // Every solve of the command shares the limit; the watchdog covers what cannot stop.
   const double seconds = solver.max_seconds;
-  options.deadline = context.start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                         std::chrono::duration<double>(seconds));
+  options.deadline =
+      context.start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(seconds));
   const Progress progress(context.quiet ? nullptr : &err);
   auto iterations = std::make_shared<std::atomic<int>>(0);
   const auto report = progress.SolverCallback();
@@ -155,9 +152,8 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
     watchdog.emplace(WatchdogDeadline(context.start, seconds), [&, iterations] {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
-      WriteTimeLimitOutcome(entry.name, specification, solver_name, options.nodes,
-                            options.segments, seconds, iterations->load(), elapsed, json, out,
-                            err);
+      WriteTimeLimitOutcome(entry.name, specification, solver_name, options.nodes, options.segments,
+                            seconds, iterations->load(), elapsed, json, out, err);
       std::_Exit(kExitSolverFailure);
     });
   }

@@ -49,8 +49,7 @@ CommandSpec ValidateCommandSpec() {
 int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
                        std::ostream& out, std::ostream& err, const CommandContext& context) {
   SolveOptions options;
-  const std::string specification =
-      arguments.Value("--transcription").value_or("hermite-simpson");
+  const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
   options.transcription = transcriptions::MakeTranscription(specification);
   options.nodes = NodesOption(arguments, "--nodes", 100, *options.transcription);
   options.segments = SegmentsOption(arguments, 1, *options.transcription);
@@ -86,9 +85,8 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
       WriteOutputs(outcome, (std::filesystem::path(*out_directory) / name).string());
     }
     const Reference& reference = *outcome.problem().setup().reference;
-    const nlohmann::json& relative = row["reference"].is_object()
-                                         ? row["reference"]["relative_error"]
-                                         : nlohmann::json(nullptr);
+    const nlohmann::json& relative =
+        row["reference"].is_object() ? row["reference"]["relative_error"] : nlohmann::json(nullptr);
     const Verdict& verdict = outcome.verdict();
     table << "| " << name << " | " << row["status"].get<std::string>() << " | "
           << (verdict.verified ? "verified" : "unverified: " + verdict.reason) << " | "
@@ -106,8 +104,8 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
         << (options.transcription->minimum_degree() > 0
                 ? " nodes x " + std::to_string(options.segments) + " intervals"
                 : " intervals")
-        << ", " << solver << ", verification tolerance "
-        << FormatNumber(options.verdict.tolerance) << ":\n\n"
+        << ", " << solver << ", verification tolerance " << FormatNumber(options.verdict.tolerance)
+        << ":\n\n"
         << table.str();
   }
   if (out_directory) {

@@ -116,7 +116,8 @@ nlohmann::json ToJson(const PaperReproduction& reproduction) {
                     {"verification_error", Number(row.verification_error)},
                     {"verified", row.verified ? nlohmann::json(*row.verified) : nlohmann::json()},
                     {"kind", std::string(ToString(row.kind))},
-                    {"cause", row.cause ? nlohmann::json{{"kind", std::string(ToString(row.cause->kind))},
+                    {"cause", row.cause ? nlohmann::json{{"kind",
+                                                          std::string(ToString(row.cause->kind))},
                                                          {"evidence", row.cause->evidence}}
                                         : nlohmann::json()},
                     {"note", row.note}});

@@ -57,7 +57,8 @@ std::string ParameterSpec::AllowedText() const {
     for (size_t i = 0; i < choices.size(); ++i) text += (i > 0 ? ", " : "") + choices[i];
     return text;
   }
-  std::string text = special_value ? FormatNumber(*special_value) + " (" + special_meaning + ") or " : "";
+  std::string text =
+      special_value ? FormatNumber(*special_value) + " (" + special_meaning + ") or " : "";
   text += std::string(integer ? "an integer" : "a number") + " in [" +
                      FormatNumber(minimum) + ", " + FormatNumber(maximum) + "]";
   if (!unit.empty()) text += " (" + unit + ")";

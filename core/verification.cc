@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <exception>
 #include <vector>
 
 #include "ocplab/core/error.h"
@@ -136,30 +137,31 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
     auto stepper = odeint::make_controlled<odeint::runge_kutta_fehlberg78<State>>(
         options.absolute_tolerance, options.relative_tolerance);
     size_t sample = first;
+    // The error of each state against the reported trajectory at every sample.
+    const auto observe = [&](const State& propagated, double) {
+      for (int i = 0; i < dims.states; ++i) {
+        StateError& e = report.state_errors[i];
+        double d = std::abs(propagated[i] - reported[sample][i]);
+        if (!std::isfinite(d)) d = kInfinity;
+        e.absolute_error = std::max(e.absolute_error, d);
+        if (d / e.scale > e.error) {
+          e.error = d / e.scale;
+          e.time = times[sample];
+        }
+      }
+      ++sample;
+    };
     bool integrated = true;
     try {
       odeint::integrate_times(stepper, system, x, piece_times.begin(), piece_times.end(),
-                            (piece_times[1] - piece_times[0]) / 4,
-                            [&](const State& propagated, double) {
-                              for (int i = 0; i < dims.states; ++i) {
-                                StateError& e = report.state_errors[i];
-                                double d = std::abs(propagated[i] - reported[sample][i]);
-                                if (!std::isfinite(d)) d = kInfinity;
-                                e.absolute_error = std::max(e.absolute_error, d);
-                                if (d / e.scale > e.error) {
-                                  e.error = d / e.scale;
-                                  e.time = times[sample];
-                                }
-                              }
-                              ++sample;
-                            });
+                              (piece_times[1] - piece_times[0]) / 4, observe);
     } catch (const std::exception&) {  // Odeint gives up on a step size it cannot control
       integrated = false;
     }
     if (!integrated ||
         !std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
       for (StateError& e : report.state_errors) {
-        if (e.error < kInfinity) e.time = times[last];
+        e.time = times[last];
         e.error = e.absolute_error = kInfinity;
       }
       break;

@@ -329,7 +329,9 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
                                    bench::RelativeDifference(pair.second, pair.first), mismatch,
                                    TableTwoNote(row)});
       // The sum is a fixed function of the two rows before it.
-      if (std::string(quantity) == "dm_sum_g") reproduction.rows.back().kind = bench::RowKind::kDerived;
+      if (std::string(quantity) == "dm_sum_g") {
+        reproduction.rows.back().kind = bench::RowKind::kDerived;
+      }
     }
     table_two.push_back(
         {{"alpha", row.alpha},

@@ -383,7 +383,8 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
       // The E/W plan does not depend on the N/S strategy: the node rule's row again (the
       // N/S burns move it by 1e-6 relative).
       paper.rows.back().kind = bench::RowKind::kDerived;
-      paper.rows.back().note = "the node rule's E/W plan (within 1e-6: the N/S burns barely move it)";
+      paper.rows.back().note =
+          "the node rule's E/W plan (within 1e-6: the N/S burns barely move it)";
     }
     const double ns_paper = PaperNorthSouth(run.strategy);
     std::string note = ns_note;

@@ -49,7 +49,8 @@ double AvailableMemoryBytes() {
 
 /// Largest violation of the constraints and variable bounds of `nlp` at x, in the problem's
 /// units (NaN when the NLP cannot be evaluated there).
-double ProblemUnitsViolation(const transcriptions::TranscribedNlp& nlp, const Eigen::VectorXd& x) {
+double ProblemUnitsViolation(const transcriptions::TranscribedNlp& nlp,
+                             const Eigen::VectorXd& x) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (x.size() != nlp.num_variables()) return nan;
   auto work = nlp.MakeWorkspace();
@@ -61,8 +62,9 @@ double ProblemUnitsViolation(const transcriptions::TranscribedNlp& nlp, const Ei
                           (x[i] - nlp.variable_upper()[i]) * nlp.variable_scales()[i]});
   }
   for (int r = 0; r < nlp.num_constraints(); ++r) {
-    violation = std::max({violation, (nlp.constraint_lower()[r] - c[r]) / nlp.constraint_scales()[r],
-                          (c[r] - nlp.constraint_upper()[r]) / nlp.constraint_scales()[r]});
+    const double scale = nlp.constraint_scales()[r];
+    violation = std::max({violation, (nlp.constraint_lower()[r] - c[r]) / scale,
+                          (c[r] - nlp.constraint_upper()[r]) / scale});
   }
   return violation;
 }

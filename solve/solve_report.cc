@@ -155,7 +155,8 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
   out << "  verdict     " << (outcome.verdict().verified ? "verified: " : "UNVERIFIED: ")
       << outcome.verdict().reason << "\n";
   out << "  status      " << solvers::ToString(result.status) << " after "
-      << outcome.total_iterations() << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
+      << outcome.total_iterations() << " iterations"
+      << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
   out << "  objective   " << result.objective;
   if (!outcome.objective_minimised()) {
     out << "   (not minimised: " << outcome.options().solver->name() << " seeks a feasible point only)";

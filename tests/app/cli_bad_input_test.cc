@@ -65,9 +65,9 @@ TEST_CASE("bad input: --out is checked before any work") {
   const auto file = dir / "a-file";
   std::ofstream(file) << "not a directory\n";
   // Each of these solved for seconds to minutes before failing to write.
-  RequireOneLineError(Cli({"bench", "lq-scalar", "--nodes", "4", "--repeat", "1", "--out",
-                           "/dev/full"}),
-                      {"--out", "/dev/full", "not a directory"});
+  RequireOneLineError(
+      Cli({"bench", "lq-scalar", "--nodes", "4", "--repeat", "1", "--out", "/dev/full"}),
+      {"--out", "/dev/full", "not a directory"});
   RequireOneLineError(Cli({"reproduce", "thruster-attitude", "--out", file.string()}),
                       {"--out", "a-file", "not a directory"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--out", (file / "sub").string()}),
@@ -121,14 +121,16 @@ TEST_CASE("bad input: a tiny in-range number is a number") {
   RequireOneLineError(Cli({"solve", "lq-scalar", "--set", "x0=1e-400"}), {"--set x0", "1e-400"});
 }
 
-TEST_CASE("bad input: a parameter's allowed values are the ones list shows, and a conflict "
-          "names both settings") {
+TEST_CASE(
+    "bad input: a parameter's allowed values are the ones list shows, and a conflict "
+    "names both settings") {
   const CliRun list = Cli({"list"});
   const std::string f107 = "0 (use the solar level) or a number in [50, 400] (sfu)";
   CHECK(list.out.find("f107 = 0  (" + f107 + ")") != std::string::npos);
   RequireOneLineError(Cli({"solve", "leo-altitude", "--set", "f107=1"}), {"--set f107", f107});
-  CHECK(Cli({"solve", "leo-altitude", "--set", "f107=60", "--nodes", "2", "--max-iter", "1"})
-            .code != kExitBadInput);
+  CHECK(
+      Cli({"solve", "leo-altitude", "--set", "f107=60", "--nodes", "2", "--max-iter", "1"}).code !=
+      kExitBadInput);
   // F10.7 = 400 raises the drag above the default thrust: the message blames the setting
   // made, beside the one it conflicts with.
   const CliRun conflict = Cli({"solve", "leo-altitude", "--set", "f107=400"});
@@ -161,8 +163,7 @@ TEST_CASE("bad input: the grammar's errors have the same form as the others") {
 TEST_CASE("bad input: a mesh that cannot fit is refused by arithmetic, with the estimate") {
   const CliRun run = Cli({"solve", "leo-altitude", "--transcription", "lgr", "--nodes", "1000",
                           "--segments", "10000"});
-  RequireOneLineError(run, {"mesh", "lgr, 10000 intervals of up to 1000 nodes", "GB",
-                            "Jacobian"});
+  RequireOneLineError(run, {"mesh", "lgr, 10000 intervals of up to 1000 nodes", "GB", "Jacobian"});
 }
 
 TEST_CASE("valid input: internal trouble is a status, and --json is still one object") {
@@ -176,8 +177,8 @@ TEST_CASE("valid input: internal trouble is a status, and --json is still one ob
     const CliRun table = Cli({"validate", "--nodes", "5", "--solver", solver});
     CHECK(table.out.find("| goddard |") != std::string::npos);
   }
-  const CliRun refused = Cli({"solve", "brachistochrone", "--transcription", "lgl", "--nodes",
-                              "3", "--segments", "8", "--solver", "nlopt-slsqp", "--json"});
+  const CliRun refused = Cli({"solve", "brachistochrone", "--transcription", "lgl", "--nodes", "3",
+                              "--segments", "8", "--solver", "nlopt-slsqp", "--json"});
   CHECK(refused.code == kExitSolverFailure);
   const auto json = nlohmann::json::parse(refused.out);
   CHECK(json["status"] == "invalid_problem");

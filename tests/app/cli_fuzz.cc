@@ -73,15 +73,16 @@ class Generator {
                               "goddard", "leo-altitude-averaged"});
   }
   std::string AnyProblem() {
-    return catalogue_.problems.entries()[Uniform(0, static_cast<int>(
-                                                        catalogue_.problems.entries().size()) - 1)]
+    return catalogue_.problems
+        .entries()[Uniform(0, static_cast<int>(catalogue_.problems.entries().size()) - 1)]
         .name;
   }
   std::string Malformed() {
-    return Pick<std::string>({"", " ", " 5", "5 ", "0x10", "0X1F", "1e2x", "nan", "NaN", "inf",
-                              "-inf", "infinity", "1e1000", "-1e1000", "abc", "5abc", "--", "+",
-                              "-", ".", "1,2", "1..2", "e5", "1e", "\t3", "3\n", "1e+", "0x1p3",
-                              "\xff\xfe", "1\x01"});
+    return Pick<std::string>({"",       " ",       " 5",  "5 ",    "0x10",     "0X1F",
+                              "1e2x",   "nan",     "NaN", "inf",   "-inf",     "infinity",
+                              "1e1000", "-1e1000", "abc", "5abc",  "--",       "+",
+                              "-",      ".",       "1,2", "1..2",  "e5",       "1e",
+                              "\t3",    "3\n",     "1e+", "0x1p3", "\xff\xfe", "1\x01"});
   }
 
   Case Bad(Words arguments, std::string why) {
@@ -98,17 +99,25 @@ class Generator {
 
   Case BadCommandOrOption() {
     switch (Uniform(0, 6)) {
-      case 0: return Bad({Pick<std::string>({"solv", "", "-x", "Solve", "reproduce-all"})}, "command");
-      case 1: return Bad({"solve", "no-such-problem"}, "problem");
-      case 2: return Bad({"solve", FastProblem(), "--bogus"}, "option");
-      case 3: return Bad({"solve", FastProblem(), "1", "--bogus"}, "extra argument");
-      case 4: return Bad({"solve", FastProblem(), "--transcription", Pick<std::string>(
-                              {"euler", "lgr:substeps=2", "multiple-shooting:stepper=rk5",
-                               "multiple-shooting:substeps=0", "multiple-shooting:control=x", ""})},
-                         "transcription");
-      case 5: return Bad({"solve", FastProblem(), "--solver", Pick<std::string>({"snopt", "", "IPOPT"})},
-                         "solver");
-      default: return Bad({"list", "--json=1"}, "flag with a value");
+      case 0:
+        return Bad({Pick<std::string>({"solv", "", "-x", "Solve", "reproduce-all"})}, "command");
+      case 1:
+        return Bad({"solve", "no-such-problem"}, "problem");
+      case 2:
+        return Bad({"solve", FastProblem(), "--bogus"}, "option");
+      case 3:
+        return Bad({"solve", FastProblem(), "1", "--bogus"}, "extra argument");
+      case 4:
+        return Bad({"solve", FastProblem(), "--transcription",
+                    Pick<std::string>({"euler", "lgr:substeps=2", "multiple-shooting:stepper=rk5",
+                                       "multiple-shooting:substeps=0",
+                                       "multiple-shooting:control=x", ""})},
+                   "transcription");
+      case 5:
+        return Bad({"solve", FastProblem(), "--solver", Pick<std::string>({"snopt", "", "IPOPT"})},
+                   "solver");
+      default:
+        return Bad({"list", "--json=1"}, "flag with a value");
     }
   }
 
@@ -150,49 +159,58 @@ class Generator {
                                  Malformed(), spec.integer ? "1.5" : "1e999"});
       if (spec.special_value && value == ocplab::FormatNumber(*spec.special_value)) value = "nan";
     }
-    return Bad({"solve", problem, "--set", spec.name + "=" + value}, "--set " + spec.name + "=" + value);
+    return Bad({"solve", problem, "--set", spec.name + "=" + value},
+               "--set " + spec.name + "=" + value);
   }
 
   Case BadMesh() {
     switch (Uniform(0, 3)) {
-      case 0: return Bad({"solve", FastProblem(), "--transcription", "lgr", "--nodes", "1001"},
-                         "lgr nodes above its range");
-      case 1: return Bad({"solve", FastProblem(), "--transcription", "lgl", "--nodes", "2"},
-                         "lgl nodes below its range");
-      case 2: return Bad({"solve", Pick<std::string>({"leo-altitude", "orbit-raising"}),
-                          "--transcription", "lgr", "--nodes", "1000", "--segments", "100000"},
-                         "a mesh beyond memory");
-      default: return Bad({"solve", FastProblem(), "--transcription", "lgr", "--nodes",
-                           std::to_string(Uniform(500, 1000)), "--segments",
-                           std::to_string(Uniform(20000, 100000))},
-                          "a mesh beyond memory");
+      case 0:
+        return Bad({"solve", FastProblem(), "--transcription", "lgr", "--nodes", "1001"},
+                   "lgr nodes above its range");
+      case 1:
+        return Bad({"solve", FastProblem(), "--transcription", "lgl", "--nodes", "2"},
+                   "lgl nodes below its range");
+      case 2:
+        return Bad({"solve", Pick<std::string>({"leo-altitude", "orbit-raising"}),
+                    "--transcription", "lgr", "--nodes", "1000", "--segments", "100000"},
+                   "a mesh beyond memory");
+      default:
+        return Bad({"solve", FastProblem(), "--transcription", "lgr", "--nodes",
+                    std::to_string(Uniform(500, 1000)), "--segments",
+                    std::to_string(Uniform(20000, 100000))},
+                   "a mesh beyond memory");
     }
   }
 
   Case MissingOrRepeatedValue() {
-    const std::string option = Pick<std::string>({"--nodes", "--out", "--tol", "--set",
-                                                  "--transcription", "--solver"});
+    const std::string option =
+        Pick<std::string>({"--nodes", "--out", "--tol", "--set", "--transcription", "--solver"});
     switch (Uniform(0, 2)) {
-      case 0: return Bad({"solve", FastProblem(), option}, option + " at the end");
-      case 1: return Bad({"solve", FastProblem(), option, "--json"}, option + " before --json");
+      case 0:
+        return Bad({"solve", FastProblem(), option}, option + " at the end");
+      case 1:
+        return Bad({"solve", FastProblem(), option, "--json"}, option + " before --json");
       default:
-        if (option == "--set") return Bad({"solve", FastProblem(), "--nodes", "4", "--nodes", "5"}, "--nodes twice");
+        if (option == "--set")
+          return Bad({"solve", FastProblem(), "--nodes", "4", "--nodes", "5"}, "--nodes twice");
         return Bad({"solve", FastProblem(), option, "x", option, "y"}, option + " twice");
     }
   }
 
   Case BadOut() {
-    const std::string target = Pick<std::string>({"existing-file", "/dev/full", "existing-file/sub",
-                                                  "/proc/ocplab-no", ""});
+    const std::string target = Pick<std::string>(
+        {"existing-file", "/dev/full", "existing-file/sub", "/proc/ocplab-no", ""});
     Words arguments = {"solve", "lq-scalar", "--nodes", "4", "--out", target};
-    if (Coin()) arguments = {"bench", "lq-scalar", "--nodes", "4", "--repeat", "1", "--out", target};
+    if (Coin())
+      arguments = {"bench", "lq-scalar", "--nodes", "4", "--repeat", "1", "--out", target};
     return Bad(arguments, "--out " + target);
   }
 
   Case StdoutFull() {
     Case c;
-    c.arguments = Pick<Words>({{"list"}, {"solve", "lq-scalar", "--nodes", "4", "--json"},
-                               {"solve", "--help"}});
+    c.arguments = Pick<Words>(
+        {{"list"}, {"solve", "lq-scalar", "--nodes", "4", "--json"}, {"solve", "--help"}});
     c.expect = Expect::kOutputError;
     c.stdout_full = true;
     c.why = "stdout on /dev/full";
@@ -203,12 +221,13 @@ class Generator {
     const std::string problem = FastProblem();
     const ocplab::ProblemEntry& entry = catalogue_.problems.Find(problem);
     Case c;
-    c.arguments = {"solve", problem, "--nodes", std::to_string(Uniform(4, 20)), "--max-seconds", "5"};
+    c.arguments = {"solve",         problem, "--nodes", std::to_string(Uniform(4, 20)),
+                   "--max-seconds", "5"};
     for (const auto& spec : entry.parameters) {
       if (!Coin()) continue;
-      const std::string value =
-          spec.is_choice() ? Pick(spec.choices)
-                           : ocplab::FormatNumber(Coin() ? spec.minimum : spec.maximum);
+      const std::string value = spec.is_choice()
+                                    ? Pick(spec.choices)
+                                    : ocplab::FormatNumber(Coin() ? spec.minimum : spec.maximum);
       c.arguments.insert(c.arguments.end(), {"--set", spec.name + "=" + value});
     }
     if (Coin()) {
@@ -225,19 +244,25 @@ class Generator {
         Pick<std::string>({"trapezoidal", "hermite-simpson", "lgl", "lgr", "multiple-shooting",
                            "multiple-shooting:stepper=rkf78:substeps=2:control=linear"});
     const bool pseudospectral = transcription == "lgl" || transcription == "lgr";
-    c.arguments = {"solve", FastProblem(), "--transcription", transcription, "--nodes",
-                   std::to_string(pseudospectral ? Uniform(3, 12) : Uniform(1, 40)),
-                   "--max-seconds", "5"};
-    if (pseudospectral) c.arguments.insert(c.arguments.end(), {"--segments", std::to_string(Uniform(1, 8))});
+    c.arguments = {
+        "solve",           FastProblem(),
+        "--transcription", transcription,
+        "--nodes",         std::to_string(pseudospectral ? Uniform(3, 12) : Uniform(1, 40)),
+        "--max-seconds",   "5"};
+    if (pseudospectral)
+      c.arguments.insert(c.arguments.end(), {"--segments", std::to_string(Uniform(1, 8))});
     if (Coin()) {
-      c.arguments.insert(c.arguments.end(),
-                         {"--solver", Pick<std::string>({"ipopt", "ipopt", "nlopt-slsqp",
-                                                         "nlopt-auglag", "nlopt-mma", "ceres",
-                                                         "ceres-feasibility"})});
+      c.arguments.insert(
+          c.arguments.end(),
+          {"--solver", Pick<std::string>({"ipopt", "ipopt", "nlopt-slsqp", "nlopt-auglag",
+                                          "nlopt-mma", "ceres", "ceres-feasibility"})});
     }
-    if (Uniform(0, 3) == 0) c.arguments.insert(c.arguments.end(), {"--max-iter", std::to_string(Uniform(1, 30))});
-    if (Uniform(0, 4) == 0) c.arguments.insert(c.arguments.end(), {"--mesh-tol", "1e-5", "--mesh-iterations", "2"});
-    if (Uniform(0, 4) == 0) c.arguments.insert(c.arguments.end(), {"--verbose", std::to_string(Uniform(0, 5))});
+    if (Uniform(0, 3) == 0)
+      c.arguments.insert(c.arguments.end(), {"--max-iter", std::to_string(Uniform(1, 30))});
+    if (Uniform(0, 4) == 0)
+      c.arguments.insert(c.arguments.end(), {"--mesh-tol", "1e-5", "--mesh-iterations", "2"});
+    if (Uniform(0, 4) == 0)
+      c.arguments.insert(c.arguments.end(), {"--verbose", std::to_string(Uniform(0, 5))});
     if (Uniform(0, 5) == 0) c.arguments.insert(c.arguments.end(), {"--warm-start", "ceres"});
     if (Uniform(0, 5) == 0) c.arguments.push_back("--accept-acceptable");
     if (Uniform(0, 3) == 0) {
@@ -313,8 +338,7 @@ int main(int argc, char** argv) {
     limits.directory = work.string();
     limits.seconds = c.expect == Expect::kRuns ? 30.0 : 5.0;
     if (c.stdout_full) limits.stdout_path = "/dev/full";
-    const ocplab::test::ChildResult run =
-        ocplab::test::RunChild(program, c.arguments, limits);
+    const ocplab::test::ChildResult run = ocplab::test::RunChild(program, c.arguments, limits);
     ++exits[run.exit_code];
     std::vector<std::string> problems;
     if (run.signal != 0) problems.push_back("crash: signal " + std::to_string(run.signal));
@@ -323,10 +347,12 @@ int main(int argc, char** argv) {
                           run.err.find('\n') == run.err.size() - 1;
     if (!run.timed_out && run.signal == 0) {
       if (c.expect == Expect::kBadInput && run.exit_code != ocplab::kExitBadInput) {
-        problems.push_back("misclassified exit: " + std::to_string(run.exit_code) + " for bad input");
+        problems.push_back("misclassified exit: " + std::to_string(run.exit_code) +
+                           " for bad input");
       }
       if (c.expect == Expect::kOutputError && run.exit_code != ocplab::kExitOutputError) {
-        problems.push_back("misclassified exit: " + std::to_string(run.exit_code) + " with stdout full");
+        problems.push_back("misclassified exit: " + std::to_string(run.exit_code) +
+                           " with stdout full");
       }
       if (c.expect == Expect::kRuns && run.exit_code != 0 && run.exit_code != 1 &&
           run.exit_code != 2 && run.exit_code != 3) {
@@ -355,7 +381,8 @@ int main(int argc, char** argv) {
         problems.push_back("injection: " + entry.string());
       }
     }
-    const std::string cls = problems.empty() ? "passed" : problems.front().substr(0, problems.front().find(':'));
+    const std::string cls =
+        problems.empty() ? "passed" : problems.front().substr(0, problems.front().find(':'));
     ++counts[cls];
     if (!problems.empty() || verbose) {
       std::cout << (problems.empty() ? "ok  " : "FAIL") << " case " << k << " (" << c.why << ", "
@@ -363,7 +390,8 @@ int main(int argc, char** argv) {
                 << "\n";
       for (const auto& problem : problems) std::cout << "     " << problem << "\n";
       if (!problems.empty()) {
-        std::cout << "     stderr: " << ocplab::EscapeControlCharacters(run.err.substr(0, 300)) << "\n";
+        std::cout << "     stderr: " << ocplab::EscapeControlCharacters(run.err.substr(0, 300))
+                  << "\n";
         ++failures;
       }
     }

@@ -30,16 +30,17 @@ std::set<std::string> Tree(const fs::path& root) {
   return paths;
 }
 
-TEST_CASE("program: an --out directory named with quotes, ;, $(), backquotes and newlines is "
-          "written to and executes nothing") {
+TEST_CASE(
+    "program: an --out directory named with quotes, ;, $(), backquotes and newlines is "
+    "written to and executes nothing") {
   const fs::path scratch = Scratch("injection");
   // Each piece would create a file named PWNED if a shell saw the path.
   const std::string name = "q'; touch PWNED; echo '$(touch PWNED)`touch PWNED`\n\"; touch PWNED";
   ChildLimits limits;
   limits.directory = scratch.string();
-  const ChildResult bench = RunChild(ProgramPath(), {"bench", "lq-scalar", "--nodes", "4",
-                                                     "--repeat", "1", "--out", name, "--quiet"},
-                                     limits);
+  const ChildResult bench = RunChild(
+      ProgramPath(),
+      {"bench", "lq-scalar", "--nodes", "4", "--repeat", "1", "--out", name, "--quiet"}, limits);
   INFO(bench.err);
   REQUIRE(bench.exit_code == kExitSuccess);
   const ChildResult reproduce =
@@ -101,11 +102,11 @@ TEST_CASE("program: --max-seconds bounds the whole command, one dense factorisat
   limits.directory = scratch.string();
   limits.seconds = 30.0;
   const double start_and_exit = RunChild(ProgramPath(), {"list"}, limits).seconds;
-  const ChildResult run = RunChild(
-      ProgramPath(),
-      {"solve", "leo-altitude", "--transcription", "lgr", "--nodes", "1000", "--segments", "2",
-       "--max-seconds", std::to_string(kLimit), "--json", "--quiet"},
-      limits);
+  const ChildResult run =
+      RunChild(ProgramPath(),
+               {"solve", "leo-altitude", "--transcription", "lgr", "--nodes", "1000", "--segments",
+                "2", "--max-seconds", std::to_string(kLimit), "--json", "--quiet"},
+               limits);
   INFO(run.err);
   CHECK(run.exit_code == kExitSolverFailure);
   CHECK(run.seconds < kLimit + 0.2 + 2.0 * start_and_exit + 0.1);

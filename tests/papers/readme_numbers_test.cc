@@ -46,9 +46,11 @@ std::string Quoted(const std::string& pattern) {
 void CheckPrinted(double ours, const std::string& text) {
   std::string mantissa = text.substr(0, text.find_first_of("eE"));
   const size_t point = mantissa.find('.');
-  const int decimals = point == std::string::npos ? 0 : static_cast<int>(mantissa.size() - point - 1);
-  const double exponent =
-      text.find_first_of("eE") == std::string::npos ? 0.0 : std::stod(text.substr(text.find_first_of("eE") + 1));
+  const int decimals =
+      point == std::string::npos ? 0 : static_cast<int>(mantissa.size() - point - 1);
+  const double exponent = text.find_first_of("eE") == std::string::npos
+                              ? 0.0
+                              : std::stod(text.substr(text.find_first_of("eE") + 1));
   const double half_unit = 0.5 * std::pow(10.0, exponent - decimals);
   INFO("README " << text << ", computed " << ours);
   CHECK(std::abs(ours - std::stod(text)) <= half_unit * (1.0 + 1e-9));
@@ -63,8 +65,9 @@ TEST_CASE("README: the validation table is what `ocplab validate` measures") {
     INFO(name);
     const std::string line = "\\| " + name + " \\| ([-0-9.]+) \\|";
     CheckPrinted(row["objective"].get<double>(), Quoted(line));
-    CheckPrinted(row["verification"]["max_relative_state_error"].get<double>(),
-                 Quoted("\\| " + name + " \\| [-0-9.]+ \\| [-0-9.]+ \\| [-0-9.e]+ \\| ([0-9.e-]+) \\|"));
+    CheckPrinted(
+        row["verification"]["max_relative_state_error"].get<double>(),
+        Quoted("\\| " + name + " \\| [-0-9.]+ \\| [-0-9.]+ \\| [-0-9.e]+ \\| ([0-9.e-]+) \\|"));
     const std::string verdict =
         Quoted("\\| " + name + " \\| [-0-9.]+ \\| [-0-9.]+ \\| [-0-9.e]+ \\| [0-9.e-]+ \\| (\\w+)");
     CHECK(verdict == (row["verdict"]["verified"].get<bool>() ? "verified" : "unverified"));
@@ -73,8 +76,8 @@ TEST_CASE("README: the validation table is what `ocplab validate` measures") {
 
 TEST_CASE("README: the LEO cycle of 1.03 days by LGR and the T = Drag fuel") {
   const papers::LeoReproductionOptions options;
-  const papers::LeoCaseResult lgr = papers::SolveLeoCase(
-      {450.0, "max", 1.03, "cycle"}, "leo-altitude", options.method, options);
+  const papers::LeoCaseResult lgr =
+      papers::SolveLeoCase({450.0, "max", 1.03, "cycle"}, "leo-altitude", options.method, options);
   REQUIRE(lgr.verification.verified);
   CheckPrinted(lgr.Value("fuel_3y_kg"),
                Quoted("1\\.03-day cycle by LGR, LGL and Hermite-Simpson gives ([0-9.]+),"));

@@ -16,8 +16,8 @@
 namespace ocplab {
 namespace {
 
-using solvers::SolverStatus;
 using Catch::Matchers::Contains;
+using solvers::SolverStatus;
 
 VerificationReport Clean() {
   VerificationReport report;
@@ -35,7 +35,8 @@ TEST_CASE("verdict: a converged solve within the tolerance is verified, whatever
   CHECK(verdict.verified);
   CHECK(verdict.converged);
   CHECK(verdict.tolerance == kDefaultVerificationTolerance);
-  CHECK_THAT(verdict.reason, Contains("state error 3e-08 (v at t = 0.25)") && Contains("within 1e-06"));
+  CHECK_THAT(verdict.reason,
+             Contains("state error 3e-08 (v at t = 0.25)") && Contains("within 1e-06"));
 }
 
 TEST_CASE("verdict: each criterion alone makes it unverified, and says so") {
@@ -97,8 +98,9 @@ TEST_CASE("verdict: --verify-tol is checked") {
   }
 }
 
-TEST_CASE("verdict: a solve that converges to a solution that does not re-propagate is "
-          "unverified, exit 3") {
+TEST_CASE(
+    "verdict: a solve that converges to a solution that does not re-propagate is "
+    "unverified, exit 3") {
   // The brachistochrone on 4 trapezoidal intervals, like a hanging chain on too coarse a
   // mesh: the NLP converges, but the propagated descent misses its end point (measured: state
   // error 4.2e-2 in y, boundary violation 0.42).

@@ -30,11 +30,11 @@ inline constexpr double kChildMemoryLimit = 3e9;
 #endif
 
 struct ChildLimits {
-  double seconds = 60.0;                        ///< Wall time, then SIGKILL.
-  double memory_bytes = kChildMemoryLimit;      ///< RLIMIT_AS of the child; 0: none.
-  std::string directory = ".";            ///< Working directory of the child.
-  std::optional<std::string> stdout_path;  ///< Set: stdout goes to this file instead.
-  bool close_stdout = false;               ///< True: the child starts with stdout closed.
+  double seconds = 60.0;                    ///< Wall time, then SIGKILL.
+  double memory_bytes = kChildMemoryLimit;  ///< RLIMIT_AS of the child; 0: none.
+  std::string directory = ".";              ///< Working directory of the child.
+  std::optional<std::string> stdout_path;   ///< Set: stdout goes to this file instead.
+  bool close_stdout = false;                ///< True: the child starts with stdout closed.
 };
 
 struct ChildResult {

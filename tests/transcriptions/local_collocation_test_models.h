@@ -160,7 +160,8 @@ struct ReferenceCase {
 };
 
 /// Checks each case solved by `method` (Solve, tolerance 1e-8): converged, constraint and
-/// node violations within Ipopt's bound relaxation, |J - J_ref| and the verification report within the case's bounds.
+/// node violations within Ipopt's bound relaxation, |J - J_ref| and the verification report
+/// within the case's bounds.
 inline void CheckReferences(const transcriptions::Transcription& method,
                             const std::vector<ReferenceCase>& cases) {
   for (const ReferenceCase& c : cases) {
