@@ -156,3 +156,17 @@ TEST_CASE("cli: multiple-shooting options in the transcription name") {
                       {"lgl:substeps=2"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--warm-start", "ipopt"}), {"--warm-start"});
 }
+
+TEST_CASE("cli: reproduce prints progress lines on stderr with the elapsed time, --quiet none") {
+  const Run run = Cli({"reproduce", "formation-keeping", "--json"});
+  REQUIRE(run.code == ocplab::kExitSuccess);
+  CHECK(nlohmann::json::parse(run.out).at("paper") == "formation-keeping");
+  CHECK(run.err.find("] formation-keeping: start") != std::string::npos);
+  CHECK(run.err.find("] formation-keeping: done in ") != std::string::npos);
+  CHECK(run.err.rfind("[0.", 0) == 0);  // "[T s] ..." from the command's start
+  const Run quiet = Cli({"reproduce", "formation-keeping", "--json", "--quiet"});
+  REQUIRE(quiet.code == ocplab::kExitSuccess);
+  CHECK(quiet.err.empty());
+  const auto json = nlohmann::json::parse(quiet.out);
+  CHECK(json.at("counts").at("alternative") == 1);
+}
