@@ -31,25 +31,36 @@ target_link_libraries(cli_fuzz PRIVATE ocplab::cli ocplab::papers nlohmann_json:
 target_compile_definitions(cli_fuzz PRIVATE OCPLAB_PROGRAM_PATH="$<TARGET_FILE:ocplab>")
 ocplab_compile_options(cli_fuzz)
 add_dependencies(cli_fuzz ocplab)
-add_test(NAME "app: command-line fuzz, 300 cases" COMMAND cli_fuzz --cases 300 --seed 1)
+# Under the sanitizers every case is an instrumented child process about four times slower:
+# 100 cases there keep CI short, the 300 of the Release suite cover the generator's classes.
+if(OCPLAB_SANITIZE)
+  set(fuzz_cases 100)
+else()
+  set(fuzz_cases 300)
+endif()
+add_test(NAME "app: command-line fuzz, ${fuzz_cases} cases"
+         COMMAND cli_fuzz --cases ${fuzz_cases} --seed 1)
 
 # The include rules between the folders.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)
 
 # Models with a mistake must not compile, and the compiler's message must name the member
 # (core/model_checks.h): each file is an object library outside `all`, built by its test.
-foreach(case misspelt_path_constraints wrong_boundary_signature cost_and_residuals)
-  add_library(compile_failure_${case} OBJECT EXCLUDE_FROM_ALL compile_failures/${case}.cc)
-  target_link_libraries(compile_failure_${case} PRIVATE ocplab::core)
-  add_test(NAME "model_checks: ${case} does not compile"
-           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_failure_${case})
-endforeach()
-set_tests_properties("model_checks: misspelt_path_constraints does not compile" PROPERTIES
-  PASS_REGULAR_EXPRESSION "kDimensions.path > 0 but there is no member .template <typename T> void PathConstraints")
-set_tests_properties("model_checks: wrong_boundary_signature does not compile" PROPERTIES
-  PASS_REGULAR_EXPRESSION "kDimensions.boundary > 0 but there is no member .template <typename T> void BoundaryConstraints")
-set_tests_properties("model_checks: cost_and_residuals does not compile" PROPERTIES
-  PASS_REGULAR_EXPRESSION "give RunningResiduals or RunningCost, not both")
+# The Release suite runs them; the sanitizers would add nothing to a compiler's message.
+if(NOT OCPLAB_SANITIZE)
+  foreach(case misspelt_path_constraints wrong_boundary_signature cost_and_residuals)
+    add_library(compile_failure_${case} OBJECT EXCLUDE_FROM_ALL compile_failures/${case}.cc)
+    target_link_libraries(compile_failure_${case} PRIVATE ocplab::core)
+    add_test(NAME "model_checks: ${case} does not compile"
+             COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_failure_${case})
+  endforeach()
+  set_tests_properties("model_checks: misspelt_path_constraints does not compile" PROPERTIES
+    PASS_REGULAR_EXPRESSION "kDimensions.path > 0 but there is no member .template <typename T> void PathConstraints")
+  set_tests_properties("model_checks: wrong_boundary_signature does not compile" PROPERTIES
+    PASS_REGULAR_EXPRESSION "kDimensions.boundary > 0 but there is no member .template <typename T> void BoundaryConstraints")
+  set_tests_properties("model_checks: cost_and_residuals does not compile" PROPERTIES
+    PASS_REGULAR_EXPRESSION "give RunningResiduals or RunningCost, not both")
+endif()
 
 # Install to a scratch prefix, build and run the example project against it
 # (tests/install/check_examples.cmake).  Not under the sanitizers: their shared libraries
