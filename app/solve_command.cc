@@ -96,9 +96,7 @@ CommandSpec SolveCommandSpec() {
        {"--quiet", "", "no progress lines on stderr", false, ""}}};
 }
 
-int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
-                    std::ostream& out, std::ostream& err, const CommandContext& context) {
-  const ProblemEntry& entry = registry.Find(arguments.positionals().front());
+SolveOptions ReadSolveOptions(const ParsedArguments& arguments) {
   const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(specification);
@@ -128,6 +126,16 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   options.verdict.tolerance =
       RealOption(arguments, "--verify-tol", options.verdict.tolerance, kVerifyToleranceRange);
   options.verdict.accept_acceptable = arguments.Has("--accept-acceptable");
+  return options;
+}
+
+int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                    std::ostream& out, std::ostream& err, const CommandContext& context) {
+  const ProblemEntry& entry = registry.Find(arguments.positionals().front());
+  SolveOptions options = ReadSolveOptions(arguments);
+  solvers::SolverOptions& solver = options.solver_options;
+  const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
+  const std::string solver_name = arguments.Value("--solver").value_or("ipopt");
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
 

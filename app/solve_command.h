@@ -9,11 +9,17 @@
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
 #include "ocplab/core/problem_registry.h"
+#include "ocplab/solve/solve_options.h"
 
 namespace ocplab::cli {
 
 /// The grammar and help of `solve` over the problems of `registry`.
 CommandSpec SolveCommandSpec();
+
+/// The solve options that `solve`'s arguments give (transcription, mesh, solver and its
+/// options, refinement, verdict), read in the command's order; throws InvalidInput naming the
+/// first option that cannot be used.  The Python module reads its keywords through it.
+SolveOptions ReadSolveOptions(const ParsedArguments& arguments);
 
 /// Runs `solve`; returns the exit code (app/exit_codes.h); throws InvalidInput for bad input.
 int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
