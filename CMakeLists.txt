@@ -50,6 +50,9 @@ if(OCPLAB_BUILD_PAPERS)
   add_subdirectory(papers)
 endif()
 add_subdirectory(app)
+if(OCPLAB_BUILD_PAPERS)
+  add_subdirectory(python)
+endif()
 
 # ocplab::ocplab: everything a researcher's program needs to state and solve problems.
 add_library(ocplab_all INTERFACE)

@@ -3,6 +3,7 @@
 # for it (every project include is written "ocplab/<folder>/...").  Prints every violating
 # include and fails if there is one.
 #
+#   floor 6  python/                       the Python module
 #   floor 5  app/                          the command line only (and the program)
 #   floor 4  benchmarks/, papers/          bench matrix, reproduction rows; the four papers
 #   floor 3  solve/                        Solve(problem, options), refinement, reports
@@ -20,6 +21,8 @@ declare -A allowed=(
   [papers]="core problems transcriptions solvers solve benchmarks papers"
   # papers for main.cc, the `ocplab` program; the ocplab::cli library does not link them.
   [app]="core problems transcriptions solvers solve benchmarks papers app"
+  # The Python module (python/module.cc) binds the library and reads options like the CLI.
+  [python]="core problems transcriptions solvers solve benchmarks papers app"
   [examples]="core problems transcriptions solvers solve benchmarks app examples"
 )
 status=0

@@ -1,0 +1,52 @@
+# The Python module `ocplab` (python/ocplab/__init__.py over the pybind11 extension _ocplab),
+# optional: it needs pybind11 (Debian pybind11-dev) and a Python 3 with NumPy; Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise.  In the build tree the package is
+# build/python/ocplab (PYTHONPATH=build/python); installed, it goes to OCPLAB_PYTHON_INSTALL_DIR
+# under the prefix.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+set(ocplab_python_missing "")
+if(NOT Python_FOUND)
+  set(ocplab_python_missing "Python 3 with its headers (python3-dev)")
+elseif(NOT pybind11_FOUND)
+  set(ocplab_python_missing "pybind11 (pybind11-dev)")
+else()
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE numpy_code
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(NOT numpy_code EQUAL 0)
+    set(ocplab_python_missing "NumPy for ${Python_EXECUTABLE} (python3-numpy)")
+  endif()
+endif()
+if(ocplab_python_missing)
+  message(STATUS "ocplab: the Python module is not built: ${ocplab_python_missing} not found")
+  return()
+endif()
+message(STATUS "ocplab: the Python module is built for ${Python_EXECUTABLE} "
+               "(${Python_VERSION}, pybind11 ${pybind11_VERSION})")
+
+set(package_dir ${PROJECT_BINARY_DIR}/python/ocplab)
+pybind11_add_module(ocplab_python NO_EXTRAS module.cc)  # no LTO: a quicker link
+set_target_properties(ocplab_python PROPERTIES OUTPUT_NAME _ocplab
+                      LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+target_link_libraries(ocplab_python PRIVATE ocplab::cli ocplab::papers)
+ocplab_compile_options(ocplab_python)
+configure_file(ocplab/__init__.py ${package_dir}/__init__.py COPYONLY)
+
+# The prefix's site directory by the interpreter's own scheme, e.g. lib/python3.11/site-packages.
+execute_process(
+  COMMAND ${Python_EXECUTABLE} -c
+          "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '.', 'base': '.'})[2:])"
+  OUTPUT_VARIABLE site_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(OCPLAB_PYTHON_INSTALL_DIR ${site_dir} CACHE STRING
+    "Where the Python package ocplab is installed, relative to the prefix")
+file(RELATIVE_PATH lib_from_module ${CMAKE_INSTALL_PREFIX}/${OCPLAB_PYTHON_INSTALL_DIR}/ocplab
+     ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(ocplab_python PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_module}")
+install(TARGETS ocplab_python LIBRARY DESTINATION ${OCPLAB_PYTHON_INSTALL_DIR}/ocplab)
+install(FILES ocplab/__init__.py DESTINATION ${OCPLAB_PYTHON_INSTALL_DIR}/ocplab)
+# For the tests (tests/CMakeLists.txt).
+set(ocplab_python_interpreter ${Python_EXECUTABLE} PARENT_SCOPE)
