@@ -55,8 +55,34 @@ set_tests_properties("model_checks: cost_and_residuals does not compile" PROPERT
 # (tests/install/check_examples.cmake).  Not under the sanitizers: their shared libraries
 # need the runtime in programs built outside this project too.
 if(NOT OCPLAB_SANITIZE)
+  set(python_check "")
+  if(TARGET ocplab_python)
+    set(python_check -DPYTHON=${ocplab_python_interpreter} -DPYTHON_SITE=${OCPLAB_PYTHON_INSTALL_DIR})
+  endif()
   add_test(NAME "install: the examples build and solve against the installed package"
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install-check
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+                   ${python_check} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+endif()
+
+# The Python module's tests (tests/python, pytest with the module's interpreter), one ctest
+# test per file; the examples' lander in a shared library of its own is the out-of-tree
+# problem that test_out_of_tree.py loads.  Not under the sanitizers: the module is then
+# instrumented, and an uninstrumented interpreter cannot load it without preloading the
+# sanitizer runtime (whose leak reports would be the interpreter's own allocations).
+if(TARGET ocplab_python AND OCPLAB_SANITIZE)
+  message(STATUS "ocplab: the Python tests are skipped under OCPLAB_SANITIZE")
+elseif(TARGET ocplab_python)
+  add_library(python_test_lander MODULE python/lander_problem.cc)
+  target_include_directories(python_test_lander PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_link_libraries(python_test_lander PRIVATE ocplab::core)
+  ocplab_compile_options(python_test_lander)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME "python: ${test_name}"
+             COMMAND ${ocplab_python_interpreter} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties("python: ${test_name}" PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;OCPLAB_PROGRAM=$<TARGET_FILE:ocplab>;OCPLAB_TEST_LIBRARY=$<TARGET_FILE:python_test_lander>;OCPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endif()

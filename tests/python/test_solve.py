@@ -1,0 +1,98 @@
+"""Solves from Python against `ocplab solve --json`: the same numbers to the last digit, the
+trajectory's arrays and its interpolation."""
+
+import json
+import math
+
+import numpy
+import pytest
+
+import ocplab
+from conftest import run_program
+
+# Fields that are the same double (or value) for the same solve, whichever way it is asked for.
+EXACT_FIELDS = ["problem", "transcription", "solver", "nodes", "segments", "status", "verdict",
+                "objective", "reference", "iterations", "nlp", "verification", "derived",
+                "parameters", "max_constraint_violation_scaled",
+                "max_constraint_violation_problem_units"]
+
+
+@pytest.mark.parametrize("problem, words, options", [
+    ("lq-scalar", ["--nodes", "40"], {"nodes": 40}),
+    ("bryson-denham", ["--transcription", "lgr", "--nodes", "8", "--segments", "4",
+                       "--set", "l=0.2"],
+     {"transcription": "lgr", "nodes": 8, "segments": 4, "params": {"l": 0.2}}),
+])
+def test_objective_and_verification_equal_the_cli_json(cli_json, problem, words, options):
+    expected = cli_json(problem, *words)
+    result = ocplab.solve(problem, **options)
+    for field in EXACT_FIELDS:
+        assert field in expected
+        assert result.json[field] == expected[field], field
+    # The values as attributes, bit for bit the CLI's (float equality is exact).
+    assert result.objective == expected["objective"]
+    assert result.verification == expected["verification"]
+    assert result.status == "converged" and result.verdict["verified"] is True
+    assert set(result.time) == set(expected["time_s"])
+
+
+def test_lq_scalar_objective_is_the_analytic_optimum():
+    # lq-scalar: J* = x0^2 tanh(1) / 2 (problems/validation/lq_scalar.h); Hermite-Simpson's
+    # error is O(h^4): 40 intervals give a relative error far below 1e-6.
+    result = ocplab.solve("lq-scalar", nodes=40, params={"x0": 2})
+    assert result.objective == pytest.approx(2.0 ** 2 * math.tanh(1.0) / 2.0, rel=1e-6)
+    assert result.reference["relative_error"] < 1e-6
+    assert result.parameters["x0"] == 2
+
+
+def test_arrays_have_the_trajectory_shapes():
+    result = ocplab.solve("bryson-denham", transcription="lgr", nodes=6, segments=3)
+    n = len(result.t)
+    assert result.t.shape == (n,) and n > 1
+    assert result.x.shape == (n, 2)  # position, velocity
+    assert result.u.shape == (n, 1)
+    assert result.state_names == ["x", "v"]
+    assert result.costates is not None and result.costates.shape == (n, 2)
+    assert numpy.all(numpy.diff(result.t) > 0)
+    assert result.t[0] == 0.0 and result.t[-1] == pytest.approx(1.0)
+
+
+def test_interpolate_reproduces_the_nodes_and_is_vectorised():
+    result = ocplab.solve("lq-scalar", transcription="lgr", nodes=5, segments=4)
+    x, u = result.interpolate(result.t)
+    assert x.shape == result.x.shape and u.shape == (len(result.t), 1)
+    # The collocation polynomial passes through its nodes (up to rounding).
+    numpy.testing.assert_allclose(x, result.x, rtol=0, atol=1e-12)
+    # lq-scalar's optimal state is x*(t) = cosh(1 - t) / cosh(1) (x0 = 1): between the nodes
+    # the degree-4 polynomials of 4 intervals stay within 1e-6 of it.
+    times = numpy.linspace(0.0, 1.0, 101)
+    x, u = result.interpolate(times)
+    assert x.shape == (101, 1) and u.shape == (101, 1)
+    numpy.testing.assert_allclose(x[:, 0], numpy.cosh(1.0 - times) / numpy.cosh(1.0), atol=1e-6)
+    x_mid, u_mid = result.interpolate(0.5)
+    assert x_mid.shape == (1,) and u_mid.shape == (1,)
+    assert x_mid[0] == x[50, 0]
+
+
+def test_solver_failure_is_a_status_not_an_exception():
+    result = ocplab.solve("bryson-denham", nodes=40, max_iter=1)
+    assert result.status == "iteration_limit"
+    assert result.verdict["verified"] is False
+    assert result.iterations == 1
+    # The command line says the same with exit code 1.
+    code, out, _ = run_program("solve", "bryson-denham", "--nodes", "40", "--max-iter", "1",
+                               "--json", "--quiet")
+    assert code == 1 and json.loads(out)["status"] == "iteration_limit"
+
+
+def test_catalogue_lists_problems_transcriptions_and_solvers():
+    problems = {problem["name"]: problem for problem in ocplab.problems()}
+    assert {"lq-scalar", "bryson-denham", "leo-altitude"} <= set(problems)
+    (x0,) = problems["lq-scalar"]["parameters"]
+    assert (x0["name"], x0["default"], x0["minimum"], x0["maximum"]) == ("x0", 1.0, -100.0, 100.0)
+    solar = {p["name"]: p for p in problems["leo-altitude"]["parameters"]}["solar"]
+    assert solar["choices"] == ["max", "mean", "min"] and solar["default"] == "max"
+    assert {"hermite-simpson", "trapezoidal", "lgl", "lgr", "multiple-shooting"} <= {
+        t["name"] for t in ocplab.transcriptions()}
+    assert "ipopt" in ocplab.solvers()
+    assert "leo-altitude" in ocplab.papers()
