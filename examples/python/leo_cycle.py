@@ -48,12 +48,14 @@ def main():
     print(result, "fuel per day %.6g kg" % result.derived["fuel_per_day_kg"])
     mass_kg = result.parameters["mass_kg"]
     t = numpy.linspace(result.t[0], result.t[-1], 2000)
-    x, u = result.interpolate(t)
+    x, _ = result.interpolate(t)
     hours = t * TIME_UNIT_S / 3600.0
     figure, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 8))
     axes[0].plot(hours, (x[:, 0] - 1.0) * EARTH_RADIUS_KM)
     axes[0].set_ylabel("altitude [km]")
-    axes[1].plot(hours, u[:, 0] * force_unit_mN(mass_kg))
+    # The thrust at the nodes: the polynomial through them overshoots its bounds [0, T_max]
+    # between nodes where the control switches.
+    axes[1].plot(result.t * TIME_UNIT_S / 3600.0, result.u[:, 0] * force_unit_mN(mass_kg), ".-")
     axes[1].set_ylabel("thrust [mN]")
     axes[2].plot(hours, x[:, 3] * mass_kg)
     axes[2].set_ylabel("mass [kg]")

@@ -30,6 +30,8 @@ _OPTIONS = {
     "mesh_iterations": "--mesh-iterations", "verify_tol": "--verify-tol",
 }
 _FLAGS = {"accept_acceptable": "--accept-acceptable"}
+# The solver options that bench() takes beside its lists (those of `ocplab bench`).
+_BENCH_OPTIONS = ("tol", "max_iter", "max_seconds", "hessian", "warm_start")
 
 
 def _text(value):
@@ -155,9 +157,14 @@ def sweep(problem, grid=None, cases=None, params=None, frame=False, **options):
 def bench(problems, transcriptions=("hermite-simpson",), solvers=("ipopt",), nodes=(100, 1000),
           segments=1, repeats=7, params=None, frame=False, **options):
     """The matrix of `ocplab bench`: one dict per cell (problem, transcription, solver, nodes,
-    refused, succeeded, reason, median_time_s, runs); the solver options of solve() apply."""
+    refused, succeeded, reason, median_time_s, runs); keywords tol, max_iter, max_seconds,
+    hessian and warm_start as in solve()."""
     if isinstance(problems, str):
         problems = [problems]
+    for keyword in options:
+        if keyword not in _BENCH_OPTIONS:
+            raise TypeError("unexpected keyword argument '%s' (allowed: %s)"
+                            % (keyword, ", ".join(_BENCH_OPTIONS)))
     return _frame(_ocplab.bench(list(problems), list(transcriptions), list(solvers),
                                 [int(n) for n in nodes], int(segments), int(repeats),
                                 _words(options, params)), frame)

@@ -50,3 +50,8 @@ def test_reproduce_returns_the_rows_of_the_paper():
     rows = ocplab.reproduce("formation-keeping")
     assert rows and all(row["paper"] == "formation-keeping" for row in rows)
     assert {"table", "case", "quantity", "paper", "ours", "rel_diff", "kind"} <= set(rows[0])
+
+
+def test_bench_takes_only_the_solver_options():
+    with pytest.raises(TypeError, match="unexpected keyword argument 'transcription'"):
+        ocplab.bench(["lq-scalar"], transcription="lgr", repeats=1)
