@@ -67,12 +67,10 @@ endif()
 
 # The Python module's tests (tests/python, pytest with the module's interpreter), one ctest
 # test per file; the examples' lander in a shared library of its own is the out-of-tree
-# problem that test_out_of_tree.py loads.  Not under the sanitizers: the module is then
-# instrumented, and an uninstrumented interpreter cannot load it without preloading the
-# sanitizer runtime (whose leak reports would be the interpreter's own allocations).
-if(TARGET ocplab_python AND OCPLAB_SANITIZE)
-  message(STATUS "ocplab: the Python tests are skipped under OCPLAB_SANITIZE")
-elseif(TARGET ocplab_python)
+# problem that test_out_of_tree.py loads.  Without the module (python/CMakeLists.txt: no
+# pybind11 or NumPy, or OCPLAB_SANITIZE, whose instrumented module an uninstrumented
+# interpreter cannot load) there are none.
+if(TARGET ocplab_python)
   add_library(python_test_lander MODULE python/lander_problem.cc)
   target_include_directories(python_test_lander PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_link_libraries(python_test_lander PRIVATE ocplab::core)

@@ -96,3 +96,33 @@ def test_catalogue_lists_problems_transcriptions_and_solvers():
         t["name"] for t in ocplab.transcriptions()}
     assert "ipopt" in ocplab.solvers()
     assert "leo-altitude" in ocplab.papers()
+
+
+def test_costates_are_the_analytic_costate():
+    # lambda(t) = tanh(1 - t) x(t) = sinh(1 - t) / cosh(1) (problems/validation/lq_scalar.h);
+    # LGR with 16 nodes estimates it to rounding (tests/transcriptions/costate_estimate_test.cc
+    # measured 1.4e-15); the non-collocated final node has none (NaN).
+    result = ocplab.solve("lq-scalar", transcription="lgr", nodes=16, tol=1e-12)
+    exact = numpy.sinh(1.0 - result.t) / numpy.cosh(1.0)
+    assert numpy.isnan(result.costates[-1, 0])
+    numpy.testing.assert_allclose(result.costates[:-1, 0], exact[:-1], rtol=0, atol=1e-10)
+
+
+def test_the_gil_is_released_during_a_solve():
+    # While another thread solves, this one keeps running Python: the longest pause between
+    # its steps stays far below the solve's time (it would be the whole solve with the GIL
+    # held).
+    import threading
+    import time
+    outcome = {}
+    thread = threading.Thread(target=lambda: outcome.update(
+        result=ocplab.solve("bryson-denham", nodes=1000)))
+    steps = []
+    thread.start()
+    while thread.is_alive():
+        steps.append(time.perf_counter())
+        time.sleep(0.001)
+    thread.join()
+    solve_seconds = outcome["result"].time["total"]
+    assert solve_seconds > 0.1  # long enough to tell a pause from the scheduler's
+    assert max(numpy.diff(steps)) < solve_seconds / 4
