@@ -44,7 +44,7 @@ configure_file(ocplab/__init__.py ${package_dir}/__init__.py COPYONLY)
 # The prefix's site directory by the interpreter's own scheme, e.g. lib/python3.11/site-packages.
 execute_process(
   COMMAND ${Python_EXECUTABLE} -c
-          "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '.', 'base': '.'})[2:])"
+          "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/prefix', 'base': '/prefix'}), '/prefix'))"
   OUTPUT_VARIABLE site_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(OCPLAB_PYTHON_INSTALL_DIR ${site_dir} CACHE STRING
     "Where the Python package ocplab is installed, relative to the prefix")
