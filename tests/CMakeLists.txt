@@ -70,12 +70,27 @@ endif()
 # problem that test_out_of_tree.py loads.  Without the module (python/CMakeLists.txt: no
 # pybind11 or NumPy, or OCPLAB_SANITIZE, whose instrumented module an uninstrumented
 # interpreter cannot load) there are none.
+# Without pytest there are none either, and without matplotlib no test of the example script;
+# the configure step says so.
 if(TARGET ocplab_python)
+  execute_process(COMMAND ${ocplab_python_interpreter} -c "import pytest"
+                  RESULT_VARIABLE pytest_code OUTPUT_QUIET ERROR_QUIET)
+  execute_process(COMMAND ${ocplab_python_interpreter} -c "import matplotlib"
+                  RESULT_VARIABLE matplotlib_code OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(TARGET ocplab_python AND NOT pytest_code EQUAL 0)
+  message(STATUS "ocplab: no Python tests: pytest for ${ocplab_python_interpreter} "
+                 "(python3-pytest) not found")
+elseif(TARGET ocplab_python)
   add_library(python_test_lander MODULE python/lander_problem.cc)
   target_include_directories(python_test_lander PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_link_libraries(python_test_lander PRIVATE ocplab::core)
   ocplab_compile_options(python_test_lander)
   file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  if(NOT matplotlib_code EQUAL 0)
+    message(STATUS "ocplab: no test of examples/python: matplotlib (python3-matplotlib) not found")
+    list(FILTER python_tests EXCLUDE REGEX "test_example[.]py$")
+  endif()
   foreach(test_file ${python_tests})
     get_filename_component(test_name ${test_file} NAME_WE)
     add_test(NAME "python: ${test_name}"
