@@ -5,7 +5,9 @@
 // later, load_library), and the papers' problems.  Options arrive as the words of
 // `ocplab solve` ("--nodes=20") and are read by the command line's own readers
 // (app/solve_command.h), so that bad input raises ValueError with the command line's one-line
-// message; every solve runs with the GIL released.  Results are the JSON objects of the
+// message; every solve runs with the GIL released, one at a time (Ipopt with MUMPS is not
+// thread-safe: two solves at once crash inside MUMPS), so that other Python threads run
+// meanwhile and a second thread's solve waits for the first.  Results are the JSON objects of the
 // command line turned into Python values (doubles unchanged) and the trajectory as NumPy
 // arrays.
 #include <dlfcn.h>
@@ -16,6 +18,7 @@
 
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -47,6 +50,19 @@ CliCatalogue Catalogue() {
   catalogue.papers = papers::Papers();
   return catalogue;
 }
+
+/// Held (with the GIL released) by every call that solves.
+std::mutex solve_mutex;
+
+/// Releases the GIL, then waits for the other solves: the lock of one solving call.
+class SolveLock {
+ public:
+  SolveLock() : lock_(solve_mutex) {}
+
+ private:
+  py::gil_scoped_release release_;  // first released, last reacquired
+  std::lock_guard<std::mutex> lock_;
+};
 
 /// A JSON value as Python values: objects as dicts, arrays as lists, numbers as int or float
 /// (the same double), null as None.
@@ -132,7 +148,7 @@ PyResult SolveWords(const std::string& problem_name, const std::vector<std::stri
   options.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(
                                      options.solver_options.max_seconds));
-  py::gil_scoped_release release;
+  const SolveLock lock;
   return PyResult(Solve(std::move(problem), options));
 }
 
@@ -150,7 +166,7 @@ py::list SweepRows(const std::string& problem,
   request.options = cli::ReadSolveOptions(arguments);
   std::vector<bench::SweepRow> rows;
   {
-    py::gil_scoped_release release;
+    const SolveLock lock;
     rows = bench::Sweep(request, catalogue.problems);
   }
   py::list list;
@@ -177,7 +193,7 @@ py::list BenchRows(const std::vector<std::string>& problems,
   request.warm_start = options.feasibility_warm_start ? "ceres" : "";
   std::vector<bench::BenchCell> cells;
   {
-    py::gil_scoped_release release;
+    const SolveLock lock;
     std::ostream no_progress(nullptr);
     cells = bench::RunBenchMatrix(catalogue.problems, request, no_progress);
   }
@@ -215,7 +231,7 @@ py::list ReproduceRows(const std::string& paper) {
   for (const bench::PaperEntry* entry : selected) {
     nlohmann::json reproduction;
     {
-      py::gil_scoped_release release;
+      const SolveLock lock;
       reproduction = bench::ToJson(entry->reproduce({}));
     }
     for (nlohmann::json& row : reproduction["rows"]) {

@@ -126,3 +126,21 @@ def test_the_gil_is_released_during_a_solve():
     solve_seconds = outcome["result"].time["total"]
     assert solve_seconds > 0.1  # long enough to tell a pause from the scheduler's
     assert max(numpy.diff(steps)) < solve_seconds / 4
+
+
+def test_solves_from_two_threads_take_turns():
+    # Ipopt with MUMPS is not thread-safe: the module runs one solve at a time, so that two
+    # threads asking at once both get the serial answer.
+    import threading
+    expected = {problem: ocplab.solve(problem, nodes=200).objective
+                for problem in ["lq-scalar", "bryson-denham"]}
+    results = {}
+    threads = [threading.Thread(target=lambda p=problem: results.update({p: ocplab.solve(p, nodes=200)}))
+               for problem in expected for _ in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    for problem, objective in expected.items():
+        assert results[problem].status == "converged"
+        assert results[problem].objective == objective
