@@ -129,18 +129,21 @@ def test_the_gil_is_released_during_a_solve():
 
 
 def test_solves_from_two_threads_take_turns():
-    # Ipopt with MUMPS is not thread-safe: the module runs one solve at a time, so that two
-    # threads asking at once both get the serial answer.
+    # Ipopt with MUMPS is not thread-safe (two solves at once can crash inside MUMPS): the
+    # module runs one solve at a time. Each solve's time_s.total is measured inside it, so
+    # in turns the calls take at least the sum of those times; solves that overlapped would
+    # count their common time twice.
     import threading
-    expected = {problem: ocplab.solve(problem, nodes=200).objective
-                for problem in ["lq-scalar", "bryson-denham"]}
-    results = {}
-    threads = [threading.Thread(target=lambda p=problem: results.update({p: ocplab.solve(p, nodes=200)}))
-               for problem in expected for _ in range(2)]
+    import time
+    expected = ocplab.solve("bryson-denham", nodes=400).objective
+    results = []
+    threads = [threading.Thread(target=lambda: results.append(ocplab.solve("bryson-denham", nodes=400)))
+               for _ in range(3)]
+    start = time.perf_counter()
     for thread in threads:
         thread.start()
     for thread in threads:
         thread.join()
-    for problem, objective in expected.items():
-        assert results[problem].status == "converged"
-        assert results[problem].objective == objective
+    wall = time.perf_counter() - start
+    assert [r.objective for r in results] == [expected] * 3
+    assert wall >= sum(r.time["total"] for r in results)
