@@ -103,7 +103,7 @@ cli::ParsedArguments ParseSolveWords(const std::string& problem,
   return cli::ParseArguments(cli::SolveCommandSpec(), all);
 }
 
-/// A solve's outcome: the SolveResult and its JSON object.
+/// A solve's outcome (shared, so that copies in Python are cheap).
 class PyResult {
  public:
   explicit PyResult(SolveResult result)
@@ -138,17 +138,17 @@ class PyResult {
 };
 
 PyResult SolveWords(const std::string& problem_name, const std::vector<std::string>& words) {
-  const auto start = std::chrono::steady_clock::now();
   const CliCatalogue catalogue = Catalogue();
   const ProblemEntry& entry = catalogue.problems.Find(problem_name);
   const cli::ParsedArguments arguments = ParseSolveWords(entry.name, words);
   SolveOptions options = cli::ReadSolveOptions(arguments);
   std::shared_ptr<const Problem> problem = entry.Make(arguments.Values("--set"));
   CheckNlpFits(*problem, options);
-  options.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                 std::chrono::duration<double>(
-                                     options.solver_options.max_seconds));
   const SolveLock lock;
+  // max_seconds bounds the solve from its turn on, as --max-seconds bounds the command.
+  options.deadline = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(options.solver_options.max_seconds));
   return PyResult(Solve(std::move(problem), options));
 }
 

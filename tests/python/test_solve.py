@@ -147,3 +147,9 @@ def test_solves_from_two_threads_take_turns():
     wall = time.perf_counter() - start
     assert [r.objective for r in results] == [expected] * 3
     assert wall >= sum(r.time["total"] for r in results)
+
+
+def test_max_seconds_ends_a_solve_with_the_status_time_limit():
+    # Bryson-Denham with 3000 intervals needs about 2 s here; 0.2 s stops it.
+    result = ocplab.solve("bryson-denham", nodes=3000, max_seconds=0.2)
+    assert result.status == "time_limit" and result.verdict["verified"] is False
