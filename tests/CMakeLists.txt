@@ -66,8 +66,47 @@ endif()
 # (tests/install/check_examples.cmake).  Not under the sanitizers: their shared libraries
 # need the runtime in programs built outside this project too.
 if(NOT OCPLAB_SANITIZE)
+  set(python_check "")
+  if(TARGET ocplab_python)
+    set(python_check -DPYTHON=${ocplab_python_interpreter} -DPYTHON_SITE=${OCPLAB_PYTHON_INSTALL_DIR})
+  endif()
   add_test(NAME "install: the examples build and solve against the installed package"
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install-check
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+                   ${python_check} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+endif()
+
+# The Python module's tests (tests/python, pytest with the module's interpreter), one ctest
+# test per file; the examples' lander in a shared library of its own is the out-of-tree
+# problem that test_out_of_tree.py loads.  Without the module (python/CMakeLists.txt: no
+# pybind11 or NumPy, or OCPLAB_SANITIZE, whose instrumented module an uninstrumented
+# interpreter cannot load) there are none.
+# Without pytest there are none either, and without matplotlib no test of the example script;
+# the configure step says so.
+if(TARGET ocplab_python)
+  execute_process(COMMAND ${ocplab_python_interpreter} -c "import pytest"
+                  RESULT_VARIABLE pytest_code OUTPUT_QUIET ERROR_QUIET)
+  execute_process(COMMAND ${ocplab_python_interpreter} -c "import matplotlib"
+                  RESULT_VARIABLE matplotlib_code OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(TARGET ocplab_python AND NOT pytest_code EQUAL 0)
+  message(STATUS "ocplab: no Python tests: pytest for ${ocplab_python_interpreter} "
+                 "(python3-pytest) not found")
+elseif(TARGET ocplab_python)
+  add_library(python_test_lander MODULE python/lander_problem.cc)
+  target_include_directories(python_test_lander PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_link_libraries(python_test_lander PRIVATE ocplab::core)
+  ocplab_compile_options(python_test_lander)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  if(NOT matplotlib_code EQUAL 0)
+    message(STATUS "ocplab: no test of examples/python: matplotlib (python3-matplotlib) not found")
+    list(FILTER python_tests EXCLUDE REGEX "test_example[.]py$")
+  endif()
+  foreach(test_file ${python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME "python: ${test_name}"
+             COMMAND ${ocplab_python_interpreter} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties("python: ${test_name}" PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;OCPLAB_PROGRAM=$<TARGET_FILE:ocplab>;OCPLAB_TEST_LIBRARY=$<TARGET_FILE:python_test_lander>;OCPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endif()
