@@ -17,7 +17,10 @@ endforeach()
 function(ocplab_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(OCPLAB_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    # With the sanitizers' instrumentation at -O1, GCC 12's -Wmaybe-uninitialized reports
+    # variables inside libstdc++'s std::regex that are initialised (not in the Release build).
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
