@@ -7,17 +7,25 @@
 // The sizes are compile-time constants of the model, so every dual number lives on the stack
 // and evaluation allocates nothing.
 //
+// Patterns (core/derivative_pattern.h): traced once, at construction, by evaluating the same
+// functions with the dependency tracer of core/dependency_tracer.h at the initial guess at
+// t0, the middle of the horizon and tf (the union of the three, should a model branch on a
+// value); dF/dz and the Hessian of w . F can be non-zero only there.
+//
 // Why Jet: it is maintained as part of Ceres (already a dependency), fixed-size, covers the
 // cmath functions a model uses and nests for second derivatives (core/dual_numbers.h adds the
 // mixed double arithmetic nesting needs); Eigen's AutoDiffScalar is in Eigen's unsupported
 // modules and allocates with dynamic sizes.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "ocplab/core/dependency_tracer.h"
 #include "ocplab/core/dual_numbers.h"
 #include "ocplab/core/model.h"
 #include "ocplab/core/problem.h"
@@ -52,7 +60,9 @@ class AutoDiffProblem final : public Problem {
  public:
   AutoDiffProblem(std::string name, M model, ParameterValues values)
       : Problem(std::move(name), kDims, model.Setup(), std::move(values)),
-        model_(std::move(model)) {}
+        model_(std::move(model)) {
+    SetDerivativePatterns(TracePointPattern(), TraceBoundaryPattern());
+  }
 
   const M& model() const { return model_; }
 
@@ -148,6 +158,69 @@ class AutoDiffProblem final : public Problem {
   }
 
  private:
+  /// Accumulates the traced outputs of one evaluation into row-major masks.
+  template <int Inputs, size_t Outputs>
+  static void Accumulate(const std::array<sparsity::Tracer<Inputs>, Outputs>& out,
+                         std::vector<char>& jacobian, std::vector<char>& hessian) {
+    for (size_t i = 0; i < Outputs; ++i) {
+      for (int j = 0; j < Inputs; ++j) {
+        if (out[i].depends[j]) jacobian[i * Inputs + j] = 1;
+        for (int k = 0; k < Inputs; ++k) {
+          if (out[i].couples[j][k]) hessian[j * Inputs + k] = 1;
+        }
+      }
+    }
+  }
+
+  /// The guess at t0, mid-horizon and tf: the points the patterns are traced at.
+  std::array<std::vector<double>, 3> TracePoints() const {
+    const InitialGuess& guess = setup().guess;
+    std::array<std::vector<double>, 3> points;
+    for (int s = 0; s < 3; ++s) {
+      const double t = guess.t0 + 0.5 * s * (guess.tf - guess.t0);
+      std::vector<double>& z = points[s];
+      z.assign(kPointSize, 0.0);
+      guess.at(t, std::span<double>(z.data(), kNx), std::span<double>(z.data() + kNx, kNu));
+      std::copy(guess.parameters.begin(), guess.parameters.end(), z.begin() + kNx + kNu);
+      z[kPointSize - 1] = t;
+    }
+    return points;
+  }
+
+  DerivativePattern TracePointPattern() const {
+    using Tr = sparsity::Tracer<kPointSize>;
+    std::vector<char> jacobian(kPointOutputs * kPointSize, 0), hessian(kPointSize * kPointSize, 0);
+    for (const std::vector<double>& z : TracePoints()) {
+      std::array<Tr, kPointSize> zt;
+      for (int j = 0; j < kPointSize; ++j) zt[j] = Tr::Input(z[j], j);
+      std::array<Tr, kPointOutputs> out;
+      EvaluatePoint<Tr>(zt.data(), out.data());
+      Accumulate(out, jacobian, hessian);
+    }
+    return DerivativePattern(kPointOutputs, kPointSize, std::move(jacobian), std::move(hessian));
+  }
+
+  /// w = [t0, x(t0), tf, x(tf), p] from the guess.
+  DerivativePattern TraceBoundaryPattern() const {
+    using Tr = sparsity::Tracer<kBoundarySize>;
+    const std::array<std::vector<double>, 3> points = TracePoints();
+    std::array<Tr, kBoundarySize> wt;
+    wt[0] = Tr::Input(points[0][kPointSize - 1], 0);
+    wt[1 + kNx] = Tr::Input(points[2][kPointSize - 1], 1 + kNx);
+    for (int i = 0; i < kNx; ++i) {
+      wt[1 + i] = Tr::Input(points[0][i], 1 + i);
+      wt[2 + kNx + i] = Tr::Input(points[2][i], 2 + kNx + i);
+    }
+    for (int i = 0; i < kNp; ++i) wt[2 + 2 * kNx + i] = Tr::Input(points[0][kNx + kNu + i], 2 + 2 * kNx + i);
+    std::array<Tr, kBoundaryOutputs> out;
+    EvaluateBoundary<Tr>(wt.data(), out.data());
+    std::vector<char> jacobian(kBoundaryOutputs * kBoundarySize, 0),
+        hessian(kBoundarySize * kBoundarySize, 0);
+    Accumulate(out, jacobian, hessian);
+    return DerivativePattern(kBoundaryOutputs, kBoundarySize, std::move(jacobian),
+                             std::move(hessian));
+  }
+
   /// F = [f; L; g] at z = [x, u, p, t].
   template <typename T>
   void EvaluatePoint(const T* z, T* out) const {

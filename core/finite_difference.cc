@@ -294,6 +294,9 @@ FiniteDifferenceProblem::FiniteDifferenceProblem(std::shared_ptr<const Problem> 
       inner_(std::move(inner)),
       options_(options) {
   options_.Validate();
+  // The structure is the wrapped problem's (dense unless it knows better): differences of
+  // structurally zero entries are rounding noise.
+  SetDerivativePatterns(inner_->point_pattern(), inner_->boundary_pattern());
 }
 
 void FiniteDifferenceProblem::PointValues(std::span<const double> z,

@@ -32,7 +32,8 @@
 // then symmetrised as (H + H^T)/2), or from second differences of L itself (r2 steps).
 // Problem level (core/problem.h): FiniteDifferenceProblem keeps the wrapped problem's values
 // and computes its Jacobians by first differences and its Hessians by second differences of
-// s = weights . F, so only PointValues and BoundaryValues of the wrapped problem are used.
+// s = weights . F, so only PointValues and BoundaryValues of the wrapped problem are used;
+// its derivative patterns are the wrapped problem's.
 #pragma once
 
 #include <Eigen/Core>

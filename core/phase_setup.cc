@@ -79,6 +79,14 @@ void PhaseSetup::Validate(const Dimensions& dims) const {
   CheckBounds("path bounds", path, dims.path, false);
   CheckBounds("boundary bounds", boundary, dims.boundary, false);
   CheckScales("state scales", scales.states, dims.states);
+  if (!scales.state_offsets.empty() &&
+      static_cast<int>(scales.state_offsets.size()) != dims.states) {
+    throw InvalidInput("state offsets", std::to_string(scales.state_offsets.size()) + " entries",
+                       std::to_string(dims.states) + " entries or none");
+  }
+  for (double offset : scales.state_offsets) {
+    if (!std::isfinite(offset)) throw InvalidInput("state offsets", FormatNumber(offset), "finite");
+  }
   CheckScales("control scales", scales.controls, dims.controls);
   CheckScales("parameter scales", scales.parameters, dims.parameters);
   if (!(scales.time > 0.0) || !(scales.objective > 0.0) || !std::isfinite(scales.time) ||

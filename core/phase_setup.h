@@ -66,14 +66,19 @@ struct InitialGuess {
                              std::vector<double> parameters = {});
 };
 
-/// Characteristic magnitudes used to scale the NLP: variables are divided by them and
-/// defect rows by the state scales, so that well-posed scaled values are of order one.
+/// Characteristic magnitudes used to scale the NLP: a state's NLP variable is
+/// (x - offset) / scale, any other variable's is its value / scale, and the defect rows are
+/// divided by the state scales, so that well-posed scaled values are of order one.  An offset
+/// (a reference value the state stays near, e.g. a reference orbit radius) makes the scale
+/// measure the state's variation rather than its size: the solver's relative quantities
+/// (bound pushes, step and regularisation sizes) then act on what moves.
 struct Scales {
   std::vector<double> states;      ///< Empty: all 1.
   std::vector<double> controls;    ///< Empty: all 1.
   std::vector<double> parameters;  ///< Empty: all 1.
   double time = 1.0;               ///< Scale of t0 and tf.
   double objective = 1.0;          ///< The NLP minimises objective / this.
+  std::vector<double> state_offsets;  ///< Empty: all 0.
 };
 
 /// A published or analytic optimum with its source.

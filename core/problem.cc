@@ -10,8 +10,17 @@ Problem::Problem(std::string name, Dimensions dims, PhaseSetup setup, ParameterV
     : name_(std::move(name)),
       dims_(dims),
       setup_(std::move(setup)),
-      parameters_(std::move(parameters)) {
+      parameters_(std::move(parameters)),
+      point_pattern_(DerivativePattern::Dense(point_outputs(), point_size())),
+      boundary_pattern_(DerivativePattern::Dense(boundary_outputs(), boundary_size())) {
   setup_.Validate(dims_);
+}
+
+void Problem::SetDerivativePatterns(DerivativePattern point, DerivativePattern boundary) {
+  OCPLAB_ASSERT(point.outputs() == point_outputs() && point.inputs() == point_size());
+  OCPLAB_ASSERT(boundary.outputs() == boundary_outputs() && boundary.inputs() == boundary_size());
+  point_pattern_ = std::move(point);
+  boundary_pattern_ = std::move(boundary);
 }
 
 std::vector<DerivedValue> Problem::Derived(const Trajectory&) const { return {}; }

@@ -8,6 +8,10 @@
 // For each, the values, the dense Jacobian dF/dz (row-major, outputs x inputs), and for a
 // weight vector w_F the gradient and Hessian of w_F . F.  Problems written as scalar
 // templates get all of this from automatic differentiation (core/autodiff_problem.h).
+// Each function also states which derivative entries can be non-zero
+// (core/derivative_pattern.h): dense unless the problem knows better; an AutoDiffProblem
+// traces its model once (core/dependency_tracer.h).  The dense Jacobian and Hessian arrays
+// are filled in full either way; entries outside the pattern are zero.
 #pragma once
 
 #include <span>
@@ -15,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "ocplab/core/derivative_pattern.h"
 #include "ocplab/core/parameters.h"
 #include "ocplab/core/phase_setup.h"
 
@@ -45,6 +50,11 @@ class Problem {
   /// Offsets inside z and w.
   int point_time_index() const { return dims_.states + dims_.controls + dims_.parameters; }
   int running_cost_index() const { return dims_.states; }
+
+  /// Entries of dF/dz and of the Hessian of weights . F at a point that can be non-zero.
+  const DerivativePattern& point_pattern() const { return point_pattern_; }
+  /// The same for B(w).
+  const DerivativePattern& boundary_pattern() const { return boundary_pattern_; }
 
   virtual bool has_running_cost() const = 0;
   virtual bool has_terminal_cost() const = 0;
@@ -78,11 +88,17 @@ class Problem {
   void Dynamics(double t, std::span<const double> x, std::span<const double> u,
                 std::span<const double> p, std::span<double> xdot) const;
 
+ protected:
+  /// Replaces the dense default patterns (a derived class that knows its structure, once,
+  /// in its constructor).
+  void SetDerivativePatterns(DerivativePattern point, DerivativePattern boundary);
+
  private:
   std::string name_;
   Dimensions dims_;
   PhaseSetup setup_;
   ParameterValues parameters_;
+  DerivativePattern point_pattern_, boundary_pattern_;
 };
 
 }  // namespace ocplab

@@ -65,6 +65,7 @@ CollocationProgram::CollocationProgram(const Problem& problem, CollocationScheme
   boundary_outputs_ = problem.boundary_outputs();
   BuildLayout();
   BuildBounds();
+  phi_inputs_ = problem.point_pattern().JacobianUnion(0, nx_ + 1);
   initial_point_ = CollocationProgram::InitialPointFrom(problem.setup().guess);
   BuildPatterns();
   BuildResiduals();
@@ -136,7 +137,7 @@ Eigen::VectorXd CollocationProgram::InitialPointFrom(const InitialGuess& guess) 
   for (int i = 0; i < np_; ++i) point[layout_.parameter_column() + i] = guess.parameters[i];
   if (layout_.t0_column() >= 0) point[layout_.t0_column()] = guess.t0;
   if (layout_.tf_column() >= 0) point[layout_.tf_column()] = guess.tf;
-  return point.cwiseQuotient(layout_.scale());
+  return layout_.ToNlp(point);
 }
 
 void CollocationProgram::BuildPatterns() {
@@ -178,7 +179,7 @@ void CollocationProgram::Prepare(std::span<const double> x, bool jacobians,
   if (same && work.have_values && (!jacobians || work.have_jacobians)) return;
   if (!same) {
     std::copy(x.begin(), x.end(), work.cached.begin());
-    for (int c = 0; c < num_variables(); ++c) work.point[c] = layout_.scale()[c] * x[c];
+    layout_.ToPhysical(x, work.point);
     work.have_values = work.have_jacobians = false;
   }
   const std::vector<double>& y = work.point;
@@ -225,6 +226,7 @@ void CollocationProgram::ForPointColumns(int node, int a, Visit&& visit) const {
 template <typename Sink>
 void CollocationProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
   const double duration = Duration(work);
+  const DerivativePattern& point = problem().point_pattern();
   for (const auto& c : scheme_.state_coefficients) {
     for (int i = 0; i < nx_; ++i) sink.Add(c.row * nx_ + i, layout_.state_column(c.node) + i, c.value);
   }
@@ -237,7 +239,7 @@ void CollocationProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
     for (const auto& [row, b] : rates_by_node_[j]) {
       for (int i = 0; i < nx_; ++i) {
         const int r = row * nx_ + i;
-        for (int a = 0; a < point_size_; ++a) {
+        for (const int a : point.JacobianRow(i)) {
           ForPointColumns(j, a, [&](int column, double m) {
             sink.Add(r, column, -duration * b * jac[i * point_size_ + a] * m);
           });
@@ -248,7 +250,7 @@ void CollocationProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
     }
     for (int g = 0; g < ng_ && path_row_[j] >= 0; ++g) {
       const double* row = jac + (nx_ + 1 + g) * point_size_;
-      for (int a = 0; a < point_size_; ++a) {
+      for (const int a : point.JacobianRow(nx_ + 1 + g)) {
         ForPointColumns(j, a, [&](int column, double m) {
           sink.Add(path_row_[j] + g, column, row[a] * m);
         });
@@ -257,7 +259,7 @@ void CollocationProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
   }
   for (int g = 0; g < nb_; ++g) {
     const double* row = work.boundary_jacobian.data() + (1 + g) * boundary_size_;
-    for (int a = 0; a < boundary_size_; ++a) {
+    for (const int a : problem().boundary_pattern().JacobianRow(1 + g)) {
       layout_.ForBoundaryColumn(a, [&](int column) { sink.Add(boundary_row_ + g, column, row[a]); });
     }
   }
@@ -267,6 +269,7 @@ template <typename Sink>
 void CollocationProgram::EmitHessian(Workspace& work, double sigma, bool structural,
                                      Sink& sink) const {
   const double duration = Duration(work);
+  const DerivativePattern& point = problem().point_pattern();
   const auto add_lower = [&](int row, int column, double value) {
     if (row >= column) sink.Add(row, column, value);
   };
@@ -297,20 +300,18 @@ void CollocationProgram::EmitHessian(Workspace& work, double sigma, bool structu
         std::fill(work.psi_hessian.begin(), work.psi_hessian.end(), 0.0);
       }
     }
-    // M^T (T H_phi + H_psi) M, lower triangle.
-    for (int a = 0; a < point_size_; ++a) {
-      for (int b = 0; b < point_size_; ++b) {
-        const double h = duration * work.phi_hessian[a * point_size_ + b] +
-                         work.psi_hessian[a * point_size_ + b];
-        ForPointColumns(j, a, [&](int row, double ma) {
-          ForPointColumns(j, b, [&](int column, double mb) { add_lower(row, column, ma * mb * h); });
-        });
-      }
+    // M^T (T H_phi + H_psi) M, lower triangle, over the entries of the point pattern.
+    for (const auto& [a, b] : point.HessianEntries()) {
+      const double h = duration * work.phi_hessian[a * point_size_ + b] +
+                       work.psi_hessian[a * point_size_ + b];
+      ForPointColumns(j, a, [&](int row, double ma) {
+        ForPointColumns(j, b, [&](int column, double mb) { add_lower(row, column, ma * mb * h); });
+      });
     }
     // e (M^T grad phi)^T + (M^T grad phi) e^T, with e = dT/dy: -1 at t0, +1 at tf.
     for (const auto& [time_column, e] : {std::pair{layout_.t0_column(), -1.0}, std::pair{layout_.tf_column(), 1.0}}) {
       if (time_column < 0) continue;
-      for (int a = 0; a < point_size_; ++a) {
+      for (const int a : phi_inputs_) {
         ForPointColumns(j, a, [&](int column, double m) {
           const double value = e * m * work.phi_gradient[a];
           add_lower(time_column, column, value);
@@ -326,13 +327,11 @@ void CollocationProgram::EmitHessian(Workspace& work, double sigma, bool structu
     problem().BoundaryHessian(work.w, work.boundary_weights, work.boundary_gradient,
                               work.boundary_hessian);
   }
-  for (int a = 0; a < boundary_size_; ++a) {
-    for (int b = 0; b < boundary_size_; ++b) {
-      const double h = work.boundary_hessian[a * boundary_size_ + b];
-      layout_.ForBoundaryColumn(a, [&](int row) {
-        layout_.ForBoundaryColumn(b, [&](int column) { add_lower(row, column, h); });
-      });
-    }
+  for (const auto& [a, b] : problem().boundary_pattern().HessianEntries()) {
+    const double h = work.boundary_hessian[a * boundary_size_ + b];
+    layout_.ForBoundaryColumn(a, [&](int row) {
+      layout_.ForBoundaryColumn(b, [&](int column) { add_lower(row, column, h); });
+    });
   }
 }
 
@@ -429,7 +428,7 @@ bool CollocationProgram::DoGradient(std::span<const double> x, NlpWorkspace& bas
   Prepare(x, true, work);
   std::fill(gradient.begin(), gradient.end(), 0.0);
   const double duration = Duration(work);
-  for (int a = 0; a < boundary_size_; ++a) {
+  for (const int a : problem().boundary_pattern().JacobianRow(0)) {
     layout_.ForBoundaryColumn(a, [&](int column) { gradient[column] += work.boundary_jacobian[a]; });
   }
   for (size_t k = 0; k < evaluated_nodes_.size(); ++k) {
@@ -437,7 +436,7 @@ bool CollocationProgram::DoGradient(std::span<const double> x, NlpWorkspace& bas
     const double q = scheme_.quadrature[j];
     if (q == 0.0) continue;
     const double* dl = work.jacobians.data() + (k * point_outputs_ + nx_) * point_size_;
-    for (int a = 0; a < point_size_; ++a) {
+    for (const int a : problem().point_pattern().JacobianRow(nx_)) {
       ForPointColumns(j, a, [&](int column, double m) { gradient[column] += duration * q * dl[a] * m; });
     }
     const double l = work.values[k * point_outputs_ + nx_];
@@ -454,10 +453,13 @@ bool CollocationProgram::DoConstraints(std::span<const double> x, NlpWorkspace& 
   Prepare(x, false, work);
   std::fill(c.begin(), c.end(), 0.0);
   const double duration = Duration(work);
+  // sum_j A_rj x_j from the states less their offsets: every row of A sums to zero (a
+  // constant has no derivative), so the value is the same and the cancellation smaller.
   for (const auto& coefficient : scheme_.state_coefficients) {
     for (int i = 0; i < nx_; ++i) {
+      const int column = layout_.state_column(coefficient.node) + i;
       c[coefficient.row * nx_ + i] +=
-          coefficient.value * work.point[layout_.state_column(coefficient.node) + i];
+          coefficient.value * (work.point[column] - layout_.offset()[column]);
     }
   }
   for (const auto& coefficient : scheme_.rate_coefficients) {

@@ -21,11 +21,17 @@
 // every quadrature weight is >= 0: f = T sum_j q_j 1/2 |rho(z_j)|^2 / s_f = 1/2 sum r^2 with
 //   r_{j,i} = sqrt(T q_j / s_f) rho_i(z_j)   for the nodes with q_j > 0.
 //
-// Derivatives are exact: per node the problem's dense AD Jacobian and Hessian of F, mapped
+// Derivatives are exact: per node the problem's AD Jacobian and Hessian of F, mapped
 // through z_j = M_j y_j (y_j = [x_j, u_j, p, t0, tf], with t_j = (1 - tau_j) t0 + tau_j tf).
 // The Lagrangian's node term is T phi_j(z_j) + psi_j(z_j) with T = tf - t0, phi_j the
 // weighted f and L terms and psi_j the path multipliers' term, so its Hessian is
 //   T M^T H_phi M + e (M^T grad phi)^T + (M^T grad phi) e^T + M^T H_psi M,   e = dT/dy.
+// Sparsity: only the entries of the problem's derivative patterns (Problem::point_pattern(),
+// boundary_pattern(), core/derivative_pattern.h) are emitted: a defect row r, state i holds
+// A_rj at x_j,i and, for every node j with B_rj != 0, the columns of the inputs f_i depends
+// on (and t0, tf where free); a node's Hessian block holds M^T H M over the pattern H of F
+// and the t0/tf rows over the support of grad phi.  The patterns are recorded once
+// (core/sparse_assembly.h), so the NLP's non-zero counts are those of the structure.
 #pragma once
 
 #include <memory>
@@ -102,6 +108,8 @@ class CollocationProgram final : public TranscribedNlp {
   int boundary_row_ = 0;
   /// Rate coefficients grouped by node: (defect row, B).
   std::vector<std::vector<std::pair<int, double>>> rates_by_node_;
+  /// Entries of z that f or L depend on (the support of grad phi).
+  std::vector<int> phi_inputs_;
 
   Eigen::VectorXd constraint_scale_; ///< NLP row = scale * physical row.
   double objective_scale_ = 1.0;

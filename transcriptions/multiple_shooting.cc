@@ -91,7 +91,46 @@ MultipleShootingProgram::MultipleShootingProgram(const Problem& problem, const M
   BuildLayout();
   BuildBounds();
   initial_point_ = MultipleShootingProgram::InitialPointFrom(problem.setup().guess);
+  BuildFlowPattern();
   BuildPattern();
+}
+
+void MultipleShootingProgram::BuildFlowPattern() {
+  const DerivativePattern& point = problem().point_pattern();
+  // reach[i * nx + j]: x_i(t) can depend on x_j(t_k), the reflexive-transitive closure of
+  // the graph i -> j for df_i/dx_j != 0 (Warshall).
+  std::vector<char> reach(nx_ * nx_, 0);
+  for (int i = 0; i < nx_; ++i) {
+    reach[i * nx_ + i] = 1;
+    for (int j = 0; j < nx_; ++j) reach[i * nx_ + j] |= point.jacobian(i, j) ? 1 : 0;
+  }
+  for (int m = 0; m < nx_; ++m) {
+    for (int i = 0; i < nx_; ++i) {
+      if (!reach[i * nx_ + m]) continue;
+      for (int j = 0; j < nx_; ++j) reach[i * nx_ + j] |= reach[m * nx_ + j];
+    }
+  }
+  // Entry a of y_k reaches state i through some reachable state j whose f_j depends on it.
+  const auto through = [&](int i, int z_index) {
+    for (int j = 0; j < nx_; ++j) {
+      if (reach[i * nx_ + j] && point.jacobian(j, z_index)) return true;
+    }
+    return false;
+  };
+  flow_inputs_.assign(nx_, {});
+  for (int i = 0; i < nx_; ++i) {
+    for (int a = 0; a < ny_; ++a) {
+      bool depends = true;  // t0 and tf scale every rate: kept
+      if (a < nx_) {
+        depends = reach[i * nx_ + a] != 0;
+      } else if (a < y_parameter_) {
+        depends = through(i, nx_ + (a - nx_) % nu_);
+      } else if (a < y_parameter_ + np_) {
+        depends = through(i, nx_ + nu_ + a - y_parameter_);
+      }
+      if (depends) flow_inputs_[i].push_back(a);
+    }
+  }
 }
 
 void MultipleShootingProgram::BuildLayout() {
@@ -154,7 +193,7 @@ Eigen::VectorXd MultipleShootingProgram::InitialPointFrom(const InitialGuess& gu
   for (int i = 0; i < np_; ++i) point[layout_.parameter_column() + i] = guess.parameters[i];
   if (layout_.t0_column() >= 0) point[layout_.t0_column()] = guess.t0;
   if (layout_.tf_column() >= 0) point[layout_.tf_column()] = guess.tf;
-  return point.cwiseQuotient(layout_.scale());
+  return layout_.ToNlp(point);
 }
 
 void MultipleShootingProgram::BuildPattern() {
@@ -267,7 +306,7 @@ void MultipleShootingProgram::Prepare(std::span<const double> x, bool jacobians,
   if (same && work.have_values && (!jacobians || work.have_jacobians)) return;
   if (!same) {
     std::copy(x.begin(), x.end(), work.cached.begin());
-    for (int c = 0; c < num_variables(); ++c) work.point[c] = layout_.scale()[c] * x[c];
+    layout_.ToPhysical(x, work.point);
     work.have_values = work.have_jacobians = false;
   }
   for (int k = 0; k < intervals(); ++k) Integrate(k, jacobians, work);
@@ -332,13 +371,13 @@ void MultipleShootingProgram::ForNodeColumns(int node, int a, Visit&& visit) con
 
 template <typename Sink>
 void MultipleShootingProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
-  // Continuity x_{k+1} - Phi_k: every entry of the dense sensitivity block.
+  // Continuity x_{k+1} - Phi_k: the entries of the sensitivity block the flow can reach.
   for (int k = 0; k < intervals(); ++k) {
     const Eigen::MatrixXd& ds = work.sensitivities[k];
     for (int i = 0; i < nx_; ++i) {
       const int row = k * nx_ + i;
       sink.Add(row, layout_.state_column(k + 1) + i, 1.0);
-      for (int a = 0; a < ny_; ++a) {
+      for (const int a : flow_inputs_[i]) {
         ForIntervalColumn(k, a, [&](int column) { sink.Add(row, column, -ds(i, a)); });
       }
     }
@@ -347,7 +386,7 @@ void MultipleShootingProgram::EmitJacobian(const Workspace& work, Sink& sink) co
     const double* jac = work.node_jacobians.data() + node * point_outputs_ * point_size_;
     for (int g = 0; g < ng_; ++g) {
       const double* row = jac + (nx_ + 1 + g) * point_size_;
-      for (int a = 0; a < point_size_; ++a) {
+      for (const int a : problem().point_pattern().JacobianRow(nx_ + 1 + g)) {
         ForNodeColumns(node, a, [&](int column, double m) {
           sink.Add(path_row_[node] + g, column, row[a] * m);
         });
@@ -356,7 +395,7 @@ void MultipleShootingProgram::EmitJacobian(const Workspace& work, Sink& sink) co
   }
   for (int g = 0; g < nb_; ++g) {
     const double* row = work.boundary_jacobian.data() + (1 + g) * boundary_size_;
-    for (int a = 0; a < boundary_size_; ++a) {
+    for (const int a : problem().boundary_pattern().JacobianRow(1 + g)) {
       layout_.ForBoundaryColumn(a, [&](int column) { sink.Add(boundary_row_ + g, column, row[a]); });
     }
   }

@@ -31,6 +31,12 @@
 // Wanner, Solving ODEs I, sec. II.6, internal differentiation): the NLP Jacobian is exact for
 // the discrete map, with no finite differences.
 //
+// Sparsity: Phi_k,i can depend on x_k,j only when state i is reachable from state j in the
+// graph of df/dx (its reflexive-transitive closure: every explicit Runge-Kutta stage composes
+// f once more, so no step reaches further), on a control or parameter entry only through such
+// a state whose f depends on it, and on t0 and tf always (they scale every rate); the path and
+// boundary rows follow the problem's patterns (core/derivative_pattern.h).
+//
 // Hessian: not implemented (has_hessian() is false); solvers use their quasi-Newton
 // approximation (Ipopt's L-BFGS, hessian_approximation = limited-memory, which the Ipopt
 // adapter selects for an NLP without a Hessian even when an exact one is requested; SLSQP's
@@ -106,6 +112,8 @@ class MultipleShootingProgram final : public TranscribedNlp {
   void BuildLayout();
   void BuildBounds();
   Eigen::VectorXd InitialPointFrom(const InitialGuess& guess) const override;
+  /// flow_inputs_: which entries of y_k each end state Phi_k,i can depend on.
+  void BuildFlowPattern();
   void BuildPattern();
 
   /// Unscales x, integrates every interval (with sensitivities on request) and evaluates the
@@ -148,6 +156,8 @@ class MultipleShootingProgram final : public TranscribedNlp {
   Eigen::VectorXd constraint_scale_;  ///< NLP row = scale * physical row.
   double objective_scale_ = 1.0;
 
+  /// Per state i, the entries a of y_k with d Phi_k,i / d y_k,a possibly non-zero.
+  std::vector<std::vector<int>> flow_inputs_;
   std::vector<int> jacobian_slots_;
   Eigen::VectorXd jacobian_factor_;
 };

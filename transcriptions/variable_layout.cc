@@ -33,13 +33,15 @@ VariableLayout::VariableLayout(const Problem& problem, const std::vector<bool>& 
   if (setup.time.tf_free()) tf_column_ = column++;
 
   scale_ = Eigen::VectorXd::Ones(column);
+  offset_ = Eigen::VectorXd::Zero(column);
   lower_.resize(column);
   upper_.resize(column);
   const Scales& scales = setup.scales;
-  const auto set = [&](int c, double scale, double lower, double upper) {
+  const auto set = [&](int c, double scale, double lower, double upper, double offset = 0.0) {
     scale_[c] = scale;
-    lower_[c] = lower / scale;
-    upper_[c] = upper / scale;
+    offset_[c] = offset;
+    lower_[c] = (lower - offset) / scale;
+    upper_[c] = (upper - offset) / scale;
   };
   for (int j = 0; j < n; ++j) {
     const Bounds* bounds = &setup.state;
@@ -47,7 +49,7 @@ VariableLayout::VariableLayout(const Problem& problem, const std::vector<bool>& 
     if (j == n - 1 && setup.final_state.size() > 0) bounds = &setup.final_state;
     for (int i = 0; i < nx_; ++i) {
       set(state_column_[j] + i, scales.states.empty() ? 1.0 : scales.states[i], bounds->lower[i],
-          bounds->upper[i]);
+          bounds->upper[i], scales.state_offsets.empty() ? 0.0 : scales.state_offsets[i]);
     }
     for (int i = 0; i < nu_ && control_column_[j] >= 0; ++i) {
       set(control_column_[j] + i, scales.controls.empty() ? 1.0 : scales.controls[i],
@@ -60,6 +62,14 @@ VariableLayout::VariableLayout(const Problem& problem, const std::vector<bool>& 
   }
   if (t0_column_ >= 0) set(t0_column_, scales.time, setup.time.t0_lower, setup.time.t0_upper);
   if (tf_column_ >= 0) set(tf_column_, scales.time, setup.time.tf_lower, setup.time.tf_upper);
+}
+
+void VariableLayout::ToPhysical(std::span<const double> x, std::span<double> y) const {
+  for (int c = 0; c < num_variables(); ++c) y[c] = offset_[c] + scale_[c] * x[c];
+}
+
+Eigen::VectorXd VariableLayout::ToNlp(const Eigen::VectorXd& y) const {
+  return (y - offset_).cwiseQuotient(scale_);
 }
 
 double VariableLayout::T0(std::span<const double> y) const {

@@ -3,7 +3,8 @@
 //
 // Columns, in order: for each node j = 0..N-1 the state x_j and, at the nodes that carry one,
 // the control u_j; then the parameters p; then t0 and tf where they are free.  Each column is
-// divided by its characteristic scale (PhaseSetup::scales): physical value = scale * NLP value.
+// an affine image of its physical value (PhaseSetup::scales): physical = offset + scale * NLP,
+// the offset zero except for states with a state offset.
 // Variable bounds: x_0 within initial_state and x_{N-1} within final_state where given, the
 // other states within state, controls within control, p within parameter, t0 and tf within
 // their time bounds.  The boundary point of the problem's boundary functions is
@@ -32,8 +33,12 @@ class VariableLayout {
   /// -1 when t0 (tf) is fixed.
   int t0_column() const { return t0_column_; }
   int tf_column() const { return tf_column_; }
-  /// Physical value = scale * NLP value, per column.
+  /// Physical value = offset + scale * NLP value, per column.
   const Eigen::VectorXd& scale() const { return scale_; }
+  const Eigen::VectorXd& offset() const { return offset_; }
+  /// y = offset + scale * x (physical from NLP values), and its inverse.
+  void ToPhysical(std::span<const double> x, std::span<double> y) const;
+  Eigen::VectorXd ToNlp(const Eigen::VectorXd& y) const;
   /// The scaled variable bounds (see the header comment).
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
@@ -65,7 +70,7 @@ class VariableLayout {
   double t0_fixed_, tf_fixed_;
   std::vector<int> state_column_, control_column_;
   int parameter_column_ = 0, t0_column_ = -1, tf_column_ = -1;
-  Eigen::VectorXd scale_, lower_, upper_;
+  Eigen::VectorXd scale_, offset_, lower_, upper_;
 };
 
 }  // namespace ocplab::transcriptions

@@ -12,8 +12,7 @@
 
 #include "ocplab/core/autodiff_problem.h"
 #include "ocplab/core/finite_difference.h"
-#include "ocplab/transcriptions/hermite_simpson.h"
-#include "ocplab/transcriptions/trapezoidal.h"
+#include "ocplab/transcriptions/registry.h"
 #include "tests/support/derivative_checks.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
@@ -24,10 +23,11 @@ namespace {
 using test::MakeRegisteredProblem;
 using test::RelativeError;
 
+/// `method` (a registry name) on its uniform mesh of `nodes` and `segments`.
 std::unique_ptr<TranscribedNlp> Transcribe(const std::string& method, const Problem& problem,
-                                           int intervals) {
-  if (method == "trapezoidal") return Trapezoidal().Transcribe(problem, Mesh::Uniform(intervals));
-  return HermiteSimpson().Transcribe(problem, Mesh::Uniform(intervals));
+                                           int nodes, int segments = 1) {
+  const auto transcription = MakeTranscription(method);
+  return transcription->Transcribe(problem, transcription->DefaultMesh(nodes, segments));
 }
 
 /// The initial point moved by up to 3% of max(1, |x_i|) and put back inside the bounds.
@@ -177,38 +177,66 @@ TEST_CASE("Collocation NLP derivatives with free t0 and tf, parameters and all s
 }
 
 TEST_CASE("Pattern sizes for Bryson-Denham on 4 intervals, computed by hand") {
-  // nx = 2, nu = 1, fixed times, no path or boundary functions.  Each node's block
-  // (x_0, x_1, u) is dense in the Jacobian rows it enters and in the Hessian.
+  // nx = 2, nu = 1, fixed times, no path or boundary functions.  z = (x_0, x_1, u, t):
+  // f_0 = x_1 depends on x_1 only, f_1 = u on u only, L = u^2/2 on u only; the only second
+  // derivative is d2L/du2.  So a defect row of component 0 holds its state coefficients on
+  // x_.,0 plus x_1 at each node with a rate coefficient; of component 1, u there; the Hessian
+  // is the (u_j, u_j) diagonal (the boundary functions are constants: no entry).
   const auto problem = MakeRegisteredProblem("bryson-denham");
   SECTION("trapezoidal") {
     const auto nlp = Transcribe("trapezoidal", *problem, 4);
     CHECK(nlp->num_variables() == 5 * 3);          // 5 nodes x (2 + 1)
     CHECK(nlp->num_constraints() == 4 * 2);        // 4 defects x 2 components
     CHECK(nlp->num_equalities() == 8);
-    CHECK(nlp->jacobian_pattern().nonzeros() == 8 * 6);  // each row: blocks k and k+1
-    // 5 lower-triangular 3x3 blocks (6 each) + the boundary's x(t0)-x(tf) cross terms (2x2).
-    CHECK(nlp->hessian_pattern().nonzeros() == 5 * 6 + 4);
+    // Row (k, i): x_k,i and x_k+1,i, and x_1 (i = 0) or u (i = 1) at nodes k and k + 1.
+    CHECK(nlp->jacobian_pattern().nonzeros() == 8 * (2 + 2));
+    CHECK(nlp->hessian_pattern().nonzeros() == 5);  // (u_j, u_j), 5 nodes
+  }
+  SECTION("trapezoidal, 10 intervals: 80 Jacobian and 11 Hessian entries (dense blocks: 120, 70)") {
+    const auto nlp = Transcribe("trapezoidal", *problem, 10);
+    CHECK(nlp->jacobian_pattern().nonzeros() == 20 * 4);
+    CHECK(nlp->hessian_pattern().nonzeros() == 11);
   }
   SECTION("hermite-simpson") {
     const auto nlp = Transcribe("hermite-simpson", *problem, 4);
     CHECK(nlp->num_variables() == 9 * 3);          // 2 * 4 + 1 nodes
     CHECK(nlp->num_constraints() == 8 * 2);        // Hermite and Simpson rows per interval
-    // Hermite row: end blocks (3 + 3) and the midpoint state x_m,i; Simpson row: 3 blocks.
-    CHECK(nlp->jacobian_pattern().nonzeros() == 4 * 2 * ((3 + 3 + 1) + 9));
-    CHECK(nlp->hessian_pattern().nonzeros() == 9 * 6 + 4);
+    // Hermite row: x_k,i, x_m,i, x_k+1,i and the rate input (x_1 or u) at the end nodes k
+    // and k + 1 (its midpoint rate coefficient is 0, not stored): 3 + 2.  Simpson row:
+    // x_k,i and x_k+1,i (the midpoint state coefficient is 0) and the rate input at the
+    // three nodes: 2 + 3.
+    CHECK(nlp->jacobian_pattern().nonzeros() == 4 * 2 * ((3 + 2) + (2 + 3)));
+    CHECK(nlp->hessian_pattern().nonzeros() == 9);  // (u_j, u_j), 9 nodes
+  }
+  SECTION("lgr, 2 intervals of 3 points") {
+    const auto nlp = Transcribe("lgr", *problem, 3, 2);
+    CHECK(nlp->num_variables() == 7 * 2 + 6);  // 2 x 3 + 1 nodes, controls at the 6 Radau points
+    CHECK(nlp->num_constraints() == 6 * 2);
+    // Row (point i, component c): D over the 4 support points of its interval, and the rate
+    // input at point i alone (B is diagonal).
+    CHECK(nlp->jacobian_pattern().nonzeros() == 12 * (4 + 1));
+    CHECK(nlp->hessian_pattern().nonzeros() == 6);
+  }
+  SECTION("multiple shooting, 4 intervals, constant control") {
+    const auto nlp = Transcribe("multiple-shooting", *problem, 4);
+    // y_k = (x_k,0, x_k,1, u_k).  x_0 reaches x_1 (f_0 = x_1), which reaches u (f_1 = u):
+    // Phi_k,0 depends on all three; Phi_k,1 on x_k,1 and u_k; each row also holds x_k+1,i.
+    CHECK(nlp->jacobian_pattern().nonzeros() == 4 * ((3 + 1) + (2 + 1)));
   }
 }
 
 TEST_CASE("Pattern sizes for the brachistochrone (free tf) on 4 trapezoidal intervals") {
-  // nx = 3, nu = 1, tf free: each defect row also depends on tf; each node's Hessian block
-  // gains a tf row (4 entries) and (tf, tf) is shared.  The boundary (Phi = tf) adds the
-  // x(t0)-x(tf) cross terms, 3 x 3.
+  // nx = 3 (x, y, v), nu = 1 (theta), tf free: f_0 = v sin(theta) and f_1 = -v cos(theta)
+  // depend on (v, theta), f_2 = g cos(theta) on theta.  Each defect row holds its two state
+  // coefficients, the rate inputs at both nodes and tf: 2 + 4 + 1 for x and y, 2 + 2 + 1 for
+  // v.  Hessian per node: d2f/dtheta2 and d2f/dv dtheta (lower triangle: 2 entries) and the
+  // tf row over the support of grad phi, (v, theta): 2 more.  Phi = tf is linear: no entry.
   const auto problem = MakeRegisteredProblem("brachistochrone");
   const auto nlp = Transcribe("trapezoidal", *problem, 4);
   CHECK(nlp->num_variables() == 5 * 4 + 1);
   CHECK(nlp->num_constraints() == 4 * 3);
-  CHECK(nlp->jacobian_pattern().nonzeros() == 12 * (4 + 4 + 1));
-  CHECK(nlp->hessian_pattern().nonzeros() == 5 * (10 + 4) + 1 + 9);
+  CHECK(nlp->jacobian_pattern().nonzeros() == 4 * ((2 + 4 + 1) * 2 + (2 + 2 + 1)));
+  CHECK(nlp->hessian_pattern().nonzeros() == 5 * (2 + 2));
 }
 
 TEST_CASE("Scaled variables: bounds, initial point and objective are in scaled units") {
