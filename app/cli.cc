@@ -129,6 +129,10 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
       ->capture_default_str();
   solve->add_option("--verbose", solve_options.solver_options.verbosity, "solver output level, 0 to 12")
       ->capture_default_str();
+  std::vector<std::string> solve_solver_options;
+  solve->add_option("--solver-option", solve_solver_options,
+                    "an option of the solver's own, NAME=VALUE (repeatable; Ipopt: any option "
+                    "of its registry, checked against its type and range)");
   solve->add_option("--warm-start", request.warm_start,
                     "ceres: start the solver at a feasible point found by Ceres");
   solve->add_flag("--json", json, "print one JSON object instead of the summary");
@@ -184,6 +188,10 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
       ->capture_default_str();
   bench->add_option("--hessian", bench_hessian, "exact or limited-memory (quasi-Newton)")
       ->capture_default_str();
+  std::vector<std::string> bench_solver_options;
+  bench->add_option("--solver-option", bench_solver_options,
+                    "an option of the solvers' own, NAME=VALUE (repeatable; every solver of the "
+                    "matrix must take it)");
   bench->add_option("--warm-start", timing.warm_start,
                     "ceres: start every solver at a feasible point found by Ceres");
   bench->add_option("--out", timing.out_directory,
@@ -233,6 +241,9 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
         throw InvalidInput("--hessian", bench_hessian, "one of: exact, limited-memory");
       }
       timing.options.exact_hessian = bench_hessian == "exact";
+      for (const auto& assignment : bench_solver_options) {
+        timing.options.specific.push_back(solvers::SolverOption::Parse(assignment));
+      }
       return bench::RunBench(catalogue.problems, timing, out, err);
     }
     if (cli.got_subcommand("reproduce")) return RunReproduce(catalogue.papers, paper, out, err);
@@ -248,6 +259,9 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
       throw InvalidInput("--hessian", hessian, "one of: exact, limited-memory");
     }
     solve_options.solver_options.exact_hessian = hessian == "exact";
+    for (const auto& assignment : solve_solver_options) {
+      solve_options.solver_options.specific.push_back(solvers::SolverOption::Parse(assignment));
+    }
     if (mesh_tol->count() > 0 || mesh_iterations->count() > 0) {
       refinement.Validate();
       solve_options.refinement = refinement;

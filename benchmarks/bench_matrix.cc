@@ -357,7 +357,7 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
     for (const auto& assignment : assignments) values.SetAssignment(assignment);
   }
   for (const auto& name : transcriptions) transcriptions::MakeTranscription(name);
-  for (const auto& name : solvers) solvers::MakeSolver(name);
+  for (const auto& name : solvers) solvers::MakeSolver(name)->ValidateOptions(options);
   for (int n : nodes) {
     if (n < 1 || n > 100000) {
       throw InvalidInput("--nodes", std::to_string(n), "integers in [1, 100000]");
@@ -372,7 +372,6 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
   if (!warm_start.empty() && warm_start != "ceres") {
     throw InvalidInput("--warm-start", warm_start, "ceres (or omit)");
   }
-  options.Validate();
 }
 
 std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,

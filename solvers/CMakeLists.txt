@@ -2,9 +2,13 @@
 # reaches a user of ocplab::solvers.  Debian ships two NLoptConfig.cmake, defining
 # NLopt::nlopt or NLopt::nlopt_cxx; each sets NLOPT_LIBRARIES to its own target, and either
 # serves (nlopt.hpp is inline over the C API).
+# The KKT factorisation timer calls the sequential MUMPS that Ipopt links (Debian's
+# libmumps-seq-dev) directly.
+find_library(OCPLAB_DMUMPS_SEQ dmumps_seq REQUIRED)
 ocplab_library(solvers
   SOURCES ceres_linear_solver.cc ceres_least_squares.cc ceres_solver.cc ipopt_solver.cc
-          nlopt_solver.cc nlp_evaluator.cc registry.cc solver.cc solver_status.cc
+          kkt_factorisation.cc nlopt_solver.cc nlp_evaluator.cc registry.cc solver.cc
+          solver_status.cc
   PUBLIC ocplab::core
-  PRIVATE PkgConfig::IPOPT Ceres::ceres ${NLOPT_LIBRARIES})
+  PRIVATE PkgConfig::IPOPT Ceres::ceres ${NLOPT_LIBRARIES} ${OCPLAB_DMUMPS_SEQ})
 ocplab_install_headers()

@@ -5,6 +5,7 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -13,8 +14,10 @@
 #include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solvers/mumps_mutex.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -58,6 +61,131 @@ std::string_view StatusName(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Internal_Error: return "Internal_Error";
   }
   return "unknown status";
+}
+
+// ---- Ipopt's own options (--solver-option) ---------------------------------------------------
+
+/// Ipopt's registered options (names, types, ranges, valid strings), registered once by an
+/// application that never runs.
+Ipopt::RegisteredOptions& RegisteredIpoptOptions() {
+  static const Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+      new Ipopt::IpoptApplication(/*create_console_out=*/false);
+  return *app->RegOptions();
+}
+
+/// Options ocplab sets from SolverOptions (use the named option instead), and options that
+/// would write files or print to stdout outside --verbose.
+std::string ReservedOption(const std::string& name) {
+  if (name == "tol") return "--tol (SolverOptions::tolerance)";
+  if (name == "max_iter") return "--max-iter (SolverOptions::max_iterations)";
+  if (name == "max_cpu_time") return "--max-seconds (SolverOptions::max_seconds)";
+  if (name == "print_level") return "--verbose (SolverOptions::verbosity)";
+  if (name == "hessian_approximation") return "--hessian (SolverOptions::exact_hessian)";
+  if (name == "output_file" || name == "file_print_level" ||
+      name == "print_options_documentation" || name == "print_user_options") {
+    return "nothing: ocplab writes no solver files and keeps stdout for its own output";
+  }
+  return {};
+}
+
+/// Decimal text to a number; false unless the whole text is one finite number.
+bool ParseNumber(const std::string& text, double& value) {
+  const char* end = text.data() + text.size();
+  const auto [last, error] = std::from_chars(text.data(), end, value);
+  return error == std::errc() && last == end && std::isfinite(value);
+}
+
+/// Decimal text to an int; false unless the whole text is one integer in range.
+bool ParseInteger(const std::string& text, int& value) {
+  const char* end = text.data() + text.size();
+  const auto [last, error] = std::from_chars(text.data(), end, value, 10);
+  return error == std::errc() && last == end;
+}
+
+/// "a number in (lower, upper]" and the like, from the option's registered bounds.
+std::string RangeText(const Ipopt::RegisteredOption& option) {
+  const bool number = option.Type() == Ipopt::OT_Number;
+  std::string text = number ? "a number" : "an integer";
+  const bool lower = option.HasLower(), upper = option.HasUpper();
+  if (!lower && !upper) return text;
+  const auto bound = [&](bool is_lower) {
+    if (number) return FormatNumber(is_lower ? option.LowerNumber() : option.UpperNumber());
+    return std::to_string(is_lower ? option.LowerInteger() : option.UpperInteger());
+  };
+  if (lower && upper) {
+    const bool strict_lower = number && option.LowerStrict();
+    const bool strict_upper = number && option.UpperStrict();
+    return text + " in " + (strict_lower ? "(" : "[") + bound(true) + ", " + bound(false) +
+           (strict_upper ? ")" : "]");
+  }
+  if (lower) return text + (number && option.LowerStrict() ? " > " : " >= ") + bound(true);
+  return text + (number && option.UpperStrict() ? " < " : " <= ") + bound(false);
+}
+
+/// Throws InvalidInput unless `option` names an Ipopt option ocplab passes on and its value
+/// is of the option's type and within its range or list.
+void CheckIpoptOption(const SolverOption& option) {
+  const std::string field = "--solver-option";
+  if (const std::string instead = ReservedOption(option.name); !instead.empty()) {
+    throw InvalidInput(field, option.ToString(), "not this Ipopt option; use " + instead);
+  }
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> registered =
+      RegisteredIpoptOptions().GetOption(option.name);
+  if (!Ipopt::IsValid(registered)) {
+    throw InvalidInput(field, option.ToString(),
+                       "NAME=VALUE with NAME one of Ipopt 3.11's options, e.g. "
+                       "mumps_pivot_order, nlp_scaling_method, mu_strategy, linear_solver");
+  }
+  switch (registered->Type()) {
+    case Ipopt::OT_Number: {
+      double value = 0.0;
+      if (!ParseNumber(option.value, value) || !registered->IsValidNumberSetting(value)) {
+        throw InvalidInput(field, option.ToString(),
+                           option.name + " takes " + RangeText(*registered));
+      }
+      return;
+    }
+    case Ipopt::OT_Integer: {
+      int value = 0;
+      if (!ParseInteger(option.value, value) || !registered->IsValidIntegerSetting(value)) {
+        throw InvalidInput(field, option.ToString(),
+                           option.name + " takes " + RangeText(*registered));
+      }
+      return;
+    }
+    case Ipopt::OT_String: {
+      // This Ipopt is built with MUMPS only: the HSL, Pardiso and WSMP names are registered
+      // but fail when the solve starts.
+      const bool available = option.name != "linear_solver" || option.value == "mumps";
+      if (!available || !registered->IsValidStringSetting(option.value)) {
+        std::string allowed;
+        for (const auto& entry : registered->GetValidStrings()) {
+          if (option.name == "linear_solver" && entry.value_ != "mumps") continue;
+          allowed += (allowed.empty() ? "" : ", ") + entry.value_;
+        }
+        throw InvalidInput(field, option.ToString(), option.name + " takes one of: " + allowed);
+      }
+      return;
+    }
+    default:
+      throw InvalidInput(field, option.ToString(), "an option of known type");
+  }
+}
+
+/// Sets a validated option on Ipopt's options list.
+bool SetIpoptOption(Ipopt::OptionsList& list, const SolverOption& option) {
+  switch (RegisteredIpoptOptions().GetOption(option.name)->Type()) {
+    case Ipopt::OT_Number: {
+      double value = 0.0;
+      return ParseNumber(option.value, value) && list.SetNumericValue(option.name, value);
+    }
+    case Ipopt::OT_Integer: {
+      int value = 0;
+      return ParseInteger(option.value, value) && list.SetIntegerValue(option.name, value);
+    }
+    default:
+      return list.SetStringValue(option.name, option.value);
+  }
 }
 
 /// True when every entry of `pattern` lies in a rows x cols matrix (and in its lower triangle).
@@ -223,6 +351,11 @@ class TnlpAdapter final : public Ipopt::TNLP {
 
 }  // namespace
 
+std::mutex& MumpsMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 SolverStatus MapIpoptStatus(int application_return_status) {
   switch (static_cast<Ipopt::ApplicationReturnStatus>(application_return_status)) {
     case Ipopt::Solve_Succeeded: return SolverStatus::kConverged;
@@ -241,10 +374,13 @@ SolverStatus MapIpoptStatus(int application_return_status) {
   }
 }
 
+void IpoptSolver::DoValidateSpecific(const std::vector<SolverOption>& specific) const {
+  for (const SolverOption& option : specific) CheckIpoptOption(option);
+}
+
 SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
                                   NlpEvaluator& evaluator) const {
-  static std::mutex ipopt_mutex;  // MUMPS keeps global state: one solve at a time
-  const std::lock_guard lock(ipopt_mutex);
+  const std::lock_guard lock(MumpsMutex());  // MUMPS keeps global state: one at a time
   const Clock::time_point start = Clock::now();
   CheckDimensions(nlp);
 
@@ -267,11 +403,9 @@ SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
                                    exact_hessian ? "exact" : "limited-memory") &&
       ipopt_options.SetStringValue("mu_strategy", "adaptive") &&
       ipopt_options.SetStringValue("linear_solver", "mumps") &&
-      // Approximate minimum degree ordering: on the banded KKT systems of collocation it
-      // halved MUMPS' time against Ipopt's automatic choice (Bryson-Denham, Hermite-Simpson,
-      // 1000 intervals: 0.28 s against 0.63 s median; orbit-raising 400: 0.68 against 1.01).
-      ipopt_options.SetIntegerValue("mumps_pivot_order", 0);
-  OCPLAB_ASSERT(options_accepted);  // SolverOptions::Validate() keeps them in Ipopt's ranges
+      std::all_of(options.specific.begin(), options.specific.end(),
+                  [&](const SolverOption& option) { return SetIpoptOption(ipopt_options, option); });
+  OCPLAB_ASSERT(options_accepted);  // ValidateOptions() keeps them in Ipopt's ranges
 
   Ipopt::ApplicationReturnStatus status = app->Initialize("");  // "": skip ./ipopt.opt
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
 #include "ocplab/solvers/solver.h"
 #include "ocplab/solvers/solver_status.h"
@@ -17,8 +18,12 @@ namespace ocplab::solvers {
 
 /// Ipopt 3.11 with MUMPS, registry name "ipopt".  Takes every NLP (sparse, equalities,
 /// inequalities, exact or limited-memory Hessian).  Option mapping: tol, constr_viol_tol,
-/// max_iter, max_cpu_time (Ipopt limits CPU, not wall time), print_level = verbosity;
-/// ./ipopt.opt is never read.  Ipopt with MUMPS is not thread-safe, so solves from several
+/// max_iter, max_cpu_time (Ipopt limits CPU, not wall time), print_level = verbosity,
+/// mu_strategy = adaptive, linear_solver = mumps, then SolverOptions::specific in order:
+/// any option of Ipopt's own registry (name, type, range or list of values checked against
+/// it), except those set from SolverOptions (tol, max_iter, max_cpu_time, print_level,
+/// hessian_approximation), the file and documentation output options and linear solvers
+/// other than MUMPS; ./ipopt.opt is never read.  Ipopt with MUMPS is not thread-safe, so solves from several
 /// threads are serialised.  An exception raised inside the NLP other than a failed
 /// evaluation (an InternalError) stops Ipopt and is rethrown once Ipopt has returned.
 /// times.setup runs from the start of the solve to Ipopt's first evaluation of the NLP (its
@@ -28,6 +33,9 @@ class IpoptSolver final : public Solver {
  public:
   std::string_view name() const override { return "ipopt"; }
   SolverCapabilities capabilities() const override { return {}; }
+
+ protected:
+  void DoValidateSpecific(const std::vector<SolverOption>& specific) const override;
 
  private:
   SolverResult DoSolve(const Nlp& nlp, const SolverOptions& options,

@@ -26,6 +26,26 @@ void SolverOptions::Validate() const {
   }
 }
 
+SolverOption SolverOption::Parse(const std::string& assignment) {
+  const size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0 || equals + 1 == assignment.size()) {
+    throw InvalidInput("--solver-option", assignment, "NAME=VALUE, e.g. mumps_pivot_order=5");
+  }
+  return {assignment.substr(0, equals), assignment.substr(equals + 1)};
+}
+
+void Solver::ValidateOptions(const SolverOptions& options) const {
+  options.Validate();
+  DoValidateSpecific(options.specific);
+}
+
+void Solver::DoValidateSpecific(const std::vector<SolverOption>& specific) const {
+  if (!specific.empty()) {
+    throw InvalidInput("--solver-option", specific.front().ToString(),
+                       "none: solver " + std::string(name()) + " takes no options of its own");
+  }
+}
+
 namespace {
 
 /// The reason an NLP exceeds the solver's capabilities, or empty when it does not.
@@ -78,7 +98,7 @@ std::string CapabilityMismatch(const Nlp& nlp, const SolverCapabilities& can) {
 }  // namespace
 
 SolverResult Solver::Solve(const Nlp& nlp, const SolverOptions& options) const {
-  options.Validate();
+  ValidateOptions(options);
   const auto start = std::chrono::steady_clock::now();
   SolverResult result;
   if (const std::string mismatch = CapabilityMismatch(nlp, capabilities());

@@ -10,12 +10,26 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ocplab/core/nlp.h"
 #include "ocplab/solvers/nlp_evaluator.h"
 #include "ocplab/solvers/solver_status.h"
 
 namespace ocplab::solvers {
+
+/// One option of a solver's own, by its name in that solver's documentation and its value
+/// as text, e.g. Ipopt's {"mumps_pivot_order", "5"} (`--solver-option name=value`).
+struct SolverOption {
+  std::string name;
+  std::string value;
+
+  /// Parses "name=value"; throws InvalidInput (field "--solver-option") without a '=' or
+  /// with an empty name or value.
+  static SolverOption Parse(const std::string& assignment);
+  /// "name=value".
+  std::string ToString() const { return name + "=" + value; }
+};
 
 /// Options every solver takes; each adapter maps them to its own.
 struct SolverOptions {
@@ -25,8 +39,13 @@ struct SolverOptions {
   double max_seconds = 600.0;       ///< Time limit of the solve (Ipopt 3.11 counts CPU time).
   bool exact_hessian = true;        ///< False: the solver's quasi-Newton approximation.
   int verbosity = 0;                ///< 0 silent; higher values pass the solver's own output.
+  /// Options of the solver's own, applied in order after the ones above (a later entry for the
+  /// same name wins); which names and values are allowed is the solver's to say
+  /// (Solver::ValidateOptions).
+  std::vector<SolverOption> specific;
 
-  /// Throws InvalidInput naming the first field out of range.
+  /// Throws InvalidInput naming the first common field out of range (the specific options
+  /// are checked by Solver::ValidateOptions).
   void Validate() const;
 };
 
@@ -72,11 +91,19 @@ class Solver {
   virtual std::string_view name() const = 0;
   virtual SolverCapabilities capabilities() const = 0;
 
-  /// Solves from nlp.initial_point().  Invalid options throw InvalidInput; an NLP the solver
-  /// cannot take returns kInvalidProblem with a message saying why; never aborts.
+  /// Throws InvalidInput for a common option out of range or a specific option this solver
+  /// does not have or whose value it does not accept, naming it and what is allowed.
+  void ValidateOptions(const SolverOptions& options) const;
+
+  /// Solves from nlp.initial_point().  Invalid options throw InvalidInput (ValidateOptions);
+  /// an NLP the solver cannot take returns kInvalidProblem with a message saying why; never
+  /// aborts.
   SolverResult Solve(const Nlp& nlp, const SolverOptions& options) const;
 
  protected:
+  /// Checks options.specific; by default a solver takes none and refuses any.
+  virtual void DoValidateSpecific(const std::vector<SolverOption>& specific) const;
+
   /// Runs the iterations; fills status, message, x, multipliers, iterations and times.setup.
   virtual SolverResult DoSolve(const Nlp& nlp, const SolverOptions& options,
                                NlpEvaluator& evaluator) const = 0;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "ocplab/core/error.h"
@@ -264,6 +265,83 @@ TEST_CASE("ipopt_solver: invalid options throw InvalidInput") {
   SolverOptions zero_iterations;
   zero_iterations.max_iterations = 0;
   CHECK_THROWS_AS(IpoptSolver().Solve(nlp, zero_iterations), InvalidInput);
+}
+
+TEST_CASE("ipopt_solver: Ipopt's own options are checked against its registry") {
+  const IpoptSolver solver;
+  const auto check = [&](const std::string& name, const std::string& value) {
+    SolverOptions options;
+    options.specific = {{name, value}};
+    solver.ValidateOptions(options);
+  };
+  // Accepted: an integer in range, a number in range, strings from the option's list.
+  CHECK_NOTHROW(check("mumps_pivot_order", "5"));
+  CHECK_NOTHROW(check("bound_push", "1e-6"));
+  CHECK_NOTHROW(check("mu_strategy", "monotone"));
+  CHECK_NOTHROW(check("nlp_scaling_method", "none"));
+  CHECK_NOTHROW(check("linear_solver", "mumps"));
+  // Refused, each with a one-line message naming the option and what it takes.
+  const auto refused = [&](const std::string& name, const std::string& value,
+                           const std::string& allowed) {
+    CAPTURE(name, value);
+    try {
+      check(name, value);
+      FAIL("accepted");
+    } catch (const InvalidInput& e) {
+      CHECK(e.field() == "--solver-option");
+      CHECK_THAT(e.what(), Catch::Contains(name + "=" + value) && Catch::Contains(allowed));
+      CHECK(std::string(e.what()).find('\n') == std::string::npos);
+    }
+  };
+  refused("mumps_pivot_order", "8", "an integer in [0, 7]");
+  refused("mumps_pivot_order", "5.0", "an integer in [0, 7]");
+  refused("mumps_pivot_order", "five", "an integer");
+  refused("bound_push", "0", "a number > 0");
+  refused("bound_push", "inf", "a number > 0");
+  refused("bound_push", "1e-6x", "a number > 0");
+  refused("mu_strategy", "fast", "one of: monotone, adaptive");
+  refused("linear_solver", "ma27", "one of: mumps");
+  refused("no_such_option", "1", "Ipopt 3.11's options");
+  refused("tol", "1e-3", "--tol");
+  refused("max_iter", "10", "--max-iter");
+  refused("print_level", "5", "--verbose");
+  refused("output_file", "ipopt.log", "writes no solver files");
+}
+
+TEST_CASE("ipopt_solver: Ipopt's own options are applied, in order") {
+  // mu_init = 100 starts the barrier far from the optimum: more iterations than the default
+  // 0.1 on HS71, the same optimum; a later entry for the same name wins.
+  SolverOptions far;
+  far.specific = {{"mu_strategy", "monotone"}, {"mu_init", "100"}};
+  SolverOptions near = far;
+  near.specific.push_back({"mu_init", "0.1"});
+  const SolverResult slow = IpoptSolver().Solve(HockSchittkowski71(), far);
+  const SolverResult fast = IpoptSolver().Solve(HockSchittkowski71(), near);
+  REQUIRE(slow.status == SolverStatus::kConverged);
+  REQUIRE(fast.status == SolverStatus::kConverged);
+  CHECK(slow.objective == Approx(HockSchittkowski71::kOptimalObjective).margin(1e-6));
+  CHECK(fast.objective == Approx(HockSchittkowski71::kOptimalObjective).margin(1e-6));
+  CHECK(slow.iterations > fast.iterations);
+}
+
+TEST_CASE("ipopt_solver: NAME=VALUE parsing of --solver-option") {
+  const SolverOption option = SolverOption::Parse("mumps_pivot_order=5");
+  CHECK(option.name == "mumps_pivot_order");
+  CHECK(option.value == "5");
+  CHECK(option.ToString() == "mumps_pivot_order=5");
+  CHECK(SolverOption::Parse("a=b=c").value == "b=c");
+  for (const char* bad : {"mumps_pivot_order", "=5", "mumps_pivot_order=", ""}) {
+    CAPTURE(bad);
+    CHECK_THROWS_AS(SolverOption::Parse(bad), InvalidInput);
+  }
+}
+
+TEST_CASE("ipopt_solver: other solvers take no options of their own") {
+  SolverOptions options;
+  options.specific = {{"mumps_pivot_order", "5"}};
+  CHECK_THROWS_WITH(MakeSolver("nlopt-slsqp")->ValidateOptions(options),
+                    Catch::Contains("nlopt-slsqp takes no options of its own"));
+  CHECK_THROWS_AS(MakeSolver("nlopt-slsqp")->Solve(HockSchittkowski71(), options), InvalidInput);
 }
 
 }  // namespace
