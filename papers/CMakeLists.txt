@@ -5,3 +5,8 @@ ocplab_library(papers
           geo_reproduction.cc thruster_attitude_reproduction.cc
   PUBLIC ocplab::bench ocplab::leo ocplab::formation ocplab::geo ocplab::attitude)
 ocplab_install_headers()
+
+# The LEO cycle's Ipopt iteration against one KKT factorisation (benchmarks/leo_kkt.sh).
+add_executable(leo_kkt_benchmark leo_kkt_benchmark.cc)
+target_link_libraries(leo_kkt_benchmark PRIVATE ocplab::papers)
+ocplab_compile_options(leo_kkt_benchmark)

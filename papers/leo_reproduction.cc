@@ -169,14 +169,18 @@ std::string NoteFor(const PaperValue& p, double rel_diff) {
 
 // ---- Solving --------------------------------------------------------------------------------
 
+/// Solves `c` with `method` (from `coarser` when not null: a coarser solution of the case).
 LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoMethod& method,
-                        const std::string& solver) {
+                        const LeoReproductionOptions& reproduction,
+                        const Trajectory* coarser = nullptr) {
   const problems::LeoAltitude model = ModelOf(c);
   std::vector<std::string> assignments = Assignments(c);
   assignments.push_back("guess=" + method.guess);
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(method.transcription);
-  options.solver = solvers::MakeSolver(solver);
+  options.solver = solvers::MakeSolver(reproduction.solver);
+  options.solver_options.specific = reproduction.solver_options;
+  if (coarser) options.guess = GuessFrom(*coarser);
   const bool full = problem == "leo-altitude";
   const bool pseudospectral = options.transcription->minimum_degree() > 0;
   int intervals = full ? 4 : 20;
@@ -230,12 +234,12 @@ LeoCaseResult SolveLeoCase(const LeoCase& c, const std::string& problem, LeoMeth
                         const LeoReproductionOptions& options) {
   constexpr int kMaxRefinements = 2;
   constexpr double kRefinementFactor = 1.5;
-  LeoCaseResult result = SolveOnce(c, problem, method, options.solver);
+  LeoCaseResult result = SolveOnce(c, problem, method, options);
   const bool refinable = problem == "leo-altitude" && c.strategy == "cycle";
   while (refinable && result.refinements < kMaxRefinements &&
          !(result.verification.radius_relative_error <= options.verification_tolerance)) {
     method.per_revolution *= kRefinementFactor;
-    LeoCaseResult finer = SolveOnce(c, problem, method, options.solver);
+    LeoCaseResult finer = SolveOnce(c, problem, method, options, &result.trajectory);
     finer.refinements = result.refinements + 1;
     finer.seconds += result.seconds;
     result = std::move(finer);

@@ -18,6 +18,7 @@
 #include "ocplab/core/problem.h"
 #include "ocplab/core/trajectory.h"
 #include "ocplab/papers/paper_registry.h"
+#include "ocplab/solvers/solver.h"
 
 namespace ocplab::papers {
 
@@ -95,8 +96,15 @@ struct LeoRow {
 struct LeoReproductionOptions {
   LeoMethod method;  ///< LGR, 2 intervals of 6 points per revolution.
   std::string solver = "ipopt";
+  /// Options of the solver's own for every solve.  The cycle's guess (the circular orbit with
+  /// T = D, or the averaged climb and coast) is feasible and near the optimum, so Ipopt starts
+  /// its barrier low and lowers it monotonically: 10-day cycles in 29-43 iterations instead of
+  /// 52-108 with the adaptive barrier (docs/leo-altitude.md).
+  std::vector<solvers::SolverOption> solver_options = {{"mu_strategy", "monotone"},
+                                                       {"mu_init", "1e-5"}};
   /// A cycle solution whose re-propagated radius differs from the reported one by more than
-  /// this (relative) is solved again on a mesh 1.5 times finer, at most twice.
+  /// this (relative) is solved again on a mesh 1.5 times finer, at most twice, started from
+  /// the coarser solution.
   double verification_tolerance = 1e-6;
   /// The case solved again by other transcriptions, whose fuel must agree with `method`'s.
   LeoCase cross_check_case{450.0, "max", 1.03, "cycle"};

@@ -1,5 +1,5 @@
 # ocplab::solve: Solve(problem, options), mesh refinement and the solve report.
 ocplab_library(solve
-  SOURCES solve.cc mesh_refinement.cc solve_report.cc
+  SOURCES solve.cc mesh_refinement.cc solve_report.cc solver_defaults.cc
   PUBLIC ocplab::transcriptions ocplab::solvers nlohmann_json::nlohmann_json)
 ocplab_install_headers()

@@ -7,6 +7,7 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
 
@@ -17,7 +18,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// A guess that follows `previous` (states and controls as its interpolation gives them).
+}  // namespace
+
 InitialGuess GuessFrom(const Trajectory& previous) {
   auto trajectory = std::make_shared<const Trajectory>(previous);
   InitialGuess guess;
@@ -31,8 +33,6 @@ InitialGuess GuessFrom(const Trajectory& previous) {
   return guess;
 }
 
-}  // namespace
-
 SolveOptions::SolveOptions()
     : transcription(std::make_shared<transcriptions::HermiteSimpson>()),
       solver(std::make_shared<solvers::IpoptSolver>()) {}
@@ -45,7 +45,8 @@ void SolveOptions::Validate() const {
   if (!transcription) throw InvalidInput("transcription", "none", "a transcription");
   if (!solver) throw InvalidInput("solver", "none", "a solver");
   InitialMesh().Validate(transcription->minimum_degree());
-  solver_options.Validate();
+  if (guess && !guess->at) throw InvalidInput("guess", "missing", "a function of time");
+  solver->ValidateOptions(solver_options);
   if (refinement) refinement->Validate();
 }
 
@@ -103,7 +104,11 @@ class SolveRun {
     const auto start = std::chrono::steady_clock::now();
     result_.nlp_.reset();  // refers to the problem only; released before the next is built
     result_.nlp_ = options.transcription->Transcribe(*result_.problem_, mesh);
-    if (previous) result_.nlp_->StartFrom(GuessFrom(*previous));
+    if (previous) {
+      result_.nlp_->StartFrom(GuessFrom(*previous));
+    } else if (options.guess) {
+      result_.nlp_->StartFrom(*options.guess);
+    }
     result_.mesh_ = mesh;
     result_.times_.transcription = SecondsSince(start);
 
@@ -111,11 +116,20 @@ class SolveRun {
     result_.times_.warm_start = 0.0;
     if (options.feasibility_warm_start) {
       // The feasible point (or Ceres' best point if it stopped early) starts the solver.
-      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, options.solver_options);
+      solvers::SolverOptions feasibility = options.solver_options;
+      feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
+      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, feasibility);
       result_.nlp_->SetInitialPoint(result_.warm_start_->x);
       result_.times_.warm_start = result_.warm_start_->times.total;
     }
-    result_.solver_result_ = options.solver->Solve(*result_.nlp_, options.solver_options);
+    // The family defaults first, then the user's options (a later entry wins).
+    result_.solver_options_ = options.solver_options;
+    result_.solver_options_.specific =
+        DefaultSolverOptions(*options.transcription, mesh, *options.solver);
+    result_.solver_options_.specific.insert(result_.solver_options_.specific.end(),
+                                            options.solver_options.specific.begin(),
+                                            options.solver_options.specific.end());
+    result_.solver_result_ = options.solver->Solve(*result_.nlp_, result_.solver_options_);
     const auto verify_start = std::chrono::steady_clock::now();
     result_.trajectory_ = result_.nlp_->Recover(
         AsSpan(result_.solver_result_.x), AsSpan(result_.solver_result_.constraint_multipliers));

@@ -28,6 +28,10 @@ namespace ocplab {
 /// succeed, or when the next mesh would exceed max_intervals.
 SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options = {});
 
+/// A guess that follows `trajectory` (its states and controls as its interpolation gives
+/// them, its times and parameters): the warm start from a previous solution.
+InitialGuess GuessFrom(const Trajectory& trajectory);
+
 /// The problem of model M (automatic differentiation, core/autodiff_problem.h) under `name`,
 /// with `values` reported as its parameters.
 template <Model M>

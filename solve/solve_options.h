@@ -26,6 +26,9 @@ struct SolveOptions {
   int segments = 1;
   /// Set: this mesh instead of the uniform one of `nodes` and `segments`.
   std::optional<transcriptions::Mesh> mesh;
+  /// Set: the first solve starts here instead of at the problem's guess (a warm start, e.g.
+  /// GuessFrom the solution of a neighbouring problem).
+  std::optional<InitialGuess> guess;
 
   /// The NLP solver; default Ipopt.
   std::shared_ptr<const solvers::Solver> solver;

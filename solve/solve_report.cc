@@ -44,6 +44,11 @@ nlohmann::json ToJson(const SolveResult& outcome) {
   } else {
     json["reference"] = nullptr;
   }
+  nlohmann::json solver_options = nlohmann::json::object();
+  for (const auto& option : outcome.solver_options().specific) {
+    solver_options[option.name] = option.value;  // a later entry wins, as in the solver
+  }
+  json["solver_options"] = solver_options;
   json["iterations"] = result.iterations;
   // A warm start's time counts in the total and the setup.
   const double warm_seconds = outcome.times().warm_start;

@@ -33,6 +33,9 @@ class SolveResult {
   const Problem& problem() const { return *problem_; }
   std::shared_ptr<const Problem> shared_problem() const { return problem_; }
   const SolveOptions& options() const { return options_; }
+  /// The solver options of the final solve: options().solver_options with the family
+  /// defaults (solve/solver_defaults.h) ahead of its own specific options.
+  const solvers::SolverOptions& solver_options() const { return solver_options_; }
 
   /// The solver's status, objective, iterations, violation and times on the final mesh.
   const solvers::SolverResult& solver_result() const { return solver_result_; }
@@ -60,6 +63,7 @@ class SolveResult {
 
   std::shared_ptr<const Problem> problem_;
   SolveOptions options_;
+  solvers::SolverOptions solver_options_;
   transcriptions::Mesh mesh_;
   std::unique_ptr<transcriptions::TranscribedNlp> nlp_;
   solvers::SolverResult solver_result_;

@@ -33,9 +33,13 @@
 //
 // Initial guess of a cycle: guess = circular (default) starts from T = D on the reference
 // orbit; guess = climb-coast from the orbit-averaged optimum, full thrust then a coast
-// (ClimbCoast below). Measured at 450 km, solar max, 1.03 days (Ipopt iterations, circular /
-// climb-coast): lgr 6 x 32 73 / 146, lgl 8 x 16 2039 (stops at "acceptable") / 121,
-// hermite-simpson 160 intervals 79 / 111: LGL needs the climb-coast guess, LGR does not.
+// (ClimbCoast below). Measured at 450 km, solar max, 1.03 days (Ipopt iterations with its
+// adaptive barrier, circular / climb-coast): lgr 6 x 32 86 / 120, lgl 8 x 16 125 / 98 (stops
+// at "acceptable"), hermite-simpson 160 intervals 78 / 87.  With the state offsets and scales
+// of Setup() every method converges from the circular guess; with the state scales 1 and no
+// offsets (before) LGL stopped at "acceptable" after 2039 iterations from it, because Ipopt's
+// push of the starting point into the bounds (1e-2 of a bound's magnitude or of the box)
+// moved r by 10 km and m by 160 times the fuel of a 1-day cycle.
 //
 // Mesh: a cycle of tau days has about 15.3 tau revolutions (93.6 min at 450 km); the
 // solution oscillates once per revolution (eccentricity), so a collocation mesh needs a few
@@ -181,7 +185,14 @@ class LeoAltitude {
         u[1] = 0.0;
       };
     }
-    setup.scales.states = {1.0, 1.0, 1e-5, 1.0, std::max(1.0, MeanMotion() * tau_)};
+    // NLP variable = (x - offset) / scale (core/phase_setup.h): r and v about the reference
+    // orbit in units of 1e-3 (6.4 km and 7.9 m/s, the size of a cycle's climb and of the
+    // once-per-revolution oscillation), m about m0 in units of the cycle's T = Drag fuel
+    // D tau / Ve (so that the objective, J scaled by D / Ve, moves by one when m(tau) does),
+    // gamma in 1e-5 rad, theta in units of its growth over the cycle, n tau.
+    setup.scales.states = {1e-3, 1e-3, 1e-5, BaselineObjective() * tau_,
+                           std::max(1.0, MeanMotion() * tau_)};
+    setup.scales.state_offsets = {r_ref_, v_ref_, 0.0, 1.0, 0.0};
     setup.scales.controls = {thrust_max_, 1.0};
     setup.scales.time = tau_;
     setup.scales.objective = BaselineObjective();

@@ -1,0 +1,35 @@
+// The options of a solver's own that ocplab starts from for a transcription family, chosen by
+// measurement (docs/performance.md); the user's options (SolverOptions::specific) come after
+// them and win.
+//
+// Ipopt with MUMPS (measured on the PSOPT cases, benchmarks/peer_cases.sh, and the LEO
+// reproduction; docs/performance.md):
+//  * mumps_pivot_order: the ordering of the KKT matrix decides the cost of a factorisation
+//    and, through MUMPS' pivoting, the rounding of every step, hence the iteration count of a
+//    badly conditioned NLP.  Banded KKT matrices (local methods, multiple shooting,
+//    pseudospectral methods on several intervals): 0, approximate minimum degree (LEO
+//    Hermite-Simpson 160: 31 iterations against 70 with Ipopt's automatic choice, the others
+//    equal; Bryson-Denham Hermite-Simpson 1000: half the MUMPS time).  One pseudospectral
+//    interval, a dense matrix: 7, Ipopt's automatic choice (METIS here): LEO LGL 1 x 80 in 25
+//    iterations and 0.035 s each, against 500+ iterations and 0.15 s each with AMD.
+//  * mumps_mem_percent = 100 (Ipopt's default 1000): MUMPS allocates its working space for
+//    every factorisation; ten times the estimate made a 10-day LEO cycle (13,403 variables)
+//    cost 4.5 s of CPU against 2.5 s, in page faults, for the same 44 iterations.  MUMPS
+//    reports a space too small, and Ipopt then doubles the percentage and factorises again.
+#pragma once
+
+#include <vector>
+
+#include "ocplab/solvers/solver.h"
+#include "ocplab/transcriptions/mesh.h"
+#include "ocplab/transcriptions/transcription.h"
+
+namespace ocplab {
+
+/// The family defaults for `solver` on `transcription` over `mesh` (empty for a solver
+/// without options of its own).
+std::vector<solvers::SolverOption> DefaultSolverOptions(
+    const transcriptions::Transcription& transcription, const transcriptions::Mesh& mesh,
+    const solvers::Solver& solver);
+
+}  // namespace ocplab
