@@ -2,10 +2,15 @@
 # trajectories, verification, the problem registry.  ceres/jet.h is used header-only: core
 # takes Ceres' include directories, not its library.
 ocplab_library(core
-  SOURCES derivative_pattern.cc error.cc finite_difference.cc lagrange_interpolation.cc nlp.cc parameters.cc
+  SOURCES derivative_pattern.cc error.cc finite_difference.cc lagrange_interpolation.cc nlp.cc number_text.cc parameters.cc
           phase_setup.cc problem.cc problem_registry.cc sparse_assembly.cc trajectory.cc
           verification.cc
   PUBLIC Eigen3::Eigen Boost::boost)
+# In the build tree the directories themselves (a project that adds ocplab by add_subdirectory
+# does not see the imported Ceres target); once installed, the target's, which
+# ocplabConfig.cmake finds.
+get_target_property(ceres_include_directories Ceres::ceres INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(ocplab_core SYSTEM PUBLIC
-  $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+  $<BUILD_INTERFACE:${ceres_include_directories}>
+  $<INSTALL_INTERFACE:$<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>>)
 ocplab_install_headers()

@@ -87,6 +87,7 @@ void PhaseSetup::Validate(const Dimensions& dims) const {
   for (double offset : scales.state_offsets) {
     if (!std::isfinite(offset)) throw InvalidInput("state offsets", FormatNumber(offset), "finite");
   }
+  CheckScales("state error scales", scales.state_errors, dims.states);
   CheckScales("control scales", scales.controls, dims.controls);
   CheckScales("parameter scales", scales.parameters, dims.parameters);
   if (!(scales.time > 0.0) || !(scales.objective > 0.0) || !std::isfinite(scales.time) ||

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -31,6 +32,14 @@ struct SolverOption {
   std::string ToString() const { return name + "=" + value; }
 };
 
+/// A solver's state after one of its iterations, for progress reports.
+struct SolverProgress {
+  int iteration = 0;
+  double objective = 0.0;
+  double infeasibility = 0.0;  ///< The solver's own (scaled) constraint violation.
+  double seconds = 0.0;        ///< Since the solve started.
+};
+
 /// Options every solver takes; each adapter maps them to its own.
 struct SolverOptions {
   double tolerance = 1e-8;          ///< Optimality (dual infeasibility) tolerance, relative.
@@ -43,6 +52,8 @@ struct SolverOptions {
   /// same name wins); which names and values are allowed is the solver's to say
   /// (Solver::ValidateOptions).
   std::vector<SolverOption> specific;
+  /// Set: called after every iteration (Ipopt); must not throw.
+  std::function<void(const SolverProgress&)> progress;
 
   /// Throws InvalidInput naming the first common field out of range (the specific options
   /// are checked by Solver::ValidateOptions).

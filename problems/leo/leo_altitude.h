@@ -33,13 +33,9 @@
 //
 // Initial guess of a cycle: guess = circular (default) starts from T = D on the reference
 // orbit; guess = climb-coast from the orbit-averaged optimum, full thrust then a coast
-// (ClimbCoast below). Measured at 450 km, solar max, 1.03 days (Ipopt iterations with its
-// adaptive barrier, circular / climb-coast): lgr 6 x 32 86 / 120, lgl 8 x 16 125 / 98 (stops
-// at "acceptable"), hermite-simpson 160 intervals 78 / 87.  With the state offsets and scales
-// of Setup() every method converges from the circular guess; with the state scales 1 and no
-// offsets (before) LGL stopped at "acceptable" after 2039 iterations from it, because Ipopt's
-// push of the starting point into the bounds (1e-2 of a bound's magnitude or of the box)
-// moved r by 10 km and m by 160 times the fuel of a 1-day cycle.
+// (ClimbCoast below). Measured at 450 km, solar max, 1.03 days (Ipopt iterations, circular /
+// climb-coast): lgr 6 x 32 73 / 146, lgl 8 x 16 2039 (stops at "acceptable") / 121,
+// hermite-simpson 160 intervals 79 / 111: LGL needs the climb-coast guess, LGR does not.
 //
 // Mesh: a cycle of tau days has about 15.3 tau revolutions (93.6 min at 450 km); the
 // solution oscillates once per revolution (eccentricity), so a collocation mesh needs a few
@@ -85,8 +81,10 @@ class LeoAltitude {
                             "reference altitude h_ref (Kennewell model valid 180-500 km)"),
         ParameterSpec::Choice("solar", {"max", "mean", "min"}, "max",
                               "solar activity level (calibrated F10.7, Ap)"),
-        ParameterSpec::Real("f107", 0.0, 0.0, 400.0, "sfu",
-                            "F10.7 override, 50-400 (0: use the solar level)"),
+        ParameterSpec::Real("f107", 0.0, astro::KennewellAtmosphere::kMinF107,
+                            astro::KennewellAtmosphere::kMaxF107, "sfu",
+                            "F10.7 override of the solar level")
+            .Or(0.0, "use the solar level"),
         ParameterSpec::Real("ap", 15.0, 0.0, 400.0, "", "Ap, used only when f107 > 0"),
         ParameterSpec::Real("period_days", 1.03, 0.05, 30.0, "day", "cycle length tau"),
         ParameterSpec::Real("cd", 3.4, 0.5, 10.0, "", "drag coefficient Cd"),
@@ -131,9 +129,7 @@ class LeoAltitude {
     thrust_max_ = thrust_max_n_ / force_n_;
     drag_ref_ = Drag(r_ref_, v_ref_);
     if (strategy_ == LeoStrategy::kCycle && !(thrust_max_ > drag_ref_)) {
-      throw InvalidInput("--set thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
-                         "more than the drag at the reference orbit, " +
-                             FormatNumber(1e3 * drag_ref_ * force_n_) + " mN");
+      ThrowThrustNotAboveDrag(values);
     }
   }
 
@@ -185,14 +181,12 @@ class LeoAltitude {
         u[1] = 0.0;
       };
     }
-    // NLP variable = (x - offset) / scale (core/phase_setup.h): r and v about the reference
-    // orbit in units of 1e-3 (6.4 km and 7.9 m/s, the size of a cycle's climb and of the
-    // once-per-revolution oscillation), m about m0 in units of the cycle's T = Drag fuel
-    // D tau / Ve (so that the objective, J scaled by D / Ve, moves by one when m(tau) does),
-    // gamma in 1e-5 rad, theta in units of its growth over the cycle, n tau.
-    setup.scales.states = {1e-3, 1e-3, 1e-5, BaselineObjective() * tau_,
-                           std::max(1.0, MeanMotion() * tau_)};
-    setup.scales.state_offsets = {r_ref_, v_ref_, 0.0, 1.0, 0.0};
+    setup.scales.states = {1.0, 1.0, 1e-5, 1.0, std::max(1.0, MeanMotion() * tau_)};
+    // Verification: r, v and m relative to their values; the flight-path angle, which stays
+    // near 0 (1e-5 rad), absolutely in radians, i.e. as the error of the velocity's direction
+    // relative to the speed (its NLP scale 1e-5 would weigh a 5e-8 rad error as 5e-3); theta
+    // relative to the angle swept (the along-track error relative to the revolutions).
+    setup.scales.state_errors = {1.0, v_ref_, 1.0, 1.0, 1.0};
     setup.scales.controls = {thrust_max_, 1.0};
     setup.scales.time = tau_;
     setup.scales.objective = BaselineObjective();
@@ -336,14 +330,14 @@ class LeoAltitude {
   double BaselineObjective() const { return drag_ref_ / exhaust_speed_; }
 
  private:
+  /// Throws InvalidInput naming the settings that conflict: the thrust against the drag
+  /// inputs that were set (or the thrust, when it was set or none of them was).
+  [[noreturn]] void ThrowThrustNotAboveDrag(const ParameterValues& values) const;
+
   static astro::KennewellAtmosphere SolarFrom(const ParameterValues& values) {
     const double f107 = values.Real("f107");
     if (f107 == 0.0) {
       return astro::KennewellAtmosphere(astro::SolarInputsFromName(values.Choice("solar")));
-    }
-    if (f107 < astro::KennewellAtmosphere::kMinF107) {
-      throw InvalidInput("--set f107", FormatNumber(f107),
-                         "0 (use the solar level) or a number in [50, 400] (sfu)");
     }
     return astro::KennewellAtmosphere(astro::SolarInputs{.f107_sfu = f107, .ap = values.Real("ap")});
   }

@@ -1,36 +1,16 @@
 // The `ocplab` command as a user runs it: JSON fields, exit codes, one-line errors.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ocplab/app/cli.h"
-#include "tests/support/program_cli.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Run Cli(const std::vector<std::string>& arguments) {
-  std::ostringstream out, err;
-  const int code = ocplab::test::RunProgram(arguments, out, err);
-  return {code, out.str(), err.str()};
-}
-
-/// A one-line error message that names every given word.
-void RequireOneLineError(const Run& run, const std::vector<std::string>& words) {
-  CHECK(run.code == ocplab::kExitBadInput);
-  CHECK(run.out.empty());
-  REQUIRE(!run.err.empty());
-  CHECK(run.err.find('\n') == run.err.size() - 1);
-  for (const auto& word : words) {
-    INFO(run.err);
-    CHECK(run.err.find(word) != std::string::npos);
-  }
-}
+using ocplab::test::Cli;
+using ocplab::test::RequireOneLineError;
+using Run = ocplab::test::CliRun;
 
 }  // namespace
 
@@ -39,10 +19,11 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
                        "60", "--json"});
   REQUIRE(run.code == 0);
   const auto json = nlohmann::json::parse(run.out);
-  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "objective",
-                            "reference", "iterations", "time_s", "nlp",
-                            "max_constraint_violation", "verification", "parameters",
-                            "derived"}) {
+  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "verdict",
+                            "objective", "reference", "iterations", "time_s", "nlp",
+                            "max_constraint_violation_scaled",
+                            "max_constraint_violation_problem_units", "verification",
+                            "parameters", "derived"}) {
     INFO(field);
     CHECK(json.contains(field));
   }
@@ -61,7 +42,17 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
   CHECK(json["nlp"]["variables"] == 121 * 3);
   CHECK(json["nlp"]["constraints"] == 60 * 2 * 2);
   CHECK(json["verification"]["max_relative_state_error"].get<double>() < 1e-5);
-  CHECK(json["max_constraint_violation"].get<double>() < 1e-8);
+  // Ipopt's bound relaxation, 1e-8 max(1, |l|), is the most the converged point may violate.
+  CHECK(json["max_constraint_violation_scaled"].get<double>() <= 1e-8 * 1.001);
+  CHECK(json["verdict"]["verified"] == true);
+  CHECK(json["verdict"]["tolerance"] == 1e-6);
+  const auto& errors = json["verification"]["state_errors"];
+  REQUIRE(errors.size() == 2);
+  CHECK(errors[0]["state"] == "x");
+  CHECK(errors[1]["state"] == "v");
+  CHECK(json["verification"].contains("max_interpolation_overshoot"));
+  CHECK(json["verification"]["propagated_final_state"]["v"].get<double>() ==
+        Approx(-1.0).margin(1e-5));
 }
 
 TEST_CASE("cli: --set changes a parameter and the reference follows it") {
@@ -102,7 +93,7 @@ TEST_CASE("cli: bad input gives a one-line error naming field and value, exit co
   RequireOneLineError(Cli({"solve", "lq-scalar", "--tol", "nan"}), {"tol", "nan"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--max-iter", "0"}), {"max-iter", "0"});
   RequireOneLineError(Cli({"frobnicate"}), {"command", "frobnicate", "solve"});
-  RequireOneLineError(Cli({}), {"subcommand"});
+  RequireOneLineError(Cli({}), {"command", "list, solve"});
 }
 
 TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a crash") {
@@ -113,9 +104,10 @@ TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a cr
   CHECK(json["iterations"] == 2);
 }
 
-TEST_CASE("cli: validate solves every reference problem beside its optimum") {
+TEST_CASE("cli: validate solves every reference problem beside its optimum, with its verdict") {
   const Run run = Cli({"validate", "--nodes", "100", "--json"});
-  REQUIRE(run.code == 0);
+  // Goddard's interpolated bang-singular-bang thrust leaves its solution unverified: exit 3.
+  REQUIRE(run.code == ocplab::kExitUnverified);
   const auto rows = nlohmann::json::parse(run.out)["validation"];
   REQUIRE(rows.size() == 5);
   for (const auto& row : rows) {
@@ -124,7 +116,11 @@ TEST_CASE("cli: validate solves every reference problem beside its optimum") {
     // Hermite-Simpson at 100 intervals: every reference to 1e-4 relative (Goddard's singular
     // arc and Bryson-Denham's junctions are the least accurate, about 1e-5).
     CHECK(row["reference"]["relative_error"].get<double>() < 1e-4);
+    CHECK(row["verdict"]["verified"] == (row["problem"] != "goddard"));
   }
+  const Run table = Cli({"validate", "--nodes", "100"});
+  CHECK(table.out.find("| verdict |") != std::string::npos);
+  CHECK(table.out.find("| goddard | converged | unverified: state error") != std::string::npos);
 }
 
 TEST_CASE("cli: bench keeps the single-problem form and rejects bad lists with exit code 2") {
@@ -160,4 +156,54 @@ TEST_CASE("cli: multiple-shooting options in the transcription name") {
   RequireOneLineError(Cli({"solve", "lq-scalar", "--transcription", "lgl:substeps=2"}),
                       {"lgl:substeps=2"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--warm-start", "ipopt"}), {"--warm-start"});
+}
+
+TEST_CASE("cli: reproduce prints progress lines on stderr with the elapsed time, --quiet none") {
+  const Run run = Cli({"reproduce", "formation-keeping", "--json"});
+  REQUIRE(run.code == ocplab::kExitSuccess);
+  CHECK(nlohmann::json::parse(run.out).at("paper") == "formation-keeping");
+  CHECK(run.err.find("] formation-keeping: start") != std::string::npos);
+  CHECK(run.err.find("] formation-keeping: done in ") != std::string::npos);
+  CHECK(run.err.rfind("[0.", 0) == 0);  // "[T s] ..." from the command's start
+  const Run quiet = Cli({"reproduce", "formation-keeping", "--json", "--quiet"});
+  REQUIRE(quiet.code == ocplab::kExitSuccess);
+  CHECK(quiet.err.empty());
+  const auto json = nlohmann::json::parse(quiet.out);
+  CHECK(json.at("counts").at("alternative") == 1);
+}
+
+TEST_CASE("cli: --solver-option reaches Ipopt after the family defaults, bad ones exit 2") {
+  // The defaults of solve/solver_defaults.h: AMD on a banded KKT matrix (a local method),
+  // Ipopt's automatic ordering on one dense pseudospectral interval.
+  const Run local = Cli({"solve", "lq-scalar", "--nodes", "20", "--json"});
+  REQUIRE(local.code == 0);
+  const auto local_json = nlohmann::json::parse(local.out);
+  CHECK(local_json["solver_options"]["mumps_pivot_order"] == "0");
+  CHECK(local_json["solver_options"]["mumps_mem_percent"] == "100");
+  const Run spectral = Cli({"solve", "lq-scalar", "--transcription", "lgr", "--nodes", "10",
+                            "--json"});
+  REQUIRE(spectral.code == 0);
+  CHECK(nlohmann::json::parse(spectral.out)["solver_options"]["mumps_pivot_order"] == "7");
+  // The user's option comes after the default and wins; the optimum is the same,
+  // J = tanh(1) / 2 (lq-scalar, problems/validation/validation_problems.cc).
+  const Run chosen = Cli({"solve", "lq-scalar", "--transcription", "lgr", "--nodes", "10",
+                          "--solver-option", "mumps_pivot_order=5", "--solver-option",
+                          "mu_strategy=monotone", "--json"});
+  REQUIRE(chosen.code == 0);
+  const auto json = nlohmann::json::parse(chosen.out);
+  CHECK(json["solver_options"]["mumps_pivot_order"] == "5");
+  CHECK(json["solver_options"]["mu_strategy"] == "monotone");
+  CHECK(json["objective"].get<double>() == Approx(std::tanh(1.0) / 2).epsilon(1e-8));
+
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver-option", "mumps_pivot_order=8"}),
+                      {"--solver-option", "mumps_pivot_order=8", "[0, 7]"});
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver-option", "mumps_pivot_order"}),
+                      {"--solver-option", "mumps_pivot_order"});
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver-option", "tol=1e-3"}),
+                      {"--solver-option", "tol=1e-3", "--tol"});
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver", "nlopt-slsqp", "--solver-option",
+                           "mu_strategy=monotone"}),
+                      {"--solver-option", "nlopt-slsqp"});
+  RequireOneLineError(Cli({"bench", "lq-scalar", "--solver-option", "mu_strategy=fast"}),
+                      {"--solver-option", "mu_strategy=fast", "monotone"});
 }
