@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The nine cases timed against PSOPT (README, "Against PSOPT"): our side only, since PSOPT is
+# The nine cases timed against PSOPT (docs/performance.md): our side only, since PSOPT is
 # not packaged.  Each case is `ocplab solve ... --json` run REPEATS times (default 5) as a
 # whole process; the table gives the median CPU time (user + system, /usr/bin/time), the
 # Ipopt iterations, status, objective, the verification error (re-propagated state, relative)
 # and the NLP's size and non-zeros, beside the PSOPT figures measured on this machine and
-# their ratio to ours.  Writes benchmarks/results/peer_cases.md and .csv.
+# their ratio to ours (PSOPT figures: docs/performance.md).  Writes
+# benchmarks/results/peer_cases.md and .csv.
 #
 #   benchmarks/peer_cases.sh [REPEATS]
 set -euo pipefail
@@ -41,7 +42,7 @@ for entry in "${cases[@]}"; do
   times=()
   for ((r = 0; r < repeats; ++r)); do
     /usr/bin/time -f "%U %S" -o "$work/time" "$ocplab" solve "${argv[@]}" --json > "$work/run.json" || true
-    times+=("$(awk '{print $1 + $2}' "$work/time")")
+    times+=("$(tail -n 1 "$work/time" | awk '{print $1 + $2}')")  # after any exit-status line
   done
   python3 - "$name" "$psopt_low" "$psopt_high" "$work/run.json" "${times[@]}" >> "$csv" <<'PY'
 import json, statistics, sys
@@ -60,11 +61,11 @@ done
 python3 - "$csv" "$repeats" > "$out/peer_cases.md" <<'PY'
 import csv, os, platform, statistics, subprocess, sys, datetime
 rows = list(csv.DictReader(open(sys.argv[1])))
-cpu = open("/proc/cpuinfo").read().split("model name")[1].split("\n")[0].strip(": ")
+cpu = open("/proc/cpuinfo").read().split("model name")[1].split("\n")[0].strip(": \t")
 print(f"# The PSOPT cases, ocplab's side ({datetime.date.today()}, {os.cpu_count()} cores, {cpu})\n")
 print(f"Whole-process CPU time, median of {sys.argv[2]} runs (`benchmarks/peer_cases.sh`). PSOPT: "
       "master with CppAD, Ipopt 3.11.9 + MUMPS, exact Hessian, tolerance 1e-8, measured on "
-      "this machine for the same problems and meshes (README, \"Against PSOPT\").\n")
+      "this machine for the same problems and meshes (docs/performance.md).\n")
 print("| case | PSOPT (s) | ocplab (s) | PSOPT / ocplab | iterations | status | objective | "
       "verification | NLP variables | Jacobian nnz | Hessian nnz |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
