@@ -52,6 +52,8 @@ CommandSpec BenchCommandSpec() {
            {"--hessian", "KIND", "exact or limited-memory (quasi-Newton)", false, "exact"},
            {"--warm-start", "ceres", "start every solver at a feasible point found by Ceres", false,
             ""},
+           {"--solver-option", "NAME=VALUE",
+            "an option of the solvers' own (every solver of the matrix must take it)", true, ""},
            {"--out", "DIR", "write results.csv, results.json, report.md and the plots in DIR",
             false, ""},
            {"--json", "", "print the results JSON instead of the report", false, ""},
@@ -116,6 +118,9 @@ int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& argume
   request.options.exact_hessian =
       ChoiceOption(arguments, "--hessian", "exact", {"exact", "limited-memory"}) == "exact";
   request.warm_start = ChoiceOption(arguments, "--warm-start", "", {"ceres"});
+  for (const auto& assignment : arguments.Values("--solver-option")) {
+    request.options.specific.push_back(solvers::SolverOption::Parse(assignment));
+  }
   request.out_directory = arguments.Value("--out").value_or("");
   if (arguments.Has("--out") && request.out_directory.empty()) {
     throw InvalidInput("--out", "", "a directory path (it is empty)");

@@ -80,6 +80,10 @@ CommandSpec SolveCommandSpec() {
        {"--hessian", "KIND", "exact or limited-memory (quasi-Newton)", false, "exact"},
        {"--verbose", "N", "solver log level on stderr, " + kVerboseRange.Text(), false, "0"},
        {"--warm-start", "ceres", "start the solver at a feasible point found by Ceres", false, ""},
+       {"--solver-option", "NAME=VALUE",
+        "an option of the solver's own (Ipopt: any option of its registry, checked against its "
+        "type and range; applied after ocplab's)",
+        true, ""},
        {"--mesh-tol", "X",
         "refine the mesh until the estimated relative error is below X, " + kToleranceRange.Text(),
         false, "off"},
@@ -115,6 +119,9 @@ SolveOptions ReadSolveOptions(const ParsedArguments& arguments) {
       ChoiceOption(arguments, "--hessian", "exact", {"exact", "limited-memory"}) == "exact";
   options.feasibility_warm_start =
       ChoiceOption(arguments, "--warm-start", "", {"ceres"}) == "ceres";
+  for (const auto& assignment : arguments.Values("--solver-option")) {
+    solver.specific.push_back(solvers::SolverOption::Parse(assignment));
+  }
   if (arguments.Has("--mesh-tol") || arguments.Has("--mesh-iterations")) {
     MeshRefinementOptions refinement;
     refinement.tolerance =

@@ -358,7 +358,7 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
     for (const auto& assignment : assignments) values.SetAssignment(assignment);
   }
   for (const auto& name : transcriptions) transcriptions::MakeTranscription(name);
-  for (const auto& name : solvers) solvers::MakeSolver(name);
+  for (const auto& name : solvers) solvers::MakeSolver(name)->ValidateOptions(options);
   const std::string most = std::to_string(transcriptions::kMaxMeshIntervals);
   for (int n : nodes) {
     if (n < 1 || n > transcriptions::kMaxMeshIntervals) {
@@ -374,7 +374,6 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
   if (!warm_start.empty() && warm_start != "ceres") {
     throw InvalidInput("--warm-start", warm_start, "ceres (or omit)");
   }
-  options.Validate();
 }
 
 std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,

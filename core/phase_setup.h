@@ -66,8 +66,12 @@ struct InitialGuess {
                              std::vector<double> parameters = {});
 };
 
-/// Characteristic magnitudes used to scale the NLP: variables are divided by them and
-/// defect rows by the state scales, so that well-posed scaled values are of order one.
+/// Characteristic magnitudes used to scale the NLP: a state's NLP variable is
+/// (x - offset) / scale, any other variable's is its value / scale, and the defect rows are
+/// divided by the state scales, so that well-posed scaled values are of order one.  An offset
+/// (a reference value the state stays near, e.g. a reference orbit radius) makes the scale
+/// measure the state's variation rather than its size: the solver's relative quantities
+/// (bound pushes, step and regularisation sizes) then act on what moves.
 /// `state_errors` serves the verification instead (core/verification.h): the error of state
 /// i is measured relative to max(max_t |x_i(t)|, e_i), so e_i is the absolute size below
 /// which an error counts in full, e.g. 1 rad for a flight-path angle that passes through
@@ -78,7 +82,8 @@ struct Scales {
   std::vector<double> parameters;  ///< Empty: all 1.
   double time = 1.0;               ///< Scale of t0 and tf.
   double objective = 1.0;          ///< The NLP minimises objective / this.
-  std::vector<double> state_errors{};  ///< e_i of the verification; empty: the state scales.
+  std::vector<double> state_errors{};   ///< e_i of the verification; empty: the state scales.
+  std::vector<double> state_offsets{};  ///< Empty: all 0.
 };
 
 /// A published or analytic optimum with its source.

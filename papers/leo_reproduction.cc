@@ -211,17 +211,20 @@ LeoVerification LeoVerificationOf(const SolveResult& outcome, int mass_index) {
   return v;
 }
 
+/// Solves `c` with `method` (from `coarser` when not null: a coarser solution of the case).
 LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoMethod& method,
-                        const LeoReproductionOptions& leo_options) {
-  const std::string& solver = leo_options.solver;
+                        const LeoReproductionOptions& leo_options,
+                        const Trajectory* coarser = nullptr) {
   const problems::LeoAltitude model = ModelOf(c);
   std::vector<std::string> assignments = Assignments(c);
   assignments.push_back("guess=" + method.guess);
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(method.transcription);
-  options.solver = solvers::MakeSolver(solver);
+  options.solver = solvers::MakeSolver(leo_options.solver);
+  options.solver_options.specific = leo_options.solver_options;
   options.solver_options.progress = leo_options.solver_progress;
   options.verdict.tolerance = leo_options.verification_tolerance;
+  if (coarser) options.guess = GuessFrom(*coarser);
   const bool full = problem == "leo-altitude";
   const bool pseudospectral = options.transcription->minimum_degree() > 0;
   int intervals = full ? 4 : 20;
@@ -278,7 +281,7 @@ LeoCaseResult SolveLeoCase(const LeoCase& c, const std::string& problem, LeoMeth
   const bool refinable = problem == "leo-altitude" && c.strategy == "cycle";
   while (refinable && result.refinements < kMaxRefinements && !result.verification.verified) {
     method.per_revolution *= kRefinementFactor;
-    LeoCaseResult finer = SolveOnce(c, problem, method, options);
+    LeoCaseResult finer = SolveOnce(c, problem, method, options, &result.trajectory);
     finer.refinements = result.refinements + 1;
     finer.seconds += result.seconds;
     result = std::move(finer);

@@ -105,8 +105,13 @@ struct LeoRow {
 struct LeoReproductionOptions {
   LeoMethod method;  ///< LGR, 2 intervals of 6 points per revolution.
   std::string solver = "ipopt";
+  /// Options of the solver's own for every solve (after the family defaults of
+  /// solve/solver_defaults.h).  None by default: a monotone barrier from mu 1e-5 saves
+  /// iterations on some 10-day cycles but stops the 1.03-day LGR cycle at a local optimum
+  /// with 4.8e-5 more fuel (docs/performance.md).
+  std::vector<solvers::SolverOption> solver_options;
   /// The verdict's tolerance (solve/verdict.h): a cycle solution that is not verified is
-  /// solved again on a mesh 1.5 times finer, at most twice.
+  /// solved again on a mesh 1.5 times finer, at most twice, started from the coarser solution.
   double verification_tolerance = kDefaultVerificationTolerance;
   /// Set: passed to every solve (SolverOptions::progress).
   std::function<void(const solvers::SolverProgress&)> solver_progress;

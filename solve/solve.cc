@@ -13,6 +13,7 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
 
@@ -23,7 +24,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// A guess that follows `previous` (states and controls as its interpolation gives them).
+}  // namespace
+
 InitialGuess GuessFrom(const Trajectory& previous) {
   auto trajectory = std::make_shared<const Trajectory>(previous);
   InitialGuess guess;
@@ -36,6 +38,8 @@ InitialGuess GuessFrom(const Trajectory& previous) {
   };
   return guess;
 }
+
+namespace {
 
 /// Physical memory, or the address-space limit of the process when lower [bytes].
 double AvailableMemoryBytes() {
@@ -89,7 +93,8 @@ void SolveOptions::Validate() const {
   if (!transcription) throw InvalidInput("transcription", "none", "a transcription");
   if (!solver) throw InvalidInput("solver", "none", "a solver");
   InitialMesh().Validate(transcription->minimum_degree(), transcription->maximum_degree());
-  solver_options.Validate();
+  if (guess && !guess->at) throw InvalidInput("guess", "missing", "a function of time");
+  solver->ValidateOptions(solver_options);
   if (refinement) refinement->Validate();
   verdict.Validate();
   if (!(memory_limit_bytes >= 0.0)) {
@@ -233,11 +238,21 @@ class SolveRun {
     result.options_ = options_;
     const auto start = std::chrono::steady_clock::now();
     result.nlp_ = options_.transcription->Transcribe(*problem_, mesh);
-    if (previous) result.nlp_->StartFrom(GuessFrom(*previous));
+    if (previous) {
+      result.nlp_->StartFrom(GuessFrom(*previous));
+    } else if (options_.guess) {
+      result.nlp_->StartFrom(*options_.guess);
+    }
     result.mesh_ = mesh;
     result.times_.transcription = SecondsSince(start);
 
+    // The family defaults first, then the user's options (a later entry wins).
     solvers::SolverOptions solver_options = options_.solver_options;
+    solver_options.specific = DefaultSolverOptions(*options_.transcription, mesh, *options_.solver);
+    solver_options.specific.insert(solver_options.specific.end(),
+                                   options_.solver_options.specific.begin(),
+                                   options_.solver_options.specific.end());
+    result.solver_options_ = solver_options;
     if (options_.deadline) {
       const double remaining = std::chrono::duration<double>(
                                    *options_.deadline - std::chrono::steady_clock::now())
@@ -251,7 +266,9 @@ class SolveRun {
     } else {
       if (options_.feasibility_warm_start) {
         // The feasible point (or Ceres' best point if it stopped early) starts the solver.
-        result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, solver_options);
+        solvers::SolverOptions feasibility = solver_options;
+        feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
+        result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, feasibility);
         result.nlp_->SetInitialPoint(result.warm_start_->x);
         result.times_.warm_start = result.warm_start_->times.total;
         solver_options.max_seconds -= result.times_.warm_start;

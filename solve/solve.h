@@ -32,6 +32,9 @@ namespace ocplab {
 /// (SolveResult::refinement_note() says which was kept and why the loop ended).
 SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options = {});
 
+/// A guess that follows `trajectory` (its states and controls as its interpolation gives
+/// them, its times and parameters): the warm start from a previous solution.
+InitialGuess GuessFrom(const Trajectory& trajectory);
 /// Throws InvalidInput (field "mesh", with the estimate) when the NLP of the first mesh of
 /// `options` would not fit in options.memory_limit_bytes (transcriptions/nlp_size.h), before
 /// anything is allocated; Solve checks every mesh of its loop the same way.

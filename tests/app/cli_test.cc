@@ -1,5 +1,6 @@
 // The `ocplab` command as a user runs it: JSON fields, exit codes, one-line errors.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "ocplab/app/cli.h"
@@ -169,4 +170,40 @@ TEST_CASE("cli: reproduce prints progress lines on stderr with the elapsed time,
   CHECK(quiet.err.empty());
   const auto json = nlohmann::json::parse(quiet.out);
   CHECK(json.at("counts").at("alternative") == 1);
+}
+
+TEST_CASE("cli: --solver-option reaches Ipopt after the family defaults, bad ones exit 2") {
+  // The defaults of solve/solver_defaults.h: AMD on a banded KKT matrix (a local method),
+  // Ipopt's automatic ordering on one dense pseudospectral interval.
+  const Run local = Cli({"solve", "lq-scalar", "--nodes", "20", "--json"});
+  REQUIRE(local.code == 0);
+  const auto local_json = nlohmann::json::parse(local.out);
+  CHECK(local_json["solver_options"]["mumps_pivot_order"] == "0");
+  CHECK(local_json["solver_options"]["mumps_mem_percent"] == "100");
+  const Run spectral = Cli({"solve", "lq-scalar", "--transcription", "lgr", "--nodes", "10",
+                            "--json"});
+  REQUIRE(spectral.code == 0);
+  CHECK(nlohmann::json::parse(spectral.out)["solver_options"]["mumps_pivot_order"] == "7");
+  // The user's option comes after the default and wins; the optimum is the same,
+  // J = tanh(1) / 2 (lq-scalar, problems/validation/validation_problems.cc).
+  const Run chosen = Cli({"solve", "lq-scalar", "--transcription", "lgr", "--nodes", "10",
+                          "--solver-option", "mumps_pivot_order=5", "--solver-option",
+                          "mu_strategy=monotone", "--json"});
+  REQUIRE(chosen.code == 0);
+  const auto json = nlohmann::json::parse(chosen.out);
+  CHECK(json["solver_options"]["mumps_pivot_order"] == "5");
+  CHECK(json["solver_options"]["mu_strategy"] == "monotone");
+  CHECK(json["objective"].get<double>() == Approx(std::tanh(1.0) / 2).epsilon(1e-8));
+
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver-option", "mumps_pivot_order=8"}),
+                      {"--solver-option", "mumps_pivot_order=8", "[0, 7]"});
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver-option", "mumps_pivot_order"}),
+                      {"--solver-option", "mumps_pivot_order"});
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver-option", "tol=1e-3"}),
+                      {"--solver-option", "tol=1e-3", "--tol"});
+  RequireOneLineError(Cli({"solve", "lq-scalar", "--solver", "nlopt-slsqp", "--solver-option",
+                           "mu_strategy=monotone"}),
+                      {"--solver-option", "nlopt-slsqp"});
+  RequireOneLineError(Cli({"bench", "lq-scalar", "--solver-option", "mu_strategy=fast"}),
+                      {"--solver-option", "mu_strategy=fast", "monotone"});
 }

@@ -38,13 +38,20 @@ TEST_CASE("leo reproduction: lgr, lgl and hermite-simpson agree on the fuel of a
 
 TEST_CASE("leo reproduction: the case's radius error is the one `ocplab solve` reports") {
   // The reproduction reads the solve's verification (radius, state 0) and verdict instead of
-  // re-propagating on its own: the command line's solve of the same case gives the same.
+  // re-propagating on its own: the command line's solve of the same case, with the same Ipopt
+  // options, gives the same.
   const LeoReproductionOptions options;
   const LeoCaseResult lgr = SolveLeoCase(kShortCycle, "leo-altitude", options.method, options);
   REQUIRE(lgr.verification.verified);
-  const test::CliRun run =
-      test::Cli({"solve", "leo-altitude", "--transcription", "lgr", "--nodes", "6", "--segments",
-                 std::to_string(lgr.segments), "--set", "period_days=0.52", "--json"});
+  std::vector<std::string> arguments = {"solve", "leo-altitude", "--transcription", "lgr",
+                                        "--nodes", "6", "--segments",
+                                        std::to_string(lgr.segments), "--set",
+                                        "period_days=0.52", "--json"};
+  for (const auto& option : options.solver_options) {
+    arguments.insert(arguments.end(), {"--solver-option", option.ToString()});
+  }
+  const test::CliRun run = test::Cli(arguments);
+  INFO(run.out << run.err);
   REQUIRE(run.code == kExitSuccess);
   const auto json = nlohmann::json::parse(run.out);
   CHECK(json["verdict"]["verified"] == true);
