@@ -1,7 +1,7 @@
 # ocplab::cli: the command line (RunCli), a client of the library like any other; the
 # `ocplab` program adds the papers' problems and reproductions to it.
 ocplab_library(cli
-  SOURCES cli.cc reproduce_command.cc validate_command.cc
+  SOURCES cli.cc multiphase_command.cc reproduce_command.cc validate_command.cc
   PUBLIC ocplab::bench ocplab::problems
   PRIVATE CLI11::CLI11)
 ocplab_install_headers()

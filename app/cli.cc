@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "ocplab/app/multiphase_command.h"
 #include "ocplab/app/reproduce_command.h"
 #include "ocplab/app/validate_command.h"
 #include "ocplab/benchmarks/bench_matrix.h"
@@ -28,6 +29,7 @@ void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
           << (spec.is_choice() ? spec.default_choice : FormatNumber(spec.default_value)) << "  ("
           << spec.AllowedText() << ")  " << spec.description << "\n";
     }
+    if (entry.multiphase()) PrintPhases(entry, out);
   }
   out << "transcriptions:\n";
   for (const auto& transcription : transcriptions::AllTranscriptions()) {
@@ -57,6 +59,12 @@ struct SolveCommand {
 int RunSolve(const CliCatalogue& catalogue, const SolveCommand& command, SolveOptions options,
              bool json, const std::string& out_directory, std::ostream& out) {
   const ProblemEntry& entry = catalogue.problems.Find(command.problem);
+  if (entry.multiphase()) {
+    return RunSolveMultiPhase(entry,
+                              {command.assignments, command.transcription, command.nodes,
+                               command.segments, command.solver, command.warm_start},
+                              std::move(options), json, out_directory, out);
+  }
   std::shared_ptr<const Problem> problem = entry.Make(command.assignments);
   options.transcription = transcriptions::MakeTranscription(command.transcription);
   options.nodes = command.nodes;
@@ -109,7 +117,9 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
   bool json = false;
   std::string out_directory;
   solve->add_option("problem", request.problem, "problem name (see `ocplab list`)")->required();
-  solve->add_option("--transcription", request.transcription, "transcription name")
+  solve->add_option("--transcription", request.transcription,
+                    "transcription name (a multi-phase problem: one, or one per phase "
+                    "separated by ',')")
       ->capture_default_str();
   solve->add_option("--nodes", request.nodes,
                     "intervals (trapezoidal, hermite-simpson, multiple-shooting) or nodes per "

@@ -16,6 +16,8 @@
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/parameters.h"
+#include "ocplab/solve/multiphase_report.h"
+#include "ocplab/solve/multiphase_solve.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
@@ -87,9 +89,19 @@ BenchCell RunCell(const BenchRequest& request, const ProblemEntry& problem,
   for (int r = 0; r <= request.repeats; ++r) {  // r = 0: the untimed warm-up
     nlohmann::json run;
     try {
-      const SolveResult outcome = Solve(problem.Make(request.assignments), solve);
-      run = ToJson(outcome);
-      const solvers::SolverResult& result = outcome.solver_result();
+      solvers::SolverResult result;
+      if (problem.multiphase()) {  // every phase with the cell's method and mesh size
+        MultiPhaseSolveOptions multiphase;
+        multiphase.solve = solve;
+        const MultiPhaseSolveResult outcome =
+            SolveMultiPhase(problem.MakeMultiPhase(request.assignments), multiphase);
+        run = ToJson(outcome);
+        result = outcome.solver_result();
+      } else {
+        const SolveResult outcome = Solve(problem.Make(request.assignments), solve);
+        run = ToJson(outcome);
+        result = outcome.solver_result();
+      }
       if (result.status == solvers::SolverStatus::kInvalidProblem) {
         cell.refused = true;
         cell.reason = result.message;
@@ -455,10 +467,13 @@ void WriteBenchReport(const ProblemRegistry& registry, const BenchRequest& reque
       << "transcription and size; `x prev` = median total / the previous size's.\n";
   for (const auto& problem : request.problems) {
     out << "\n## " << problem << "\n\n";
-    const auto instance = registry.Find(problem).Make(request.assignments);
-    if (instance->setup().reference) {
-      out << "Reference J* = " << std::setprecision(12) << instance->setup().reference->objective
-          << " (" << instance->setup().reference->source << ").\n\n";
+    const ProblemEntry& entry = registry.Find(problem);
+    const std::optional<Reference> reference =
+        entry.multiphase() ? entry.MakeMultiPhase(request.assignments)->reference
+                           : entry.Make(request.assignments)->setup().reference;
+    if (reference) {
+      out << "Reference J* = " << std::setprecision(12) << reference->objective << " ("
+          << reference->source << ").\n\n";
     }
     out << "| transcription | solver | nodes | status | objective | objective error | "
            "verification error | iterations | total | setup | evaluation | solver | "

@@ -2,7 +2,8 @@
 # trajectories, verification, the problem registry.  ceres/jet.h is used header-only: core
 # takes Ceres' include directories, not its library.
 ocplab_library(core
-  SOURCES error.cc finite_difference.cc lagrange_interpolation.cc nlp.cc parameters.cc
+  SOURCES endpoint_function.cc error.cc finite_difference.cc lagrange_interpolation.cc
+          multiphase_problem.cc nlp.cc parameters.cc
           phase_setup.cc problem.cc problem_registry.cc sparse_assembly.cc trajectory.cc
           verification.cc
   PUBLIC Eigen3::Eigen Boost::boost)

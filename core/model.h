@@ -44,7 +44,12 @@ concept Model = requires(const M& model, double t, std::span<const double> in,
   { M::kDimensions } -> std::convertible_to<Dimensions>;
   { model.Setup() } -> std::convertible_to<PhaseSetup>;
   model.Dynamics(t, in, in, in, out);
-} && (std::constructible_from<M, const ParameterValues&> || std::default_initializable<M>);
+};
+
+/// A model that a registry can build from parameter values: M(values), or M{}.
+template <typename M>
+concept RegistrableModel =
+    Model<M> && (std::constructible_from<M, const ParameterValues&> || std::default_initializable<M>);
 
 /// M::Parameters(), or none when M declares no parameters.
 template <typename M>

@@ -6,10 +6,26 @@
 
 namespace ocplab {
 
-std::unique_ptr<Problem> ProblemEntry::Make(const std::vector<std::string>& assignments) const {
-  ParameterValues values(parameters);
+namespace {
+
+ParameterValues Assigned(const std::vector<ParameterSpec>& specs,
+                         const std::vector<std::string>& assignments) {
+  ParameterValues values(specs);
   for (const std::string& assignment : assignments) values.SetAssignment(assignment);
-  return make(values);
+  return values;
+}
+
+}  // namespace
+
+std::unique_ptr<Problem> ProblemEntry::Make(const std::vector<std::string>& assignments) const {
+  if (!make) throw InvalidInput("problem", name, "a single-phase problem (this one has phases)");
+  return make(Assigned(parameters, assignments));
+}
+
+std::shared_ptr<const MultiPhaseProblem> ProblemEntry::MakeMultiPhase(
+    const std::vector<std::string>& assignments) const {
+  if (!make_multiphase) throw InvalidInput("problem", name, "a multi-phase problem");
+  return make_multiphase(Assigned(parameters, assignments));
 }
 
 void ProblemRegistry::Add(ProblemEntry entry) {
@@ -25,7 +41,10 @@ void ProblemRegistry::Add(ProblemEntry entry) {
   if (FindOrNull(entry.name)) {
     throw InvalidInput("problem", entry.name, "a name not registered already");
   }
-  if (!entry.make) throw InvalidInput("problem " + entry.name, "no factory", "a make function");
+  if (!entry.make == !entry.make_multiphase) {
+    throw InvalidInput("problem " + entry.name, entry.make ? "two factories" : "no factory",
+                       "one of make and make_multiphase");
+  }
   entries_.push_back(std::move(entry));
 }
 

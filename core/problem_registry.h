@@ -13,31 +13,56 @@
 
 #include "ocplab/core/autodiff_problem.h"
 #include "ocplab/core/model.h"
+#include "ocplab/core/multiphase_problem.h"
 #include "ocplab/core/parameters.h"
 #include "ocplab/core/problem.h"
 
 namespace ocplab {
 
-/// A named problem: its parameters and how to build it from validated values.
+/// A named problem: its parameters and how to build it from validated values.  A single-phase
+/// entry has `make`, a multi-phase one (core/multiphase_problem.h) `make_multiphase`.
 struct ProblemEntry {
   std::string name;         ///< Lower case, digits and '-', e.g. "bryson-denham".
   std::string description;  ///< One line.
   std::vector<ParameterSpec> parameters;
   /// Builds the problem from validated parameter values.
   std::function<std::unique_ptr<Problem>(const ParameterValues&)> make;
+  /// Builds the multi-phase problem from validated parameter values.
+  std::function<std::shared_ptr<const MultiPhaseProblem>(const ParameterValues&)> make_multiphase;
 
+  bool multiphase() const { return static_cast<bool>(make_multiphase); }
   /// The problem with its defaults changed by "name=value" assignments; throws InvalidInput
-  /// (field "--set NAME") for an unknown parameter or a value out of range.
+  /// (field "--set NAME") for an unknown parameter or a value out of range, and (field
+  /// "problem") for a multi-phase entry.
   std::unique_ptr<Problem> Make(const std::vector<std::string>& assignments = {}) const;
+  /// The same for a multi-phase entry (validated); throws InvalidInput (field "problem") for
+  /// a single-phase one.
+  std::shared_ptr<const MultiPhaseProblem> MakeMultiPhase(
+      const std::vector<std::string>& assignments = {}) const;
 };
 
 /// The entry of model M: its Parameters() (none when absent) and a factory that constructs
 /// M from the values and differentiates it automatically (AutoDiffProblem).
-template <Model M>
+template <RegistrableModel M>
 ProblemEntry MakeProblemEntry(std::string name, std::string description) {
-  ProblemEntry entry{name, std::move(description), ModelParameters<M>(), {}};
+  ProblemEntry entry{name, std::move(description), ModelParameters<M>(), {}, {}};
   entry.make = [name](const ParameterValues& values) -> std::unique_ptr<Problem> {
     return std::make_unique<AutoDiffProblem<M>>(name, ConstructModel<M>(values), values);
+  };
+  return entry;
+}
+
+/// The entry of multi-phase model P: its Parameters() and a factory that constructs P from
+/// the values and assembles its Setup().
+template <MultiPhaseModel P>
+ProblemEntry MakeProblemEntry(std::string name, std::string description) {
+  ProblemEntry entry{name, std::move(description), ModelParameters<P>(), {}, {}};
+  entry.make_multiphase =
+      [name](const ParameterValues& values) -> std::shared_ptr<const MultiPhaseProblem> {
+    auto problem = std::make_shared<MultiPhaseProblem>(ConstructModel<P>(values).Setup());
+    problem->SetIdentity(name, values);
+    problem->Validate();
+    return problem;
   };
   return entry;
 }
@@ -48,8 +73,9 @@ class ProblemRegistry {
   /// Adds `entry`; throws InvalidInput (field "problem") for an empty or malformed name or
   /// one already registered.
   void Add(ProblemEntry entry);
-  /// Adds model M under `name`.
-  template <Model M>
+  /// Adds model M (or multi-phase model M) under `name`.
+  template <typename M>
+    requires RegistrableModel<M> || MultiPhaseModel<M>
   void Add(std::string name, std::string description) {
     Add(MakeProblemEntry<M>(std::move(name), std::move(description)));
   }
@@ -72,7 +98,8 @@ ProblemRegistry& RegisteredProblems();
 
 /// Adds model M to RegisteredProblems(); returns true, so that a library can register at
 /// load time with `static const bool registered = ocplab::RegisterProblem<M>("name", "...");`.
-template <Model M>
+template <typename M>
+  requires RegistrableModel<M> || MultiPhaseModel<M>
 bool RegisterProblem(std::string name, std::string description) {
   RegisteredProblems().Add<M>(std::move(name), std::move(description));
   return true;

@@ -1,6 +1,7 @@
 # ocplab::problems: the validation problems (problems depend on core only).  The paper
 # problems (astro, leo, formation, geo, attitude) only with OCPLAB_BUILD_PAPERS.
-ocplab_library(problems SOURCES validation/validation_problems.cc PUBLIC ocplab::core)
+ocplab_library(problems SOURCES validation/launch_ascent.cc validation/validation_problems.cc
+                PUBLIC ocplab::core)
 add_subdirectory(validation)
 if(OCPLAB_BUILD_PAPERS)
   add_subdirectory(astro)

@@ -1,5 +1,6 @@
 # ocplab::solve: Solve(problem, options), mesh refinement and the solve report.
 ocplab_library(solve
-  SOURCES solve.cc mesh_refinement.cc solve_report.cc
+  SOURCES solve.cc mesh_refinement.cc multiphase_solve.cc multiphase_verification.cc
+          multiphase_report.cc solve_report.cc trajectory_guess.cc
   PUBLIC ocplab::transcriptions ocplab::solvers nlohmann_json::nlohmann_json)
 ocplab_install_headers()

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/trajectory_guess.h"
 #include "ocplab/solvers/ceres_solver.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
@@ -15,20 +16,6 @@ namespace {
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// A guess that follows `previous` (states and controls as its interpolation gives them).
-InitialGuess GuessFrom(const Trajectory& previous) {
-  auto trajectory = std::make_shared<const Trajectory>(previous);
-  InitialGuess guess;
-  guess.t0 = previous.t0;
-  guess.tf = previous.tf;
-  guess.parameters = previous.parameters;
-  guess.at = [trajectory](double t, std::span<double> x, std::span<double> u) {
-    trajectory->State(t, x);
-    trajectory->Control(t, u);
-  };
-  return guess;
 }
 
 }  // namespace

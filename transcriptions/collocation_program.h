@@ -47,6 +47,7 @@ class CollocationProgram final : public TranscribedNlp {
   std::unique_ptr<NlpWorkspace> MakeWorkspace() const override;
 
   const CollocationScheme& scheme() const { return scheme_; }
+  const VariableLayout& layout() const override { return layout_; }
 
  private:
   class Workspace;

@@ -90,6 +90,7 @@ class MultipleShootingProgram final : public TranscribedNlp {
   std::unique_ptr<NlpWorkspace> MakeWorkspace() const override;
 
   int intervals() const { return static_cast<int>(tau_.size()) - 1; }
+  const VariableLayout& layout() const override { return layout_; }
   const MultipleShootingOptions& options() const { return options_; }
 
  private:

@@ -11,6 +11,7 @@
 #include "ocplab/core/problem.h"
 #include "ocplab/core/trajectory.h"
 #include "ocplab/transcriptions/mesh.h"
+#include "ocplab/transcriptions/variable_layout.h"
 
 namespace ocplab::transcriptions {
 
@@ -19,6 +20,10 @@ class TranscribedNlp : public Nlp {
  public:
   explicit TranscribedNlp(const Problem& problem) : problem_(problem) {}
   const Problem& problem() const { return problem_; }
+  /// The columns and scales of t0, tf, x(t0), x(tf) and p in the NLP point (physical value =
+  /// scale * NLP value), through which a multi-phase NLP couples phases
+  /// (transcriptions/multiphase_program.h).
+  virtual const VariableLayout& layout() const = 0;
 
   /// The trajectory that the NLP point x represents, with the method's interpolation; with
   /// the constraint multipliers of a solver (L = f + lambda^T c), also the costate estimate

@@ -2,9 +2,12 @@
 
 #include "ocplab/problems/validation/brachistochrone.h"
 #include "ocplab/problems/validation/bryson_denham.h"
+#include "ocplab/problems/validation/bryson_denham_three_phase.h"
 #include "ocplab/problems/validation/goddard.h"
+#include "ocplab/problems/validation/launch_ascent.h"
 #include "ocplab/problems/validation/lq_scalar.h"
 #include "ocplab/problems/validation/orbit_raising.h"
+#include "ocplab/problems/validation/two_impulse_transfer.h"
 
 namespace ocplab::problems {
 
@@ -16,6 +19,16 @@ ProblemRegistry ValidationProblems() {
   registry.Add<OrbitRaising>("orbit-raising",
                              "Bryson-Ho maximum-radius transfer, r(tf) = 1.5252777");
   registry.Add<Goddard>("goddard", "COPS Goddard rocket, maximum altitude 1.01283");
+  registry.Add<BrysonDenhamThreePhase>(
+      "bryson-denham-3-phase",
+      "Bryson-Denham as arc, boundary arc, arc with free junctions 3l and 1-3l, J = 4/(9l)");
+  registry.Add<LaunchAscent>(
+      "launch-ascent",
+      "four-phase Delta III-like ascent (boosters, stages dropped) to a transfer orbit, m(tf) "
+      "= 7529.71 kg");
+  registry.Add<TwoImpulseTransfer>(
+      "two-impulse-transfer",
+      "two impulses between coplanar circles, free times and directions: Hohmann dv1 + dv2");
   return registry;
 }
 

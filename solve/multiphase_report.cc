@@ -1,0 +1,327 @@
+#include "ocplab/solve/multiphase_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "ocplab/core/error.h"
+
+namespace ocplab {
+namespace {
+
+/// JSON has no NaN or infinity: such numbers are written as null.
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json Derived(const std::vector<DerivedValue>& values) {
+  nlohmann::json derived = nlohmann::json::object();
+  for (const auto& d : values) derived[d.name] = Number(d.value);
+  return derived;
+}
+
+/// The phases' specifications, one if they agree, else joined by ','.
+std::string Transcriptions(const MultiPhaseSolveResult& outcome) {
+  std::string joined;
+  bool same = true;
+  for (const PhaseSolution& phase : outcome.phases()) {
+    same = same && phase.transcription == outcome.phases().front().transcription;
+    joined += (joined.empty() ? "" : ",") + phase.transcription;
+  }
+  return same && !outcome.phases().empty() ? outcome.phases().front().transcription : joined;
+}
+
+double Norm(const std::vector<double>& v) {
+  double squared = 0.0;
+  for (double x : v) squared += x * x;
+  return std::sqrt(squared);
+}
+
+/// The solver's total, with the transcription and warm start.
+double TotalSeconds(const MultiPhaseSolveResult& outcome) {
+  return outcome.times().transcription + outcome.times().warm_start +
+         outcome.solver_result().times.total;
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
+  const solvers::SolverResult& result = outcome.solver_result();
+  const MultiPhaseProblem& problem = outcome.problem();
+  const SolveOptions& options = outcome.options().solve;
+  nlohmann::json json;
+  json["problem"] = problem.name();
+  json["transcription"] = Transcriptions(outcome);
+  json["solver"] = std::string(options.solver->name());
+  json["nodes"] = options.nodes;
+  json["segments"] = options.segments;
+  json["hessian"] =
+      options.solver_options.exact_hessian && outcome.nlp().has_hessian() ? "exact" : "limited-memory";
+  json["status"] = std::string(solvers::ToString(result.status));
+  json["message"] = result.message;
+  json["objective"] = Number(outcome.objective());
+  json["objective_minimised"] = outcome.objective_minimised();
+  if (problem.reference && outcome.objective_minimised()) {
+    const double error = std::abs(outcome.objective() - problem.reference->objective);
+    json["reference"] = {{"objective", problem.reference->objective},
+                         {"source", problem.reference->source},
+                         {"absolute_error", Number(error)},
+                         {"relative_error",
+                          Number(error / std::max(1e-300, std::abs(problem.reference->objective)))}};
+  } else {
+    json["reference"] = nullptr;
+  }
+  json["iterations"] = result.iterations;
+  if (outcome.warm_start_result()) {
+    const solvers::SolverResult& warm = *outcome.warm_start_result();
+    json["warm_start"] = {{"solver", "ceres"},
+                          {"status", std::string(solvers::ToString(warm.status))},
+                          {"iterations", warm.iterations},
+                          {"max_constraint_violation", Number(warm.max_constraint_violation)},
+                          {"time_s", warm.times.total}};
+  } else {
+    json["warm_start"] = nullptr;
+  }
+  json["time_s"] = {{"total", TotalSeconds(outcome)},
+                    {"setup", outcome.times().transcription + outcome.times().warm_start +
+                                  result.times.setup},
+                    {"evaluation", result.times.evaluation},
+                    {"solver", result.times.solver},
+                    {"verification", outcome.times().verification}};
+  const Nlp& nlp = outcome.nlp();
+  json["nlp"] = {{"variables", nlp.num_variables()},
+                 {"constraints", nlp.num_constraints()},
+                 {"jacobian_nonzeros", nlp.jacobian_pattern().nonzeros()},
+                 {"hessian_nonzeros", nlp.hessian_pattern().nonzeros()}};
+  json["max_constraint_violation"] = Number(result.max_constraint_violation);
+  const MultiPhaseVerification& v = outcome.verification();
+  int samples = 0;
+  for (const VerificationReport& phase : v.phases) samples += phase.samples;
+  json["verification"] = {
+      {"integrator", v.phases.empty() ? std::string() : v.phases.front().integrator},
+      {"max_relative_state_error", Number(v.max_relative_state_error)},
+      {"max_path_violation", Number(v.max_path_violation)},
+      {"max_boundary_violation", Number(v.max_boundary_violation)},
+      {"max_event_violation", Number(v.max_event_violation)},
+      {"worst", v.worst},
+      {"samples", samples}};
+  json["verdict"] = {{"verified", outcome.verdict().verified},
+                     {"reason", outcome.verdict().reason},
+                     {"tolerance", outcome.verdict().tolerance}};
+  nlohmann::json parameters = nlohmann::json::object();
+  const ParameterValues& values = problem.parameters();
+  for (int i = 0; i < static_cast<int>(values.specs().size()); ++i) {
+    const ParameterSpec& spec = values.specs()[i];
+    parameters[spec.name] = spec.is_choice() ? nlohmann::json(values.Text(i))
+                                             : nlohmann::json(values.Number(i));
+  }
+  json["parameters"] = parameters;
+  json["derived"] = Derived(outcome.derived());
+
+  nlohmann::json phases = nlohmann::json::array();
+  for (size_t k = 0; k < outcome.phases().size(); ++k) {
+    const PhaseSolution& phase = outcome.phases()[k];
+    const VerificationReport& check = v.phases[k];
+    nlohmann::json entry = {
+        {"name", phase.name},
+        {"transcription", phase.transcription},
+        {"intervals", phase.mesh.intervals()},
+        {"degrees", phase.mesh.degrees},
+        {"nodes", phase.trajectory.nodes.times.size()},
+        {"t0", phase.trajectory.t0},
+        {"tf", phase.trajectory.tf},
+        {"nlp", {{"variables", phase.variables}, {"constraints", phase.constraints}}},
+        {"verification",
+         {{"max_relative_state_error", Number(check.max_relative_state_error)},
+          {"max_path_violation", Number(check.max_path_violation)},
+          {"max_boundary_violation", Number(check.max_boundary_violation)},
+          {"samples", check.samples}}},
+        {"derived", Derived(phase.derived)}};
+    entry["estimated_error"] =
+        phase.interval_errors.empty()
+            ? nlohmann::json(nullptr)
+            : Number(*std::max_element(phase.interval_errors.begin(), phase.interval_errors.end()));
+    phases.push_back(entry);
+  }
+  json["phases"] = phases;
+  nlohmann::json linkages = nlohmann::json::array();
+  for (size_t l = 0; l < problem.linkages().size(); ++l) {
+    const LinkageRecord& record = problem.linkages()[l];
+    linkages.push_back({{"name", record.name},
+                        {"from", problem.phase_name(record.from)},
+                        {"to", problem.phase_name(record.to)},
+                        {"junction_error", Number(v.linkages[l].junction_error)},
+                        {"violation", Number(v.linkages[l].violation)}});
+  }
+  json["linkages"] = linkages;
+  nlohmann::json jumps = nlohmann::json::array();
+  for (size_t j = 0; j < problem.jumps().size(); ++j) {
+    const JumpRecord& record = problem.jumps()[j];
+    const std::vector<double> value = outcome.Jump(static_cast<int>(j));
+    nlohmann::json components = nlohmann::json::array();
+    for (int c = 0; c < static_cast<int>(record.jump.components.size()); ++c) {
+      components.push_back(problem.globals()[record.first_global + c].name);
+    }
+    jumps.push_back({{"name", record.jump.name},
+                     {"linkage", problem.linkages()[record.linkage].name},
+                     {"components", components},
+                     {"value", value},
+                     {"norm", Number(Norm(value))}});
+  }
+  json["jumps"] = jumps;
+  nlohmann::json statics = nlohmann::json::object();
+  for (size_t s = 0; s < problem.statics().size(); ++s) {
+    statics[problem.globals()[problem.statics()[s]].name] = Number(outcome.Static(static_cast<int>(s)));
+  }
+  json["statics"] = statics;
+
+  if (!outcome.mesh_history().empty()) {
+    const MultiPhaseMeshIteration& last = outcome.mesh_history().back();
+    const double tolerance = options.refinement->tolerance;
+    const double worst = *std::max_element(last.estimated_errors.begin(), last.estimated_errors.end());
+    json["mesh"] = {{"iterations", last.iteration},
+                    {"intervals", last.intervals},
+                    {"estimated_error", last.estimated_errors},
+                    {"tolerance", tolerance},
+                    {"converged", worst < tolerance},
+                    {"total_s", outcome.times().refinement}};
+    nlohmann::json history = nlohmann::json::array();
+    for (const MultiPhaseMeshIteration& step : outcome.mesh_history()) {
+      history.push_back({{"iteration", step.iteration},
+                         {"intervals", step.intervals},
+                         {"estimated_error", step.estimated_errors},
+                         {"objective", Number(step.objective)},
+                         {"status", step.status},
+                         {"solver_iterations", step.solver_iterations},
+                         {"time_s", step.seconds}});
+    }
+    json["mesh_history"] = history;
+  }
+  return json;
+}
+
+void PrintSummary(const MultiPhaseSolveResult& outcome, std::ostream& out) {
+  const solvers::SolverResult& result = outcome.solver_result();
+  const MultiPhaseProblem& problem = outcome.problem();
+  const MultiPhaseVerification& v = outcome.verification();
+  out << std::setprecision(10);
+  out << problem.name() << " | " << problem.num_phases() << " phases | "
+      << outcome.options().solve.solver->name() << "\n";
+  out << "  status      " << solvers::ToString(result.status) << " after " << result.iterations
+      << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
+  out << "  verdict     "
+      << (outcome.verdict().verified ? "verified" : "unverified: " + outcome.verdict().reason)
+      << " (tolerance " << outcome.verdict().tolerance << ")\n";
+  out << "  objective   " << outcome.objective();
+  if (!outcome.objective_minimised()) {
+    out << "   (not minimised: " << outcome.options().solve.solver->name()
+        << " seeks a feasible point only)";
+  } else if (problem.reference) {
+    const double error = std::abs(outcome.objective() - problem.reference->objective);
+    out << "   reference " << problem.reference->objective << "   relative error "
+        << std::setprecision(3) << error / std::abs(problem.reference->objective)
+        << std::setprecision(10) << "\n              (" << problem.reference->source << ")";
+  }
+  out << "\n";
+  for (size_t k = 0; k < outcome.phases().size(); ++k) {
+    const PhaseSolution& phase = outcome.phases()[k];
+    out << (k == 0 ? "  phases      " : "              ") << phase.name << ": "
+        << phase.transcription << ", " << phase.mesh.intervals() << " intervals, t in ["
+        << std::setprecision(8) << phase.trajectory.t0 << ", " << phase.trajectory.tf
+        << "], state error " << std::setprecision(3) << v.phases[k].max_relative_state_error
+        << "\n";
+  }
+  for (size_t l = 0; l < problem.linkages().size(); ++l) {
+    out << (l == 0 ? "  linkages    " : "              ") << problem.linkages()[l].name
+        << ": junction error " << std::setprecision(3) << v.linkages[l].junction_error
+        << ", violation " << v.linkages[l].violation << "\n";
+  }
+  for (size_t j = 0; j < problem.jumps().size(); ++j) {
+    const std::vector<double> value = outcome.Jump(static_cast<int>(j));
+    out << (j == 0 ? "  jumps       " : "              ") << problem.jumps()[j].jump.name << " = ("
+        << std::setprecision(10);
+    for (size_t c = 0; c < value.size(); ++c) out << (c == 0 ? "" : ", ") << value[c];
+    out << "), norm " << Norm(value) << "\n";
+  }
+  for (size_t s = 0; s < problem.statics().size(); ++s) {
+    out << (s == 0 ? "  statics     " : "              ")
+        << problem.globals()[problem.statics()[s]].name << " = " << std::setprecision(10)
+        << outcome.Static(static_cast<int>(s)) << "\n";
+  }
+  out << std::setprecision(3);
+  out << "  verified    state error " << v.max_relative_state_error << " (relative, "
+      << (v.phases.empty() ? "" : v.phases.front().integrator) << "), path violation "
+      << v.max_path_violation << ", boundary/linkage/event violation " << v.max_boundary_violation
+      << "\n";
+  out << "  NLP         " << outcome.nlp().num_variables() << " variables, "
+      << outcome.nlp().num_constraints() << " constraints, max violation "
+      << result.max_constraint_violation << "\n";
+  out << "  time        " << TotalSeconds(outcome) << " s (setup "
+      << outcome.times().transcription + outcome.times().warm_start + result.times.setup
+      << ", evaluation " << result.times.evaluation << ", solver " << result.times.solver
+      << ", verification " << outcome.times().verification << ")\n";
+  if (!outcome.mesh_history().empty()) {
+    const MultiPhaseMeshIteration& last = outcome.mesh_history().back();
+    out << "  mesh        " << last.iteration << " refinements, intervals";
+    for (size_t k = 0; k < last.intervals.size(); ++k) {
+      out << " " << last.intervals[k] << " (error " << last.estimated_errors[k] << ")";
+    }
+    out << ", " << outcome.times().refinement << " s in all\n";
+  }
+  for (const auto& d : outcome.derived()) {
+    out << "  " << d.name << " = " << std::setprecision(10) << d.value << "\n";
+  }
+}
+
+void WriteOutputs(const MultiPhaseSolveResult& outcome, const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw InvalidInput("--out", directory, "a directory that can be created");
+  std::ofstream csv(std::filesystem::path(directory) / "trajectory.csv");
+  if (!csv) throw InvalidInput("--out", directory, "a writable directory");
+  // The union of the phases' columns, in order of first appearance.
+  std::vector<std::string> states, controls;
+  const auto add = [](std::vector<std::string>& names, const std::vector<std::string>& more) {
+    for (const auto& name : more) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  };
+  bool costates = false;
+  for (int k = 0; k < outcome.problem().num_phases(); ++k) {
+    add(states, outcome.problem().phase(k).setup().state_names);
+    add(controls, outcome.problem().phase(k).setup().control_names);
+    costates = costates || outcome.phases()[k].trajectory.nodes.costates.rows() > 0;
+  }
+  csv << "phase,t";
+  for (const auto& name : states) csv << "," << name;
+  for (const auto& name : controls) csv << "," << name;
+  for (const auto& name : states) csv << (costates ? ",lambda_" + name : "");
+  csv << "\n" << std::setprecision(15);
+  for (int k = 0; k < outcome.problem().num_phases(); ++k) {
+    const PhaseSetup& setup = outcome.problem().phase(k).setup();
+    const NodeValues& nodes = outcome.phases()[k].trajectory.nodes;
+    const auto cell = [](const std::vector<std::string>& own, const std::string& name,
+                         const Eigen::MatrixXd& values, size_t row, std::ostream& to) {
+      const auto found = std::find(own.begin(), own.end(), name);
+      to << ",";
+      if (found != own.end() && values.rows() > static_cast<Eigen::Index>(row)) {
+        to << values(row, found - own.begin());
+      }
+    };
+    for (size_t j = 0; j < nodes.times.size(); ++j) {
+      csv << outcome.problem().phase_name(k) << "," << nodes.times[j];
+      for (const auto& name : states) cell(setup.state_names, name, nodes.states, j, csv);
+      for (const auto& name : controls) cell(setup.control_names, name, nodes.controls, j, csv);
+      for (const auto& name : states) {
+        if (costates) cell(setup.state_names, name, nodes.costates, j, csv);
+      }
+      csv << "\n";
+    }
+  }
+  std::ofstream json(std::filesystem::path(directory) / "solution.json");
+  json << ToJson(outcome).dump(2) << "\n";
+}
+
+}  // namespace ocplab

@@ -1,0 +1,211 @@
+#include "ocplab/solve/multiphase_solve.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "ocplab/core/error.h"
+#include "ocplab/solve/trajectory_guess.h"
+#include "ocplab/solvers/ceres_solver.h"
+
+namespace ocplab {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+transcriptions::PhaseTranscription MultiPhaseSolveOptions::Phase(int k) const {
+  const PhaseSolveOptions own = phases.empty() ? PhaseSolveOptions{} : phases[k];
+  transcriptions::PhaseTranscription phase;
+  phase.transcription = own.transcription ? own.transcription : solve.transcription;
+  if (own.mesh) {
+    phase.mesh = *own.mesh;
+  } else if (!own.transcription && own.nodes == 0 && own.segments == 0 && solve.mesh) {
+    phase.mesh = *solve.mesh;
+  } else {
+    // A local method takes one segment unless the phase says otherwise.
+    const int segments = own.segments > 0                              ? own.segments
+                         : phase.transcription->minimum_degree() == 0 ? 1
+                                                                       : solve.segments;
+    phase.mesh =
+        phase.transcription->DefaultMesh(own.nodes > 0 ? own.nodes : solve.nodes, segments);
+  }
+  return phase;
+}
+
+void MultiPhaseSolveOptions::Validate(const MultiPhaseProblem& problem) const {
+  problem.Validate();
+  if (!solve.transcription) throw InvalidInput("transcription", "none", "a transcription");
+  if (!solve.solver) throw InvalidInput("solver", "none", "a solver");
+  solve.solver_options.Validate();
+  if (solve.refinement) solve.refinement->Validate();
+  const int count = problem.num_phases();
+  if (!phases.empty() && static_cast<int>(phases.size()) != count) {
+    throw InvalidInput("phase options", std::to_string(phases.size()) + " entries",
+                       "none or " + std::to_string(count) + ", one per phase of " +
+                           problem.name());
+  }
+  for (const PhaseSolveOptions& phase : phases) {
+    if (phase.nodes < 0 || phase.segments < 0) {
+      throw InvalidInput("phase nodes and segments",
+                         std::to_string(phase.nodes) + " and " + std::to_string(phase.segments),
+                         "integers >= 0 (0: the common value)");
+    }
+  }
+  for (int k = 0; k < count; ++k) {
+    const transcriptions::PhaseTranscription phase = Phase(k);
+    phase.mesh.Validate(phase.transcription->minimum_degree());
+  }
+  if (!(verification_tolerance > 0.0) || !std::isfinite(verification_tolerance)) {
+    throw InvalidInput("verification tolerance", FormatNumber(verification_tolerance),
+                       "a finite number > 0");
+  }
+}
+
+std::vector<double> MultiPhaseSolveResult::Jump(int j) const {
+  const JumpRecord& record = problem_->jumps()[j];
+  const auto first = globals_.begin() + record.first_global;
+  return std::vector<double>(first, first + record.jump.components.size());
+}
+
+/// The loop of SolveMultiPhase, filling a MultiPhaseSolveResult.
+class MultiPhaseSolveRun {
+ public:
+  MultiPhaseSolveRun(std::shared_ptr<const MultiPhaseProblem> problem,
+                     const MultiPhaseSolveOptions& options) {
+    result_.problem_ = std::move(problem);
+    result_.options_ = options;
+  }
+
+  MultiPhaseSolveResult Run() && {
+    const MultiPhaseSolveOptions& options = result_.options_;
+    const MultiPhaseProblem& problem = *result_.problem_;
+    std::vector<transcriptions::PhaseTranscription> phases;
+    for (int k = 0; k < problem.num_phases(); ++k) phases.push_back(options.Phase(k));
+    const auto loop_start = std::chrono::steady_clock::now();
+    for (int iteration = 0;; ++iteration) {
+      const auto start = std::chrono::steady_clock::now();
+      SolveOn(phases, iteration > 0);
+      if (!options.solve.refinement) break;
+      const MeshRefinementOptions& refinement = *options.solve.refinement;
+      MultiPhaseMeshIteration step;
+      step.iteration = iteration;
+      bool converged = true;
+      for (int k = 0; k < problem.num_phases(); ++k) {
+        PhaseSolution& phase = result_.phases_[k];
+        phase.interval_errors =
+            EstimateIntervalErrors(problem.phase(k), phase.trajectory, phases[k].mesh);
+        const double error =
+            *std::max_element(phase.interval_errors.begin(), phase.interval_errors.end());
+        step.intervals.push_back(phases[k].mesh.intervals());
+        step.estimated_errors.push_back(error);
+        converged = converged && error < refinement.tolerance;
+      }
+      step.objective = result_.objective();
+      step.status = std::string(solvers::ToString(result_.solver_result_.status));
+      step.solver_iterations = result_.solver_result_.iterations;
+      step.seconds = SecondsSince(start);
+      result_.mesh_history_.push_back(step);
+      if (!solvers::IsSuccess(result_.solver_result_.status) || converged ||
+          iteration >= refinement.max_iterations) {
+        break;
+      }
+      bool too_large = false;
+      std::vector<transcriptions::PhaseTranscription> next = phases;
+      for (int k = 0; k < problem.num_phases(); ++k) {
+        if (step.estimated_errors[k] < refinement.tolerance) continue;
+        next[k].mesh = RefineMesh(phases[k].mesh, result_.phases_[k].interval_errors,
+                                  phases[k].transcription->order(), refinement);
+        too_large = too_large || next[k].mesh.intervals() > refinement.max_intervals;
+      }
+      if (too_large) break;
+      phases = std::move(next);
+    }
+    result_.times_.refinement = options.solve.refinement ? SecondsSince(loop_start) : 0.0;
+    return std::move(result_);
+  }
+
+ private:
+  /// Transcribes every phase (started from the previous solution when `warm`), solves,
+  /// recovers, verifies.
+  void SolveOn(const std::vector<transcriptions::PhaseTranscription>& phases, bool warm) {
+    const MultiPhaseSolveOptions& options = result_.options_;
+    const MultiPhaseProblem& problem = *result_.problem_;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<InitialGuess> guesses;
+    for (const PhaseSolution& phase : result_.phases_) guesses.push_back(GuessFrom(phase.trajectory));
+    result_.nlp_.reset();
+    result_.nlp_ = std::make_unique<transcriptions::MultiPhaseProgram>(problem, phases);
+    if (warm) result_.nlp_->StartFrom(guesses, result_.globals_);
+    result_.times_.transcription = SecondsSince(start);
+
+    result_.warm_start_.reset();
+    result_.times_.warm_start = 0.0;
+    if (options.solve.feasibility_warm_start) {
+      result_.warm_start_ =
+          solvers::CeresSolver().Solve(*result_.nlp_, options.solve.solver_options);
+      result_.nlp_->SetInitialPoint(result_.warm_start_->x);
+      result_.times_.warm_start = result_.warm_start_->times.total;
+    }
+    result_.solver_result_ = options.solve.solver->Solve(*result_.nlp_, options.solve.solver_options);
+
+    const auto verify_start = std::chrono::steady_clock::now();
+    const solvers::SolverResult& solved = result_.solver_result_;
+    const std::vector<Trajectory> trajectories =
+        result_.nlp_->Recover(AsSpan(solved.x), AsSpan(solved.constraint_multipliers));
+    result_.globals_ = result_.nlp_->Globals(AsSpan(solved.x));
+    result_.phases_.clear();
+    for (int k = 0; k < problem.num_phases(); ++k) {
+      PhaseSolution phase;
+      phase.name = problem.phase_name(k);
+      phase.transcription = phases[k].transcription->specification();
+      phase.mesh = phases[k].mesh;
+      phase.trajectory = trajectories[k];
+      phase.derived = problem.phase(k).Derived(trajectories[k]);
+      phase.variables = result_.nlp_->phase(k).num_variables();
+      phase.constraints = result_.nlp_->phase(k).num_constraints();
+      result_.phases_.push_back(std::move(phase));
+    }
+    result_.verification_ =
+        VerifyMultiPhase(problem, trajectories, result_.globals_, options.solve.verification);
+    result_.derived_.clear();
+    if (problem.derived) result_.derived_ = problem.derived(trajectories, result_.globals_);
+    result_.verdict_ = Judge();
+    result_.times_.verification = SecondsSince(verify_start);
+  }
+
+  MultiPhaseVerdict Judge() const {
+    const MultiPhaseSolveOptions& options = result_.options_;
+    const MultiPhaseVerification& v = result_.verification_;
+    MultiPhaseVerdict verdict;
+    verdict.tolerance = options.verification_tolerance;
+    const auto text = [](double value) { return FormatNumber(value); };
+    const std::string limit = " > " + text(verdict.tolerance);
+    if (!solvers::IsSuccess(result_.solver_result_.status)) {
+      verdict.reason = "the solver did not converge (" +
+                       std::string(solvers::ToString(result_.solver_result_.status)) + ")";
+    } else if (!(v.max_relative_state_error <= verdict.tolerance)) {
+      verdict.reason = "relative state error " + text(v.max_relative_state_error) + limit +
+                       " (" + v.worst + ")";
+    } else if (!(v.max_boundary_violation <= verdict.tolerance)) {
+      verdict.reason = "boundary, linkage or event violation " +
+                       text(v.max_boundary_violation) + limit;
+    }
+    verdict.verified = verdict.reason.empty();
+    return verdict;
+  }
+
+  MultiPhaseSolveResult result_;
+};
+
+MultiPhaseSolveResult SolveMultiPhase(std::shared_ptr<const MultiPhaseProblem> problem,
+                                      const MultiPhaseSolveOptions& options) {
+  if (!problem) throw InvalidInput("problem", "none", "a multi-phase problem");
+  options.Validate(*problem);
+  return MultiPhaseSolveRun(std::move(problem), options).Run();
+}
+
+}  // namespace ocplab

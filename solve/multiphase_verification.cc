@@ -1,0 +1,209 @@
+#include "ocplab/solve/multiphase_verification.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+
+#include "ocplab/core/error.h"
+
+namespace ocplab {
+namespace {
+
+using State = std::vector<double>;
+
+constexpr int kGaussNewtonSteps = 20;
+
+/// x(tf) from x(t0) = x under the trajectory's control (see the header comment).
+State PropagateToEnd(const Problem& phase, const Trajectory& trajectory, State x,
+                     const VerificationOptions& options) {
+  namespace odeint = boost::numeric::odeint;
+  const PiecewisePolynomial& pieces =
+      trajectory.control.num_pieces() > 0 ? trajectory.control : trajectory.state;
+  const std::vector<double> breaks = pieces.Breaks();
+  const int nu = phase.dimensions().controls;
+  const auto system = [&](const State& state, State& rate, double t) {
+    State u(nu);
+    trajectory.Control(t, u);
+    phase.Dynamics(t, state, u, trajectory.parameters, rate);
+  };
+  for (size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double h = breaks[k + 1] - breaks[k];
+    if (!(h > 0.0)) continue;
+    auto stepper = odeint::make_controlled<odeint::runge_kutta_fehlberg78<State>>(
+        options.absolute_tolerance, options.relative_tolerance);
+    odeint::integrate_adaptive(stepper, system, x, breaks[k], breaks[k + 1], h / 16);
+    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) break;
+  }
+  return x;
+}
+
+double StateScale(const Problem& phase, int i) {
+  const std::vector<double>& scales = phase.setup().scales.states;
+  return scales.empty() ? 1.0 : scales[i];
+}
+
+/// Endpoint values of the chain: per phase its initial and final state.
+struct Chain {
+  std::vector<State> start, end;
+};
+
+/// The physical arguments of `term` at the chain's endpoints.
+std::vector<double> Arguments(const EndpointTerm& term, const std::vector<Trajectory>& trajectories,
+                              const Chain& chain, std::span<const double> globals) {
+  std::vector<double> w;
+  for (const EndpointArgument& a : term.arguments) {
+    const bool start = a.end == PhaseEnd::kStart;
+    switch (a.kind) {
+      case EndpointArgument::Kind::kTime:
+        w.push_back(start ? trajectories[a.phase].t0 : trajectories[a.phase].tf);
+        break;
+      case EndpointArgument::Kind::kState:
+        w.push_back(start ? chain.start[a.phase][a.index] : chain.end[a.phase][a.index]);
+        break;
+      case EndpointArgument::Kind::kParameter:
+        w.push_back(trajectories[a.phase].parameters[a.index]);
+        break;
+      case EndpointArgument::Kind::kGlobal:
+        w.push_back(globals[a.index]);
+        break;
+    }
+  }
+  return w;
+}
+
+/// Largest bound violation of the term's rows at w, in NLP row scaling.
+double Violation(const EndpointTerm& term, std::span<const double> w) {
+  std::vector<double> c(term.function->outputs());
+  term.function->Values(w, c);
+  double violation = 0.0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const double scale = term.row_scales.empty() ? 1.0 : term.row_scales[i];
+    const double excess = std::max({term.bounds.lower[i] - c[i], c[i] - term.bounds.upper[i], 0.0});
+    violation = std::max(violation, std::isfinite(c[i]) ? excess * scale : kInfinity);
+  }
+  return violation;
+}
+
+/// The initial state of `record.to` that linkage `record` gives for the chain's end of
+/// `record.from` (header comment, item 2).
+State ApplyLinkage(const MultiPhaseProblem& problem, const LinkageRecord& record,
+                   const std::vector<Trajectory>& trajectories, Chain& chain,
+                   std::span<const double> globals) {
+  const EndpointTerm& term = problem.terms()[record.term];
+  State x = chain.start[record.to];
+  if (record.continuity) {
+    x = chain.end[record.from];
+    for (int j : record.jumps) {
+      const JumpRecord& jump = problem.jumps()[j];
+      for (size_t c = 0; c < jump.jump.components.size(); ++c) {
+        x[jump.jump.components[c]] += globals[jump.first_global + c];
+      }
+    }
+    return x;
+  }
+  // Gauss-Newton on the equality rows over the arguments that are x_b.
+  std::vector<int> unknowns, rows;
+  for (size_t a = 0; a < term.arguments.size(); ++a) {
+    const EndpointArgument& arg = term.arguments[a];
+    if (arg.kind == EndpointArgument::Kind::kState && arg.phase == record.to &&
+        arg.end == PhaseEnd::kStart) {
+      unknowns.push_back(static_cast<int>(a));
+    }
+  }
+  for (int i = 0; i < term.function->outputs(); ++i) {
+    if (term.bounds.lower[i] == term.bounds.upper[i]) rows.push_back(i);
+  }
+  if (rows.empty() || unknowns.empty()) return x;
+  const int n = term.function->inputs(), m = term.function->outputs();
+  std::vector<double> c(m), jacobian(m * n);
+  for (int step = 0; step < kGaussNewtonSteps; ++step) {
+    chain.start[record.to] = x;
+    const std::vector<double> w = Arguments(term, trajectories, chain, globals);
+    term.function->Jacobian(w, c, jacobian);
+    Eigen::VectorXd residual(rows.size());
+    Eigen::MatrixXd j(rows.size(), unknowns.size());
+    for (size_t r = 0; r < rows.size(); ++r) {
+      residual[r] = c[rows[r]] - term.bounds.lower[rows[r]];
+      for (size_t u = 0; u < unknowns.size(); ++u) j(r, u) = jacobian[rows[r] * n + unknowns[u]];
+    }
+    const Eigen::VectorXd delta = j.completeOrthogonalDecomposition().solve(-residual);
+    for (size_t u = 0; u < unknowns.size(); ++u) {
+      x[term.arguments[unknowns[u]].index] += delta[u];
+    }
+    if (!delta.allFinite()) break;
+    if (delta.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + Eigen::Map<Eigen::VectorXd>(
+                                                          x.data(), x.size()).lpNorm<Eigen::Infinity>())) {
+      break;
+    }
+  }
+  return x;
+}
+
+}  // namespace
+
+MultiPhaseVerification VerifyMultiPhase(const MultiPhaseProblem& problem,
+                                        const std::vector<Trajectory>& trajectories,
+                                        std::span<const double> globals,
+                                        const VerificationOptions& options) {
+  const int count = problem.num_phases();
+  OCPLAB_ASSERT(static_cast<int>(trajectories.size()) == count);
+  MultiPhaseVerification report;
+  for (int k = 0; k < count; ++k) {
+    report.phases.push_back(Verify(problem.phase(k), trajectories[k], options));
+    const VerificationReport& v = report.phases.back();
+    if (v.max_relative_state_error >= report.max_relative_state_error) {
+      report.worst = "phase " + problem.phase_name(k);
+    }
+    report.max_relative_state_error =
+        std::max(report.max_relative_state_error, v.max_relative_state_error);
+    report.max_path_violation = std::max(report.max_path_violation, v.max_path_violation);
+    report.max_boundary_violation =
+        std::max(report.max_boundary_violation, v.max_boundary_violation);
+  }
+
+  Chain chain;
+  for (int k = 0; k < count; ++k) {
+    State x(problem.phase(k).dimensions().states);
+    trajectories[k].State(trajectories[k].t0, x);
+    chain.start.push_back(x);
+    trajectories[k].State(trajectories[k].tf, x);
+    chain.end.push_back(x);
+  }
+  std::vector<double> junction(problem.linkages().size(), 0.0);
+  for (int k = 0; k < count; ++k) {
+    for (size_t l = 0; l < problem.linkages().size(); ++l) {
+      const LinkageRecord& record = problem.linkages()[l];
+      if (record.to != k) continue;
+      const State reported = chain.start[k];
+      const State linked = ApplyLinkage(problem, record, trajectories, chain, globals);
+      for (size_t i = 0; i < linked.size(); ++i) {
+        const double magnitude = std::max(std::abs(reported[i]), StateScale(problem.phase(k), i));
+        const double error = std::abs(linked[i] - reported[i]) / magnitude;
+        junction[l] = std::max(junction[l], std::isfinite(error) ? error : kInfinity);
+      }
+      chain.start[k] = linked;
+      break;  // the first linkage into a phase sets its initial state
+    }
+    chain.end[k] = PropagateToEnd(problem.phase(k), trajectories[k], chain.start[k], options);
+  }
+
+  for (size_t l = 0; l < problem.linkages().size(); ++l) {
+    const LinkageRecord& record = problem.linkages()[l];
+    const EndpointTerm& term = problem.terms()[record.term];
+    const double violation = Violation(term, Arguments(term, trajectories, chain, globals));
+    report.linkages.push_back({record.name, junction[l], violation});
+    if (junction[l] >= report.max_relative_state_error) report.worst = record.name;
+    report.max_relative_state_error = std::max(report.max_relative_state_error, junction[l]);
+    report.max_boundary_violation = std::max(report.max_boundary_violation, violation);
+  }
+  for (const EndpointTerm& term : problem.terms()) {
+    if (term.objective || term.kind == EndpointTerm::Kind::kLinkage) continue;
+    const double violation = Violation(term, Arguments(term, trajectories, chain, globals));
+    report.max_event_violation = std::max(report.max_event_violation, violation);
+    report.max_boundary_violation = std::max(report.max_boundary_violation, violation);
+  }
+  return report;
+}
+
+}  // namespace ocplab
