@@ -13,11 +13,14 @@
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/orbital_elements.h"
+#include "ocplab/problems/formation/impulse_multiphase.h"
 #include "ocplab/problems/formation/impulse_nlp.h"
 #include "ocplab/problems/formation/impulse_quartic.h"
 #include "ocplab/problems/formation/scenario_one.h"
 #include "ocplab/problems/formation/scenario_two.h"
+#include "ocplab/solve/multiphase_solve.h"
 #include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::papers {
 namespace {
@@ -106,6 +109,43 @@ double ImpulseRelativeDifference(const ImpulseSolution& solution, const ImpulseS
   const double size = std::sqrt(astro::SquaredNorm(reference.chief_dv_km_s) +
                                 astro::SquaredNorm(reference.deputy_dv_km_s));
   return difference / size;
+}
+
+MultiPhaseImpulse SolveImpulseMultiPhase(double alpha, double beta, bool free_impulse_time) {
+  const auto start = Clock::now();
+  formation::ImpulseMultiPhaseOptions problem_options;
+  problem_options.alpha = alpha;
+  problem_options.beta = beta;
+  problem_options.free_impulse_time = free_impulse_time;
+  const formation::ImpulseMultiPhase model(problem_options);
+  auto problem = std::make_shared<MultiPhaseProblem>(model.Setup());
+  problem->SetIdentity("formation-impulse", ParameterValues({}));
+  MultiPhaseSolveOptions options;
+  options.solve.transcription = transcriptions::MakeTranscription("lgr");
+  options.solve.solver_options.tolerance = 1e-10;
+  // The coast after lasts 0.25 orbits, or up to 1.05 with a free impulse time.
+  options.phases = {{.nodes = 8, .segments = 16},
+                    {.nodes = 8, .segments = free_impulse_time ? 12 : 2}};
+  const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+  MultiPhaseImpulse impulse;
+  impulse.alpha = alpha;
+  impulse.beta = beta;
+  impulse.free_impulse_time = free_impulse_time;
+  impulse.solution = formation::ImpulsesOfGlobals(result.globals());
+  impulse.impulse_time_s = result.phases().front().trajectory.tf;
+  const formation::ScenarioOneOptions& scenario = problem_options.scenario;
+  impulse.chief_fuel_g = 1e3 * formation::PropellantForImpulse(
+                                   scenario.mass_kg, astro::Norm(impulse.solution.chief_dv_km_s),
+                                   scenario.isp_s);
+  impulse.deputy_fuel_g = 1e3 * formation::PropellantForImpulse(
+                                    scenario.mass_kg, astro::Norm(impulse.solution.deputy_dv_km_s),
+                                    scenario.isp_s);
+  impulse.status = std::string(solvers::ToString(result.status()));
+  impulse.iterations = result.solver_result().iterations;
+  impulse.verification_error = result.verification().max_relative_state_error;
+  impulse.verified = result.verdict().verified;
+  impulse.seconds = SecondsSince(start);
+  return impulse;
 }
 
 namespace {
@@ -455,6 +495,68 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
          << std::setprecision(0) << ratio << std::defaultfloat << " x analytic\n";
   }
 
+  // ---- The impulse as a multi-phase optimal-control problem ------------------------------------
+  nlohmann::json multiphase = nlohmann::json::array();
+  text << "The impulse as a multi-phase problem (two coasts, velocity jumps, energy matching as an "
+          "event; LGR 16 x 8 and 2 x 8, Ipopt) beside the closed form\n"
+       << "  alpha  beta   dm_c closed / multi-phase (g)   dm_d closed / multi-phase (g)   "
+          "|dv - dv_closed|/|dv_closed|  verification  iterations  time (s)\n";
+  double worst_multiphase = 0.0;
+  for (const TableTwoRow& row : kTableTwo) {
+    const auto closed = formation::ScenarioOneImpulseFor(setup, row.alpha, row.beta);
+    const MultiPhaseImpulse solved = SolveImpulseMultiPhase(row.alpha, row.beta, false);
+    const double difference = ImpulseRelativeDifference(solved.solution, closed.solution);
+    worst_multiphase = std::max(worst_multiphase, difference);
+    const nlohmann::json case_of = {{"scenario", 1}, {"alpha", row.alpha}, {"beta", row.beta},
+                                    {"method", "multi-phase"}};
+    const std::string note = "the multi-phase problem; closed form " +
+                             FormatNumber(1e3 * closed.chief_fuel_kg) + " / " +
+                             FormatNumber(1e3 * closed.deputy_fuel_kg) +
+                             " g, |dv - dv_closed| / |dv_closed| = " + Scientific(difference, 1);
+    reproduction.rows.push_back({"2-multi-phase", case_of, "dm_c_g", bench::kNoPaperValue,
+                                 solved.chief_fuel_g, bench::kNoPaperValue,
+                                 solved.verification_error, note});
+    reproduction.rows.push_back({"2-multi-phase", case_of, "dm_d_g", bench::kNoPaperValue,
+                                 solved.deputy_fuel_g, bench::kNoPaperValue,
+                                 solved.verification_error, note});
+    text << "  " << std::setw(5) << row.alpha << "  " << std::setw(4) << row.beta << "   "
+         << std::setprecision(8) << 1e3 * closed.chief_fuel_kg << " / " << solved.chief_fuel_g
+         << "     " << 1e3 * closed.deputy_fuel_kg << " / " << solved.deputy_fuel_g << "     "
+         << Scientific(difference, 1) << "       " << Scientific(solved.verification_error, 1)
+         << "       " << solved.iterations << "   " << std::setprecision(3) << solved.seconds
+         << "\n";
+    multiphase.push_back({{"alpha", row.alpha},
+                          {"beta", row.beta},
+                          {"status", solved.status},
+                          {"verified", solved.verified},
+                          {"dm_c_g", solved.chief_fuel_g},
+                          {"dm_d_g", solved.deputy_fuel_g},
+                          {"closed_form_dm_c_g", 1e3 * closed.chief_fuel_kg},
+                          {"closed_form_dm_d_g", 1e3 * closed.deputy_fuel_kg},
+                          {"relative_difference", difference},
+                          {"verification_error", solved.verification_error},
+                          {"iterations", solved.iterations},
+                          {"seconds", solved.seconds}});
+  }
+  const MultiPhaseImpulse free = SolveImpulseMultiPhase(0.5, 0.5, true);
+  const double fixed_sum = 1e3 * (balanced.chief_fuel_kg + balanced.deputy_fuel_kg);
+  const double free_sum = free.chief_fuel_g + free.deputy_fuel_g;
+  const double saving = 1.0 - free_sum / fixed_sum;
+  const double free_orbits = free.impulse_time_s / setup.period_s;
+  reproduction.rows.push_back(
+      {"free-impulse-time", {{"scenario", 1}, {"alpha", 0.5}, {"beta", 0.5}},
+       "dm_sum_g", bench::kNoPaperValue, free_sum, bench::kNoPaperValue, free.verification_error,
+       "impulse time free within half an orbit of the paper's: at " +
+           FormatNumber(free.impulse_time_s) + " s (" + FormatNumber(free_orbits) +
+           " orbits, the chief's perigee), " + FormatNumber(100.0 * saving) +
+           " % less fuel than at the paper's fixed time (" + FormatNumber(fixed_sum) + " g)"});
+  text << "  worst |dv - dv_closed| / |dv_closed| " << Scientific(worst_multiphase, 1)
+       << "; impulse time free within half an orbit: " << std::setprecision(6)
+       << free.impulse_time_s << " s (" << free_orbits << " orbits), fuel " << free_sum
+       << " g against " << fixed_sum << " g at one orbit (" << std::setprecision(3)
+       << 100.0 * saving << " % less), " << free.status << ", " << free.iterations
+       << " iterations, " << free.seconds << " s\n";
+
   // ---- Quartic check ----------------------------------------------------------------------------
   const ImpulseProblem balanced_problem = formation::ScenarioOneProblem(setup, 0.5, 0.5);
   const QuarticCheck quartic = CheckQuartics(balanced_problem, balanced.solution.lambda);
@@ -497,6 +599,20 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
         {"dm_d_total_g", 1e3 * scenario_two.deputy_fuel_used_kg},
         {"fuel_balancing_rule", {{"initial_fuel_kg", {0.08, 0.12}}, {"impulses", balancing_json}}}}},
       {"four_methods", {{"worst_relative_difference", worst_difference}, {"cases", comparisons}}},
+      {"multi_phase",
+       {{"cases", multiphase},
+        {"worst_relative_difference", worst_multiphase},
+        {"free_impulse_time",
+         {{"impulse_time_s", free.impulse_time_s},
+          {"impulse_time_orbits", free_orbits},
+          {"dm_c_g", free.chief_fuel_g},
+          {"dm_d_g", free.deputy_fuel_g},
+          {"dm_sum_fixed_time_g", fixed_sum},
+          {"saving", saving},
+          {"status", free.status},
+          {"verified", free.verified},
+          {"iterations", free.iterations},
+          {"seconds", free.seconds}}}}},
       {"timing", timing_json},
       {"quartic",
        {{"derived_root_relative_difference", quartic.derived_root_rel_diff},

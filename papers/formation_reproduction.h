@@ -8,6 +8,10 @@
 // ImpulseNlp through Ipopt, NLopt SLSQP and Ceres (its least-squares mode: the objective is
 // the sum of squares of the NLP's residual form), all through the solver registry; NLopt AUGLAG on the ImpulseNlp is reported beside them (its L-BFGS
 // subproblems stop on the change in f, which leaves x about sqrt(1e-16) = 1e-8 off).
+// The same impulse is also solved as a multi-phase optimal-control problem, two coasts with
+// velocity jumps and the energy matching as an event (problems/formation/impulse_multiphase.h),
+// beside the closed form for the five weight pairs, and with the impulse time free within half
+// an orbit of the paper's, which shows what the paper's fixed time costs.
 #pragma once
 
 #include <string>
@@ -40,6 +44,23 @@ ImpulseMethodResult SolveImpulseWith(const std::string& method,
 /// |dv - dv_ref| / |dv_ref| over the six impulse components.
 double ImpulseRelativeDifference(const formation::ImpulseSolution& solution,
                                  const formation::ImpulseSolution& reference);
+
+/// The scenario-1 impulse solved as the multi-phase problem: LGR with 16 intervals of 8 nodes
+/// on the coast before the impulse and 2 of 8 after (12 with a free impulse time), Ipopt
+/// (tolerance 1e-10).
+struct MultiPhaseImpulse {
+  double alpha = 0.5, beta = 0.5;
+  bool free_impulse_time = false;
+  formation::ImpulseSolution solution;  ///< The jumps (lambda NaN).
+  double impulse_time_s = 0.0;
+  double chief_fuel_g = 0.0, deputy_fuel_g = 0.0;
+  std::string status;
+  int iterations = 0;
+  double seconds = 0.0;
+  double verification_error = 0.0;  ///< Largest relative state error (phases and junction).
+  bool verified = false;
+};
+MultiPhaseImpulse SolveImpulseMultiPhase(double alpha, double beta, bool free_impulse_time);
 
 /// The registry entry: computes the rows, the comparisons and timings; writes the figures
 /// (CSV, gnuplot script, PNG) into options.out_directory when it is not empty.

@@ -89,3 +89,23 @@ TEST_CASE("multiphase_solve: scratch derivatives") {
               << " H " << ocplab::test::RelativeError(d.hessian, d.fd_hessian) << "\n";
   }
 }
+
+#include "ocplab/papers/paper_problems.h"
+TEST_CASE("multiphase_solve: scratch formation derivatives") {
+  const auto problem = ocplab::papers::PaperProblems().Find("formation-impulse").MakeMultiPhase({"impulse_time=free"});
+  auto t = std::shared_ptr<const ocplab::transcriptions::Transcription>(ocplab::transcriptions::MakeTranscription("lgr"));
+  std::vector<ocplab::transcriptions::PhaseTranscription> phases(2, {t, t->DefaultMesh(4, 2)});
+  ocplab::transcriptions::MultiPhaseProgram nlp(*problem, phases);
+  Eigen::VectorXd x = nlp.initial_point();
+  Eigen::VectorXd lambda = Eigen::VectorXd::Random(nlp.num_constraints());
+  auto work = nlp.MakeWorkspace();
+  const auto d = ocplab::test::EvaluateWithFiniteDifferences(nlp, ocplab::AsSpan(x), 0.7, ocplab::AsSpan(lambda), *work);
+  std::cout << " g " << ocplab::test::RelativeError(d.gradient, d.fd_gradient) << " J " << ocplab::test::RelativeError(d.jacobian, d.fd_jacobian)
+            << " H " << ocplab::test::RelativeError(d.hessian, d.fd_hessian) << "\n";
+  Eigen::MatrixXd diff = (d.jacobian - d.fd_jacobian).cwiseAbs();
+  Eigen::Index r, c; double m = diff.maxCoeff(&r, &c);
+  std::cout << "max J diff " << m << " at " << r << "," << c << " " << d.jacobian(r,c) << " vs " << d.fd_jacobian(r,c) << " n " << nlp.num_variables() << " m " << nlp.num_constraints() << "\n";
+  Eigen::MatrixXd hd = (d.hessian - d.fd_hessian).cwiseAbs();
+  m = hd.maxCoeff(&r, &c);
+  std::cout << "max H diff " << m << " at " << r << "," << c << " " << d.hessian(r,c) << " vs " << d.fd_hessian(r,c) << "\n";
+}
