@@ -68,7 +68,7 @@ void PrintPhases(const ProblemEntry& entry, std::ostream& out) {
         << d.controls << " controls";
     for (const LinkageRecord& linkage : problem->linkages()) {
       if (linkage.to != k) continue;
-      out << ", from " << problem->phase_name(linkage.from);
+      out << ", from " << (linkage.from >= 0 ? problem->phase_name(linkage.from) : "a given state");
       for (int j : linkage.jumps) out << " with jump " << problem->jumps()[j].jump.name;
     }
     out << "\n";

@@ -248,7 +248,50 @@ int MultiPhaseProblem::Link(PhaseRef from, PhaseRef to, std::vector<Jump> jumps)
   term.bounds = Bounds::Fixed(std::vector<double>(1 + nx, 0.0));
   term.row_scales.push_back(1.0 / phases_[b]->setup().scales.time);
   for (int i = 0; i < nx; ++i) term.row_scales.push_back(1.0 / StateScale(*phases_[b], i));
-  linkages_.push_back({a, b, what, jump_indices, static_cast<int>(terms_.size()), true});
+  linkages_.push_back({a, b, {}, what, jump_indices, static_cast<int>(terms_.size()), true});
+  terms_.push_back(std::move(term));
+  AddJumpCosts(jump_indices);
+  return linkage;
+}
+
+int MultiPhaseProblem::Start(PhaseRef phase, std::vector<double> state_before,
+                             std::vector<Jump> jumps) {
+  const int b = PhaseIndex(phase, "start");
+  const std::string what = "start of " + phase_names_[b];
+  const int nx = phases_[b]->dimensions().states;
+  if (static_cast<int>(state_before.size()) != nx) {
+    throw InvalidInput(what + " state", std::to_string(state_before.size()) + " entries",
+                       std::to_string(nx) + " (the phase's states)");
+  }
+  const int linkage = static_cast<int>(linkages_.size());
+  const std::vector<int> jump_indices = AddJumps(std::move(jumps), linkage, b, what);
+  int components = 0;
+  for (int j : jump_indices) components += static_cast<int>(jumps_[j].jump.components.size());
+  // c = x_b - E dv - x_before over w = [x_b, dv].
+  const int inputs = nx + components;
+  std::vector<double> matrix(nx * inputs, 0.0), offset(nx);
+  EndpointTerm term;
+  term.kind = EndpointTerm::Kind::kLinkage;
+  term.name = what;
+  for (int i = 0; i < nx; ++i) {
+    matrix[i * inputs + i] = 1.0;
+    offset[i] = -state_before[i];
+    term.arguments.push_back(State(b, PhaseEnd::kStart, i));
+    term.row_scales.push_back(1.0 / StateScale(*phases_[b], i));
+  }
+  int column = nx;
+  for (int j : jump_indices) {
+    const JumpRecord& record = jumps_[j];
+    for (size_t c = 0; c < record.jump.components.size(); ++c, ++column) {
+      matrix[record.jump.components[c] * inputs + column] = -1.0;
+      term.arguments.push_back(Global(record.first_global + static_cast<int>(c)));
+    }
+  }
+  term.function =
+      std::make_shared<AffineEndpointFunction>(inputs, std::move(matrix), std::move(offset));
+  term.bounds = Bounds::Fixed(std::vector<double>(nx, 0.0));
+  linkages_.push_back({-1, b, std::move(state_before), what, jump_indices,
+                       static_cast<int>(terms_.size()), true});
   terms_.push_back(std::move(term));
   AddJumpCosts(jump_indices);
   return linkage;
@@ -300,7 +343,7 @@ int MultiPhaseProblem::AddLinkage(const PhaseRef& from, const PhaseRef& to,
   }
   term.bounds = std::move(bounds);
   term.row_scales = std::move(row_scales);
-  linkages_.push_back({a, b, what, jump_indices, static_cast<int>(terms_.size()), false});
+  linkages_.push_back({a, b, {}, what, jump_indices, static_cast<int>(terms_.size()), false});
   terms_.push_back(std::move(term));
   AddJumpCosts(jump_indices);
   return linkage;

@@ -104,7 +104,9 @@ struct EndpointTerm {
 
 /// A linkage as the verification replays it.
 struct LinkageRecord {
-  int from = 0, to = 0;
+  int from = 0;  ///< -1: a start from a given state (MultiPhaseProblem::Start).
+  int to = 0;
+  std::vector<double> state_before;  ///< With from = -1: the given state.
   std::string name;
   std::vector<int> jumps;  ///< Indices into jumps().
   int term = 0;            ///< Its constraint term.
@@ -139,6 +141,10 @@ class MultiPhaseProblem {
   /// Continuity from the end of `from` to the start of `to`: t_b = t_a, x_b = x_a + E dv, the
   /// jumps adding to their components; returns the linkage's index.
   int Link(PhaseRef from, PhaseRef to, std::vector<Jump> jumps = {});
+  /// Phase `phase` starts from the given state plus the jumps, x(t0) = x_before + E dv (an
+  /// impulsive start; the phase's own initial-state bounds should leave x(t0) free); returns
+  /// the linkage's index.
+  int Start(PhaseRef phase, std::vector<double> state_before, std::vector<Jump> jumps);
   /// Linkage L (core/linkage.h) from the end of `from` to the start of `to` with `bounds` on
   /// its outputs, reading the static parameters `statics` (indices, as many as L declares)
   /// and the components of `jumps` in order; `row_scales` (empty: 1) scale its NLP rows.

@@ -12,7 +12,10 @@
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/geo/cowell_propagation.h"
+#include "ocplab/problems/geo/ns_targeting_multiphase.h"
+#include "ocplab/solve/multiphase_solve.h"
 #include "ocplab/solvers/registry.h"
+#include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::papers {
 namespace {
@@ -31,6 +34,7 @@ double PaperNorthSouth(geo::NsStrategy s) {
     case geo::NsStrategy::kMct: return 52.6065;
     case geo::NsStrategy::kTbct: return 52.2383;
     case geo::NsStrategy::kMft: return 51.5428;
+    case geo::NsStrategy::kMftWindow: return bench::kNoPaperValue;  // ours only
   }
   return 52.71;
 }
@@ -66,12 +70,14 @@ double Seconds(std::chrono::steady_clock::time_point start) {
 }
 
 geo::StationKeepingOptions RunOptions(double longitude, geo::NsStrategy strategy,
-                                      const geo::MftSolver& mft) {
+                                      const geo::MftSolver& mft,
+                                      const geo::NsBurnSolver& burns = {}) {
   geo::StationKeepingOptions o;
   o.station_longitude_deg = longitude;
   o.initial = geo::Table1Elements(longitude);
   o.ns_strategy = strategy;
   o.mft_solver = mft;
+  o.ns_burn_solver = burns;
   return o;
 }
 
@@ -203,6 +209,59 @@ problems::geo::MftSolver MakeMftSolver(const std::string& solver) {
   };
 }
 
+problems::geo::MftSolver MakeMultiPhaseMftSolver(std::shared_ptr<MftAgreement> agreement) {
+  const geo::MftSolver nlp_solver = agreement ? MakeMftSolver("ipopt") : geo::MftSolver();
+  return [agreement, nlp_solver](const geo::MftTargetNlp& nlp) -> std::optional<Eigen::Vector2d> {
+    const geo::MftMultiPhase mft(nlp.target());
+    auto problem = std::make_shared<MultiPhaseProblem>(mft.Setup());
+    problem->SetIdentity("mft", ParameterValues({}));
+    MultiPhaseSolveOptions options;
+    options.solve.transcription = transcriptions::MakeTranscription("trapezoidal");
+    options.solve.mesh = transcriptions::Mesh{mft.MeshBreaks(), {}};
+    options.solve.solver_options.tolerance = 1e-10;
+    options.solve.solver_options.constraint_tolerance = 1e-10;
+    const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+    const bool solved = solvers::IsSuccess(result.status()) &&
+                        result.solver_result().max_constraint_violation <= 1e-6;
+    if (agreement) {
+      ++agreement->problems;
+      if (!solved) ++agreement->failures;
+      const std::optional<Eigen::Vector2d> reference = nlp_solver(nlp);
+      if (solved && reference) {
+        agreement->max_difference =
+            std::max(agreement->max_difference,
+                     (mft.Target(result.globals()) - *reference).norm() / nlp.target().radius);
+      }
+    }
+    if (!solved) return std::nullopt;
+    return mft.Target(result.globals());
+  };
+}
+
+problems::geo::NsBurnSolver MakeNsBurnSolver() {
+  return [](const geo::NsCycle& cycle) -> std::optional<std::vector<geo::NsBurn>> {
+    const geo::NsBurnWindow window(cycle);
+    auto problem = std::make_shared<MultiPhaseProblem>(window.Setup());
+    problem->SetIdentity("ns-burn-window", ParameterValues({}));
+    MultiPhaseSolveOptions options;
+    options.solve.transcription = transcriptions::MakeTranscription("trapezoidal");
+    options.solve.solver_options.tolerance = 1e-10;
+    if (cycle.parts == 2) {
+      options.phases = {{.nodes = 8}, {.nodes = 4}, {.nodes = 112}};
+    } else {
+      options.phases = {{.nodes = 8}, {.nodes = 112}};
+    }
+    const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+    if (!solvers::IsSuccess(result.status()) ||
+        !(result.solver_result().max_constraint_violation <= 1e-6)) {
+      return std::nullopt;
+    }
+    std::vector<double> ends;
+    for (const PhaseSolution& phase : result.phases()) ends.push_back(phase.trajectory.tf);
+    return window.Burns(ends, result.globals());
+  };
+}
+
 GeoModelCheck CheckAgainstCowell(const geo::StationKeepingResult& result,
                                  const geo::StationKeepingOptions& options,
                                  double sample_hours) {
@@ -255,7 +314,10 @@ GeoModelCheck CheckAgainstCowell(const geo::StationKeepingResult& result,
 
 bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions& run_options) {
   const auto start = std::chrono::steady_clock::now();
-  const geo::MftSolver mft = MakeMftSolver("ipopt");
+  // MFT through the multi-phase problem, each problem also solved by the two-variable NLP.
+  const auto agreement = std::make_shared<MftAgreement>();
+  const geo::MftSolver mft = MakeMultiPhaseMftSolver(agreement);
+  const geo::NsBurnSolver burns = MakeNsBurnSolver();
   std::vector<GeoRun> runs;
   for (double longitude : kLongitudes) {
     for (geo::NsStrategy strategy : geo::AllNsStrategies()) {
@@ -263,7 +325,7 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
       GeoRun run;
       run.longitude = longitude;
       run.strategy = strategy;
-      run.options = RunOptions(longitude, strategy, mft);
+      run.options = RunOptions(longitude, strategy, mft, burns);
       run.result = geo::PlanStationKeeping(run.options);
       run.check = CheckAgainstCowell(run.result, run.options);
       run.seconds = Seconds(run_start);
@@ -339,6 +401,11 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
                 "e-4), " + (merged ? "merged" : "unmerged"),
             needed, none);
   }
+  text << "\nMFT solved as the multi-phase problem (MftMultiPhase: trapezoidal on the drift "
+          "samples, Ipopt), each problem also as the two-variable NLP: "
+       << agreement->problems << " problems, largest |i_t - i_t(NLP)| / R = "
+       << std::scientific << std::setprecision(1) << agreement->max_difference
+       << std::defaultfloat << ", " << agreement->failures << " failures\n";
   text << "\nMean-element model against Cowell propagation, per E/W cycle (longitude / "
           "latitude, deg):\n";
   for (const GeoRun& run : runs) {
@@ -372,7 +439,12 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
         "m/s between the longitudes (E/W sensitivity, docs)";
     const std::string ns_note =
         node_rule ? "paper: node rule (RAAN to 270 deg), same at both longitudes"
-                  : "2005 study (Kim H.-Y. et al., JASS 22(4)), not this paper";
+        : run.strategy == geo::NsStrategy::kMftWindow
+            ? "ours only: the burn planned at the N/S epoch as a multi-phase problem, its time "
+              "free within half a day, its direction the right ascension then, two parts half "
+              "a revolution apart, |i| <= 0.04 deg from the burn to the next cycle's latest "
+              "burn (the two-variable MFT cannot state it)"
+            : "2005 study (Kim H.-Y. et al., JASS 22(4)), not this paper";
     paper.rows.push_back({"1y", case_of, "ew_dv_m_s", PaperEastWest(run.longitude),
                           run.result.ew_dv_m_s,
                           bench::RelativeDifference(run.result.ew_dv_m_s, PaperEastWest(run.longitude)),
@@ -435,6 +507,10 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
       {"runs", run_details},
       {"lunar_cycle", cycle_json},
       {"ew_sensitivity", sensitivity},
+      {"mft_multiphase",
+       {{"problems", agreement->problems},
+        {"max_relative_target_difference", agreement->max_difference},
+        {"failures", agreement->failures}}},
       {"model",
        {{"tesseral", geo::ToString(model.tesseral)},
         {"area_to_mass_m2_kg", model.area_to_mass_m2_kg},

@@ -150,7 +150,8 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
   for (size_t l = 0; l < problem.linkages().size(); ++l) {
     const LinkageRecord& record = problem.linkages()[l];
     linkages.push_back({{"name", record.name},
-                        {"from", problem.phase_name(record.from)},
+                        {"from", record.from >= 0 ? nlohmann::json(problem.phase_name(record.from))
+                                                  : nlohmann::json(nullptr)},
                         {"to", problem.phase_name(record.to)},
                         {"junction_error", Number(v.linkages[l].junction_error)},
                         {"violation", Number(v.linkages[l].violation)}});

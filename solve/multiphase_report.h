@@ -9,7 +9,7 @@
 //   phases    [{name, transcription, intervals, degrees, nodes, t0, tf, nlp {variables,
 //              constraints}, verification {max_relative_state_error, max_path_violation,
 //              max_boundary_violation, samples}, derived, estimated_error}]
-//   linkages  [{name, from, to, junction_error, violation}]
+//   linkages  [{name, from (null for a start from a given state), to, junction_error, violation}]
 //   jumps     [{name, linkage, components, value, norm}]
 //   statics   {name: value}
 // and with refinement `mesh` and `mesh_history` (intervals and estimated errors per phase).

@@ -93,7 +93,7 @@ State ApplyLinkage(const MultiPhaseProblem& problem, const LinkageRecord& record
   const EndpointTerm& term = problem.terms()[record.term];
   State x = chain.start[record.to];
   if (record.continuity) {
-    x = chain.end[record.from];
+    x = record.from >= 0 ? chain.end[record.from] : record.state_before;
     for (int j : record.jumps) {
       const JumpRecord& jump = problem.jumps()[j];
       for (size_t c = 0; c < jump.jump.components.size(); ++c) {

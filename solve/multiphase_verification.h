@@ -5,7 +5,8 @@
 //    error on a dense grid, path and bound violations, boundary violation).
 // 2. Chain: in phase order, the initial state of a phase b entered by a linkage from phase a
 //    is the state that the linkage gives for a's *propagated* final state: for a continuity
-//    linkage x_b = x_a(tf_a) + E dv (the jumps applied); for a linkage function, the x_b that
+//    linkage x_b = x_a(tf_a) + E dv (the jumps applied; x_a the given state of a start,
+//    MultiPhaseProblem::Start); for a linkage function, the x_b that
 //    zeroes its equality rows, by Gauss-Newton from the reported x_b (minimum-norm steps, so
 //    components the rows do not determine keep their reported values).  Each phase is then
 //    propagated from that state to its final time (Runge-Kutta-Fehlberg 7(8), the tolerances

@@ -6,13 +6,38 @@
 
 namespace ocplab::problems::geo {
 
+namespace {
+
+MftTarget WithSampleTimes(const Eigen::Vector2d& predicted, std::vector<Eigen::Vector2d> drift,
+                          const Eigen::Vector2d& center, double radius) {
+  MftTarget target{predicted, {}, std::move(drift), center, radius};
+  for (size_t j = 1; j <= target.drift.size(); ++j) target.times.push_back(static_cast<double>(j));
+  return target;
+}
+
+}  // namespace
+
 MftTargetNlp::MftTargetNlp(const Eigen::Vector2d& predicted, std::vector<Eigen::Vector2d> drift,
                            const Eigen::Vector2d& center, double radius)
-    : center_(center), radius_(radius) {
+    : MftTargetNlp(WithSampleTimes(predicted, std::move(drift), center, radius)) {}
+
+MftTargetNlp::MftTargetNlp(MftTarget target)
+    : target_(std::move(target)), center_(target_.center), radius_(target_.radius) {
+  const double radius = radius_;
   if (!(radius > 0.0)) throw InvalidInput("radius", FormatNumber(radius), "> 0");
-  if (drift.empty()) throw InvalidInput("drift", "0 samples", ">= 1 sample");
-  scaled_predicted_ = (predicted - center) / radius;
-  for (const Eigen::Vector2d& d : drift) scaled_drift_.push_back(d / radius);
+  if (target_.drift.empty()) throw InvalidInput("drift", "0 samples", ">= 1 sample");
+  if (target_.times.size() != target_.drift.size()) {
+    throw InvalidInput("times", std::to_string(target_.times.size()) + " entries",
+                       std::to_string(target_.drift.size()) + ", one per drift sample");
+  }
+  for (size_t j = 0; j < target_.times.size(); ++j) {
+    if (!(target_.times[j] > (j == 0 ? 0.0 : target_.times[j - 1]))) {
+      throw InvalidInput("times[" + std::to_string(j) + "]", FormatNumber(target_.times[j]),
+                         "increasing times > 0");
+    }
+  }
+  scaled_predicted_ = (target_.predicted - center_) / radius;
+  for (const Eigen::Vector2d& d : target_.drift) scaled_drift_.push_back(d / radius);
   const int m = static_cast<int>(scaled_drift_.size());
   double reach = 0.0;
   for (const Eigen::Vector2d& d : scaled_drift_) reach = std::max(reach, d.norm());

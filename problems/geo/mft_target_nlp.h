@@ -21,16 +21,29 @@
 
 namespace ocplab::problems::geo {
 
+/// The data of one MFT targeting problem: inclination vectors (W_c, W_s) [-], times [days
+/// after the burn].
+struct MftTarget {
+  Eigen::Vector2d predicted = Eigen::Vector2d::Zero();  ///< i0, at the burn.
+  std::vector<double> times;           ///< t_j of the drift samples, increasing, > 0.
+  std::vector<Eigen::Vector2d> drift;  ///< delta_j = delta(t_j), one per time.
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;  ///< > 0.
+};
+
 /// The MFT targeting problem of one N/S burn (header). Immutable.
 class MftTargetNlp final : public Nlp {
  public:
-  /// i0, the drift samples delta_j and the centre are inclination vectors (W_c, W_s) [-];
-  /// radius > 0 [-]; at least one drift sample.
+  /// At least one drift sample, as many times, radius > 0.
+  explicit MftTargetNlp(MftTarget target);
+  /// The same with the samples at times 1, 2, ... (in units of the sample step).
   MftTargetNlp(const Eigen::Vector2d& predicted, std::vector<Eigen::Vector2d> drift,
                const Eigen::Vector2d& center, double radius);
 
   /// The inclination-vector target of a solution x of this NLP.
   Eigen::Vector2d Target(const Eigen::VectorXd& x) const;
+  /// The problem's data.
+  const MftTarget& target() const { return target_; }
 
  protected:
   bool DoObjective(std::span<const double> x, NlpWorkspace& work, double& f) const override;
@@ -44,6 +57,7 @@ class MftTargetNlp final : public Nlp {
                        NlpWorkspace& work, std::span<double> values) const override;
 
  private:
+  MftTarget target_;
   Eigen::Vector2d scaled_predicted_;
   std::vector<Eigen::Vector2d> scaled_drift_;
   Eigen::Vector2d center_;

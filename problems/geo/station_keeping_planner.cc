@@ -148,9 +148,12 @@ Eigen::Vector2d NsTarget(const StationKeepingOptions& o, const GeoElements& x, d
     case NsStrategy::kTbct:
       return tbct;
     case NsStrategy::kMft: {
-      std::vector<Eigen::Vector2d> drift;
-      for (size_t j = 1; j < free.size(); ++j) drift.push_back(InclinationVector(free[j]) - i0);
-      const MftTargetNlp nlp(i0, drift, Eigen::Vector2d::Zero(), radius);
+      MftTarget data{i0, {}, {}, Eigen::Vector2d::Zero(), radius};
+      for (size_t j = 1; j < free.size(); ++j) {
+        data.times.push_back(std::min(o.ns_cycle_days, j * o.step_days));
+        data.drift.push_back(InclinationVector(free[j]) - i0);
+      }
+      const MftTargetNlp nlp(std::move(data));
       const std::optional<Eigen::Vector2d> target = o.mft_solver(nlp);
       if (target) return *target;
       ++result.mft_failures;
@@ -160,8 +163,39 @@ Eigen::Vector2d NsTarget(const StationKeepingOptions& o, const GeoElements& x, d
   return tbct;
 }
 
+/// mft-window: the burn parts planned at the epoch and executed as planned; false when the
+/// solve failed.
+bool PlanNorthSouthWindow(const StationKeepingOptions& o, Simulation& sim) {
+  const double horizon = o.ns_cycle_days + o.ns_window_days;
+  const std::vector<GeoElements> free = Predict(sim.x(), sim.jd(), horizon, o.step_days, o.model);
+  NsCycle cycle;
+  cycle.initial = InclinationVector(sim.x());
+  for (size_t j = 1; j < free.size(); ++j) {
+    cycle.times.push_back(std::min(horizon, j * o.step_days));
+    cycle.drift.push_back(InclinationVector(free[j]) - cycle.initial);
+  }
+  cycle.radius = std::sin(o.latitude_margin_deg * kDegree);
+  cycle.right_ascension_rad = MeanRightAscension(sim.x(), sim.jd());
+  cycle.right_ascension_rate_rad_day = RightAscensionRate(sim.x());
+  cycle.velocity_km_s = MeanMotion(sim.x().semi_major_axis_km) * sim.x().semi_major_axis_km;
+  cycle.window_days = o.ns_window_days;
+  cycle.parts = o.ns_burn_parts;
+  const std::optional<std::vector<NsBurn>> burns = o.ns_burn_solver(cycle);
+  if (!burns) return false;
+  const double epoch = sim.t();
+  for (const NsBurn& burn : *burns) {
+    sim.AdvanceTo(epoch + burn.time_days);
+    sim.Burn("ns", {0.0, 0.0, 1e-3 * burn.dv_m_s});
+  }
+  return true;
+}
+
 void PlanNorthSouth(const StationKeepingOptions& o, Simulation& sim,
                     StationKeepingResult& result) {
+  if (o.ns_strategy == NsStrategy::kMftWindow) {
+    if (PlanNorthSouthWindow(o, sim)) return;
+    ++result.mft_failures;  // then the TBCT target (NsTarget's default) as for the others
+  }
   const Eigen::Vector2d first = NsTarget(o, sim.x(), sim.jd(), result) -
                                 InclinationVector(sim.x());
   if (first.norm() < 1e-12) return;  // MFT: the free drift already stays in the circle
@@ -185,6 +219,7 @@ std::string ToString(NsStrategy strategy) {
     case NsStrategy::kMct: return "mct";
     case NsStrategy::kTbct: return "tbct";
     case NsStrategy::kMft: return "mft";
+    case NsStrategy::kMftWindow: return "mft-window";
   }
   return "node-rule";
 }
@@ -193,11 +228,12 @@ NsStrategy NsStrategyFromString(const std::string& name) {
   for (NsStrategy s : AllNsStrategies()) {
     if (ToString(s) == name) return s;
   }
-  throw InvalidInput("ns_strategy", name, "node-rule, mct, tbct, mft");
+  throw InvalidInput("ns_strategy", name, "node-rule, mct, tbct, mft, mft-window");
 }
 
 std::vector<NsStrategy> AllNsStrategies() {
-  return {NsStrategy::kNodeRule, NsStrategy::kMct, NsStrategy::kTbct, NsStrategy::kMft};
+  return {NsStrategy::kNodeRule, NsStrategy::kMct, NsStrategy::kTbct, NsStrategy::kMft,
+          NsStrategy::kMftWindow};
 }
 
 double Table1JulianDate() { return astro::JulianDate({2008, 12, 1, 0, 0, 0.0}); }
@@ -226,6 +262,13 @@ void StationKeepingOptions::Validate() const {
   model.Validate();
   if (ns_strategy == NsStrategy::kMft && !mft_solver) {
     throw InvalidInput("mft_solver", "none", "a solver for the MFT targeting NLP");
+  }
+  CheckRange("ns_window_days", ns_window_days, 0.02, 10.0);
+  if (ns_burn_parts != 1 && ns_burn_parts != 2) {
+    throw InvalidInput("ns_burn_parts", std::to_string(ns_burn_parts), "1 or 2");
+  }
+  if (ns_strategy == NsStrategy::kMftWindow && !ns_burn_solver) {
+    throw InvalidInput("ns_burn_solver", "none", "a solver for the windowed N/S burn");
   }
 }
 

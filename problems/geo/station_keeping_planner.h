@@ -26,7 +26,11 @@
 //   mct        i_t = c - R D/|D|, D = delta(T_ns) (Maximum Compensation Target);
 //   tbct       i_t = c - D/2 (Track-Back Chord Target);
 //   mft        the MftTargetNlp solution (Minimum Fuel Target), solved by the caller's
-//              solver (problems do not see solvers/).
+//              solver (problems do not see solvers/);
+//   mft-window the burn planned at the N/S epoch as the multi-phase NsBurnWindow problem
+//              (ns_targeting_multiphase.h): its time free within ns_window_days, its
+//              direction the right ascension at that time, in ns_burn_parts parts, solved by
+//              the caller's ns_burn_solver and executed as returned (no re-planning).
 // The burn is dV_w = n a (i_t - i0).(cos Lambda, sin Lambda) at the first pass after the
 // planning epoch of Lambda = arg(i_t - i0) or Lambda + pi (eq. 3), re-planned at that pass.
 #ifndef OCPLAB_PROBLEMS_GEO_STATION_KEEPING_PLANNER_H_
@@ -43,13 +47,14 @@
 #include "ocplab/problems/geo/geo_elements.h"
 #include "ocplab/problems/geo/geo_mean_model.h"
 #include "ocplab/problems/geo/mft_target_nlp.h"
+#include "ocplab/problems/geo/ns_targeting_multiphase.h"
 
 namespace ocplab::problems::geo {
 
 /// N/S targeting strategy.
-enum class NsStrategy { kNodeRule, kMct, kTbct, kMft };
+enum class NsStrategy { kNodeRule, kMct, kTbct, kMft, kMftWindow };
 
-/// "node-rule", "mct", "tbct", "mft".
+/// "node-rule", "mct", "tbct", "mft", "mft-window".
 std::string ToString(NsStrategy strategy);
 /// Inverse of ToString; throws InvalidInput (field "ns_strategy") otherwise.
 NsStrategy NsStrategyFromString(const std::string& name);
@@ -58,6 +63,8 @@ std::vector<NsStrategy> AllNsStrategies();
 
 /// Solves one MFT targeting NLP: the target, or nullopt when the solve failed.
 using MftSolver = std::function<std::optional<Eigen::Vector2d>(const MftTargetNlp&)>;
+/// Plans one windowed N/S burn (NsBurnWindow): its parts, or nullopt when the solve failed.
+using NsBurnSolver = std::function<std::optional<std::vector<NsBurn>>(const NsCycle&)>;
 
 /// Table 1 of the paper: epoch 2008-12-01 00:00 UTC and the osculating elements, with the
 /// mean longitude set to the station longitude [deg east].
@@ -89,6 +96,9 @@ struct StationKeepingOptions {
   GeoForceModel model;
   double step_days = 0.25;               ///< RK4 step of the mean model, (0, 1]
   MftSolver mft_solver;                  ///< required for NsStrategy::kMft
+  NsBurnSolver ns_burn_solver;           ///< required for NsStrategy::kMftWindow
+  double ns_window_days = 0.5;           ///< mft-window: the first part within, [0.02, 10]
+  int ns_burn_parts = 2;                 ///< mft-window: 1 or 2 parts
   /// Throws InvalidInput naming the first field out of range.
   void Validate() const;
 };
@@ -120,7 +130,8 @@ struct StationKeepingResult {
   double max_longitude_excursion_deg = 0.0;
   double max_inclination_deg = 0.0;               ///< max i (= max latitude)
   double max_eccentricity = 0.0;
-  int mft_failures = 0;  ///< MFT solves that failed (the TBCT target was used instead)
+  /// MFT (or mft-window) solves that failed (the TBCT target was used instead)
+  int mft_failures = 0;
 };
 
 /// Plans and simulates the maneuvers over options.duration_days.

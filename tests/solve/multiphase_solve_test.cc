@@ -109,3 +109,21 @@ TEST_CASE("multiphase_solve: scratch formation derivatives") {
   m = hd.maxCoeff(&r, &c);
   std::cout << "max H diff " << m << " at " << r << "," << c << " " << d.hessian(r,c) << " vs " << d.fd_hessian(r,c) << "\n";
 }
+
+#include "ocplab/papers/geo_reproduction.h"
+TEST_CASE("multiphase_solve: scratch geo") {
+  namespace geo = ocplab::problems::geo;
+  for (auto [window, parts] : {std::pair{1.0, 2}, {0.5, 2}, {0.5, 1}, {1.0, 1}}) {
+    geo::StationKeepingOptions o;
+    o.station_longitude_deg = 128.2;
+    o.initial = geo::Table1Elements(128.2);
+    o.ns_strategy = geo::NsStrategy::kMftWindow;
+    o.ns_burn_solver = ocplab::papers::MakeNsBurnSolver();
+    o.ns_window_days = window;
+    o.ns_burn_parts = parts;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = geo::PlanStationKeeping(o);
+    std::cout << "window " << window << " parts " << parts << " ns " << r.ns_dv_m_s << " max i " << r.max_inclination_deg << " fail " << r.mft_failures
+              << " s " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << "\n";
+  }
+}
