@@ -26,10 +26,11 @@ transcriptions::PhaseTranscription MultiPhaseSolveOptions::Phase(int k) const {
   } else if (!own.transcription && own.nodes == 0 && own.segments == 0 && solve.mesh) {
     phase.mesh = *solve.mesh;
   } else {
-    // A local method takes one segment unless the phase says otherwise.
-    const int segments = own.segments > 0                              ? own.segments
-                         : phase.transcription->minimum_degree() == 0 ? 1
-                                                                       : solve.segments;
+    // A phase's own local method takes one segment unless the phase says otherwise.
+    const int segments =
+        own.segments > 0                                                   ? own.segments
+        : own.transcription && own.transcription->minimum_degree() == 0 ? 1
+                                                                          : solve.segments;
     phase.mesh =
         phase.transcription->DefaultMesh(own.nodes > 0 ? own.nodes : solve.nodes, segments);
   }

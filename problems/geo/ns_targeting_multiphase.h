@@ -30,7 +30,12 @@
 //   phase "after" [t_last, horizon] with |y|^2 <= 1,
 //   minimise sum_k dV_k^2 [m^2/s^2]
 // (equal parts are optimal for two, so sum |dV_k| is the burn's dV), i.e. the burn time and size
-// and the drift before the burn optimised together.
+// and the drift before the burn optimised together.  The burn time makes the problem
+// non-convex (the burn's direction turns with it, once per sidereal day): the window of half a
+// revolution reaches every direction once, the guess is the time in it when the right
+// ascension lines up with the track-back chord change, and a solve may still end at an edge of
+// the window (measured: none of the 27 cycles of 2008-2009 at 128.2 E with the trapezoidal
+// method on 8, 4 and 112 intervals; one with Hermite-Simpson on 16, 8 and 224).
 #ifndef OCPLAB_PROBLEMS_GEO_NS_TARGETING_MULTIPHASE_H_
 #define OCPLAB_PROBLEMS_GEO_NS_TARGETING_MULTIPHASE_H_
 

@@ -32,7 +32,9 @@ PhaseSetup Phase(double t0, double tf_lower, double tf_upper, double mass_start,
   setup.path_names = {"thrust_direction"};
   setup.time = {t0, t0, tf_lower, tf_upper};
   const double r = 2.0 * D::kRe, v = 10000.0;
-  setup.state = {{-r, -r, -r, -v, -v, -v, mass_end}, {r, r, r, v, v, v, mass_start}};
+  const double margin = 0.01 * (mass_start - mass_end);
+  setup.state = {{-r, -r, -r, -v, -v, -v, mass_end - margin},
+                 {r, r, r, v, v, v, mass_start + margin}};
   setup.control = {{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}};
   setup.path = Bounds::Fixed({1.0});
   std::vector<double> start = guess, end = guess;

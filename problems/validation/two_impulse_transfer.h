@@ -15,7 +15,7 @@
 // perpendicular to r, so both impulses are tangential and
 //   dv1 = sqrt(mu/r1) (sqrt(2 r2/(r1 + r2)) - 1),   dv2 = sqrt(mu/r2) (1 - sqrt(2 r1/(r1 + r2))),
 // the transfer lasting half the ellipse's period, pi sqrt(a^3/mu).  For r2 = 2:
-// dv1 + dv2 = 0.154700538 + 0.129756544 = 0.284457082.  The initial orbit is circular, so the
+// dv1 + dv2 = 0.154700538 + 0.129756512 = 0.284457050.  The initial orbit is circular, so the
 // coast time t1 is not unique (every departure point costs the same); t1 is left free in
 // [0, pi] and any optimum the solver stops at is one.
 #pragma once

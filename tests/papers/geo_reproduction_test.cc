@@ -1,6 +1,7 @@
 #include "ocplab/papers/geo_reproduction.h"
 
 #include <catch2/catch.hpp>
+#include <memory>
 #include <numbers>
 
 #include "ocplab/core/error.h"
@@ -53,6 +54,7 @@ TEST_CASE("Every N/S strategy keeps the box over the year and MFT uses the least
     geo::StationKeepingOptions options;
     options.ns_strategy = strategy;
     options.mft_solver = MakeMftSolver("ipopt");
+    options.ns_burn_solver = MakeNsBurnSolver();
     const geo::StationKeepingResult r = geo::PlanStationKeeping(options);
     INFO(geo::ToString(strategy));
     // Box +-0.05 deg (Table 1); latitude within the 0.04 deg margin circle up to the
@@ -63,6 +65,16 @@ TEST_CASE("Every N/S strategy keeps the box over the year and MFT uses the least
     CHECK(r.mft_failures == 0);
     // The paper's 52.71 m/s (node rule) and the 2005 study's 51.5-52.6 m/s, within 3 %.
     CHECK(r.ns_dv_m_s == Approx(52.7).epsilon(0.03));
+    if (strategy == geo::NsStrategy::kMftWindow) {
+      // Each burn planned at its epoch (time free within half a day, direction from the right
+      // ascension, two parts) with the circle from the burn to the next cycle's latest burn:
+      // measured 51.513 m/s with max i 0.0400 deg, where MFT leaves the waits before its
+      // burns unconstrained (51.433 m/s, max i 0.0410).
+      CHECK(r.max_inclination_deg < 0.04 + 1e-5);
+      int parts = 0;
+      for (const geo::Maneuver& m : r.maneuvers) parts += m.kind == "ns";
+      CHECK(parts % 2 == 0);  // every burn in two parts
+    }
     if (strategy == geo::NsStrategy::kMft) {
       mft_dv = r.ns_dv_m_s;
     } else {
@@ -72,12 +84,30 @@ TEST_CASE("Every N/S strategy keeps the box over the year and MFT uses the least
   CHECK(mft_dv < least_other);
 }
 
+TEST_CASE("MFT as a multi-phase problem equals the two-variable NLP in every cycle") {
+  // Each MFT problem of the year at 128.2 E solved as MftMultiPhase (trapezoidal on the drift
+  // samples) and as MftTargetNlp, both by Ipopt at 1e-10: the targets agree to 1e-8 of R
+  // (measured 2.1e-11 over the 54 problems).
+  const auto agreement = std::make_shared<MftAgreement>();
+  geo::StationKeepingOptions options;
+  options.ns_strategy = geo::NsStrategy::kMft;
+  options.mft_solver = MakeMultiPhaseMftSolver(agreement);
+  const geo::StationKeepingResult multiphase = geo::PlanStationKeeping(options);
+  CHECK(agreement->problems >= 50);
+  CHECK(agreement->failures == 0);
+  CHECK(agreement->max_difference < 1e-8);
+  // The 2005 study's MFT: 51.5428 m/s (JASS 22(4)); ours 51.433 (-0.21 %).
+  CHECK(multiphase.ns_dv_m_s == Approx(51.5428).epsilon(0.005));
+}
+
 TEST_CASE("Unknown MFT solver and strategy names are rejected") {
   CHECK_THROWS_AS(MakeMftSolver("simplex"), InvalidInput);
   CHECK_THROWS_AS(geo::NsStrategyFromString("chord"), InvalidInput);
   geo::StationKeepingOptions options;
   options.ns_strategy = geo::NsStrategy::kMft;
   CHECK_THROWS_AS(geo::PlanStationKeeping(options), InvalidInput);  // no MFT solver
+  options.ns_strategy = geo::NsStrategy::kMftWindow;
+  CHECK_THROWS_AS(geo::PlanStationKeeping(options), InvalidInput);  // no burn solver
 }
 
 }  // namespace

@@ -1,129 +1,300 @@
+// solve/multiphase_solve.h: the multi-phase validation problems at their tolerances (Bryson-
+// Denham in three phases, the two-impulse transfer, the four-phase launch), every transcription
+// and two solvers, mixed methods, refinement per phase, an integral constraint, the chained
+// verification and bad options.
+#include "ocplab/solve/multiphase_solve.h"
+
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
-#include <iomanip>
-#include <iostream>
+#include <numbers>
 #include <string>
+#include <vector>
 
+#include "ocplab/core/error.h"
+#include "ocplab/core/integral_constraints.h"
+#include "ocplab/problems/validation/bryson_denham.h"
 #include "ocplab/problems/validation/validation_problems.h"
-#include "ocplab/solve/multiphase_solve.h"
+#include "ocplab/solve/solve.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
-TEST_CASE("multiphase_solve: scratch launch") {
-  const auto problem = ocplab::problems::ValidationProblems().Find("launch-ascent").MakeMultiPhase();
-  for (auto [name, nodes, seg] : {std::tuple{"lgr", 8, 2}, {"hermite-simpson", 20, 1}}) {
-  ocplab::MultiPhaseSolveOptions options;
+namespace ocplab {
+namespace {
+
+std::shared_ptr<const MultiPhaseProblem> Validation(const std::string& name,
+                                                    const std::vector<std::string>& set = {}) {
+  return problems::ValidationProblems().Find(name).MakeMultiPhase(set);
+}
+
+MultiPhaseSolveOptions Options(const std::string& method, int nodes, int segments = 1,
+                               const std::string& solver = "ipopt", double tolerance = 1e-8) {
+  MultiPhaseSolveOptions options;
+  options.solve.transcription = transcriptions::MakeTranscription(method);
   options.solve.nodes = nodes;
-  options.solve.segments = seg;
-  options.solve.transcription = ocplab::transcriptions::MakeTranscription(name);
-  options.solve.solver_options.verbosity = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto result = ocplab::SolveMultiPhase(problem, options);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (auto& v : result.verification().phases) std::cout << "   phase " << v.max_relative_state_error << " path " << v.max_path_violation << " b " << v.max_boundary_violation << "\n";
-  for (auto& v : result.verification().linkages) std::cout << "   link " << v.junction_error << " viol " << v.violation << "\n";
-  std::cout << name << " " << nodes << " it " << result.solver_result().iterations << " " << ocplab::solvers::ToString(result.status()) << " J " << std::setprecision(12) << result.objective()
-            << " err " << (result.objective() - problem->reference->objective) / problem->reference->objective << " ver " << result.verification().max_relative_state_error << " " << result.verdict().reason << " n " << result.nlp().num_variables() << " s " << secs << "\n";
-  for (auto& d : result.derived()) std::cout << "  " << d.name << " " << d.value << "\n";
+  options.solve.segments = segments;
+  options.solve.solver = solvers::MakeSolver(solver);
+  options.solve.solver_options.tolerance = tolerance;
+  return options;
+}
+
+double RelativeError(const MultiPhaseSolveResult& result) {
+  const double reference = result.problem().reference->objective;
+  return std::abs(result.objective() - reference) / std::abs(reference);
+}
+
+/// min 1/2 integral_0^1 u^2, x' = u, x(0) = 0, x(1) free, subject to integral_0^1 x dt = A.
+class IntegralExample {
+ public:
+  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
+  PhaseSetup Setup() const {
+    PhaseSetup setup;
+    setup.state_names = {"x"};
+    setup.control_names = {"u"};
+    setup.state = Bounds::Free(1);
+    setup.initial_state = Bounds::Fixed({0.0});
+    setup.control = Bounds::Free(1);
+    setup.guess = InitialGuess::Linear(0.0, 1.0, {0.0}, {0.0}, {0.0}, {0.0});
+    return setup;
+  }
+  template <typename T>
+  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> xdot) const {
+    xdot[0] = u[0];
+  }
+  template <typename T>
+  T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return 0.5 * u[0] * u[0];
+  }
+};
+/// h = x.
+struct AreaUnderX {
+  static constexpr int kIntegrals = 1;
+  template <typename T>
+  void Integrands(const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
+                  std::span<T> h) const {
+    h[0] = x[0];
+  }
+};
+
+}  // namespace
+
+TEST_CASE("multiphase_solve: Bryson-Denham in three phases, objective and junctions") {
+  // Bryson and Ho (1975), sec. 3.11: J = 4/(9 l), junctions 3 l and 1 - 3 l (l = 1/9: 1/3,
+  // 2/3).  The arcs are cubics, exact for Hermite-Simpson and LGR on 4 intervals / nodes.  The
+  // junction is pinned only by the stationarity tolerance (J flat to second order in t1, the
+  // problem's header comment): at 1e-12, measured |t1 - 3 l| = 6.1e-7 (Hermite-Simpson) and
+  // 5.7e-7 (LGR).
+  const auto problem = Validation("bryson-denham-3-phase");
+  for (const auto& [method, nodes] : {std::pair{"hermite-simpson", 4}, {"lgr", 4}}) {
+    CAPTURE(method);
+    const MultiPhaseSolveResult result =
+        SolveMultiPhase(problem, Options(method, nodes, 1, "ipopt", 1e-12));
+    REQUIRE(solvers::IsSuccess(result.status()));
+    CHECK(RelativeError(result) < 1e-9);
+    CHECK(result.phases()[0].trajectory.tf == Approx(1.0 / 3.0).margin(1e-6));
+    CHECK(result.phases()[1].trajectory.tf == Approx(2.0 / 3.0).margin(1e-6));
+    CHECK(result.phases()[2].trajectory.tf == 1.0);
+    CHECK(result.verdict().verified);
+    CHECK(result.verification().max_relative_state_error < 1e-10);
   }
 }
 
-TEST_CASE("multiphase_solve: scratch hohmann") {
-  const auto problem = ocplab::problems::ValidationProblems().Find("two-impulse-transfer").MakeMultiPhase();
-  for (auto [name, nodes, seg] : {std::tuple{"lgr", 10, 4}, {"lgr", 12, 8}, {"hermite-simpson", 50, 1}}) {
-  ocplab::MultiPhaseSolveOptions options;
-  options.solve.nodes = nodes;
-  options.solve.segments = seg;
-  options.solve.solver_options.tolerance = 1e-10;
-  options.solve.solver_options.constraint_tolerance = 1e-12;
+TEST_CASE("multiphase_solve: one phase and three phases give the same Bryson-Denham optimum") {
+  // Single phase, Hermite-Simpson 100: J - 4 = -1.19e-6 (its junctions fall between nodes);
+  // three phases put nodes on the junctions and are exact, so they agree to that error.
+  const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").Make());
+  const MultiPhaseSolveResult three =
+      SolveMultiPhase(Validation("bryson-denham-3-phase"), Options("hermite-simpson", 10));
+  REQUIRE(solvers::IsSuccess(single.status()));
+  REQUIRE(solvers::IsSuccess(three.status()));
+  CHECK(std::abs(single.objective() - three.objective()) < 2e-6);
+  CHECK(std::abs(three.objective() - 4.0) < 1e-8);
+}
 
-  options.solve.transcription = ocplab::transcriptions::MakeTranscription(name);
-  const auto result = ocplab::SolveMultiPhase(problem, options);
-  for (auto& v : result.verification().phases) std::cout << "   phase " << v.max_relative_state_error << " path " << v.max_path_violation << " b " << v.max_boundary_violation << "\n";
-  for (auto& v : result.verification().linkages) std::cout << "   link " << v.junction_error << " viol " << v.violation << "\n";
-  std::cout << name << " " << nodes << " it " << result.solver_result().iterations << " " << ocplab::solvers::ToString(result.status()) << " J " << std::setprecision(12) << result.objective()
-            << " err " << (result.objective() - problem->reference->objective) / problem->reference->objective << " ver " << result.verification().max_relative_state_error << " " << result.verdict().reason << "\n";
-  for (auto& d : result.derived()) std::cout << "  " << d.name << " " << d.value << "\n";
-  { std::vector<double> x(4); const double t = result.phases()[0].trajectory.tf; result.phases()[0].trajectory.State(t, x); std::cout << "  circle err " << x[0]-std::cos(t) << " " << x[1]-std::sin(t) << " " << x[2]+std::sin(t) << " " << x[3]-std::cos(t) << " viol " << result.solver_result().max_constraint_violation << "\n"; }
-  { const auto& nlp = result.nlp(); auto w = nlp.MakeWorkspace(); Eigen::VectorXd c(nlp.num_constraints()); nlp.Constraints(ocplab::AsSpan(result.solver_result().x), *w, ocplab::AsSpan(c)); for (int r = 0; r < c.size(); ++r) { double v = std::max(nlp.constraint_lower()[r] - c[r], c[r] - nlp.constraint_upper()[r]); if (v > 1e-9) std::cout << "   row " << r << " v " << v << "\n"; } for (int k = 0; k < 3; ++k) std::cout << "   phase row " << nlp.phase_row(k) << "\n"; const auto& x = result.solver_result().x; for (int j = 0; j < x.size(); ++j) { double v = std::max(nlp.variable_lower()[j] - x[j], x[j] - nlp.variable_upper()[j]); if (v > 1e-9) std::cout << "   var " << j << " v " << v << "\n"; } }
-  std::cout << "  t1 " << result.phases()[0].trajectory.tf << " t2 " << result.phases()[1].trajectory.tf << "\n";
+TEST_CASE("multiphase_solve: a one-phase multi-phase problem is the single-phase NLP") {
+  MultiPhaseProblem one;
+  one.AddPhase("only", problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters())));
+  const auto problem = std::make_shared<MultiPhaseProblem>(std::move(one));
+  const MultiPhaseSolveResult multi = SolveMultiPhase(problem, Options("hermite-simpson", 40));
+  SolveOptions options;
+  options.nodes = 40;
+  const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").Make(), options);
+  CHECK(multi.nlp().num_variables() == single.nlp().num_variables());
+  CHECK(multi.nlp().num_constraints() == single.nlp().num_constraints());
+  CHECK(multi.solver_result().iterations == single.solver_result().iterations);
+  CHECK(multi.objective() == Approx(single.objective()).epsilon(1e-12));
+}
+
+TEST_CASE("multiphase_solve: every transcription, Ipopt and SLSQP, on the three-phase problem") {
+  // Measured |J - 4|: trapezoidal 20 intervals 8.8e-3 (second order, junctions 0.016 off),
+  // multiple shooting 10 constant-control intervals 9.1e-3 (order 1), Hermite-Simpson 4,
+  // LGL 6, LGR 4 exact (cubic arcs) to the solver tolerance.  SLSQP on the pseudospectral
+  // meshes stops "infeasible" (violation 9e-7 against its 1e-8), as on orbit-raising.
+  const auto problem = Validation("bryson-denham-3-phase");
+  struct Case {
+    const char* method;
+    int nodes;
+    const char* solver;
+    double tolerance;
+  };
+  for (const Case& c : {Case{"trapezoidal", 20, "ipopt", 1e-2}, {"hermite-simpson", 4, "ipopt", 1e-8},
+                        {"lgl", 6, "ipopt", 1e-8}, {"lgr", 4, "ipopt", 1e-8},
+                        {"multiple-shooting", 10, "ipopt", 1e-2},
+                        {"trapezoidal", 20, "nlopt-slsqp", 1e-2},
+                        {"hermite-simpson", 4, "nlopt-slsqp", 1e-6},
+                        {"multiple-shooting", 10, "nlopt-slsqp", 1e-2}}) {
+    CAPTURE(c.method, c.solver);
+    const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options(c.method, c.nodes, 1, c.solver));
+    CHECK(solvers::IsSuccess(result.status()));
+    CHECK(RelativeError(result) < c.tolerance);
   }
 }
 
-TEST_CASE("multiphase_solve: scratch") {
-  const auto problem = ocplab::problems::ValidationProblems().Find("bryson-denham-3-phase").MakeMultiPhase();
-  for (auto [name, nodes, seg] : {std::tuple{"hermite-simpson", 4, 1}, {"hermite-simpson", 20, 1}, {"lgr", 4, 1}, {"lgr", 6, 1}, {"lgl", 5, 1}, {"lgl", 6, 1}, {"lgl", 4, 2}, {"trapezoidal", 20, 1}, {"multiple-shooting", 10, 1}}) {
+TEST_CASE("multiphase_solve: each phase its own method and mesh") {
+  const auto problem = Validation("bryson-denham-3-phase");
+  MultiPhaseSolveOptions options = Options("hermite-simpson", 4);
+  options.phases = {{.transcription = transcriptions::MakeTranscription("lgr"), .nodes = 5},
+                    {.nodes = 2},
+                    {.transcription = transcriptions::MakeTranscription("lgr"), .nodes = 4,
+                     .segments = 2}};
+  const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+  REQUIRE(solvers::IsSuccess(result.status()));
+  CHECK(result.phases()[0].transcription == "lgr");
+  CHECK(result.phases()[1].transcription == "hermite-simpson");
+  CHECK(result.phases()[1].mesh.intervals() == 2);
+  CHECK(result.phases()[2].mesh.intervals() == 2);
+  CHECK(RelativeError(result) < 1e-8);
+}
 
-  ocplab::MultiPhaseSolveOptions options;
-  options.solve.nodes = nodes;
-  options.solve.segments = seg;
-  options.solve.solver_options.tolerance = 1e-12;
+TEST_CASE("multiphase_solve: mesh refinement refines each phase on its own") {
+  // Trapezoidal on 6 intervals per phase: the boundary arc (x = l, u = 0) is exact at once and
+  // keeps its mesh; the arcs are refined.
+  MultiPhaseSolveOptions options = Options("trapezoidal", 6);
+  options.solve.refinement = MeshRefinementOptions{.tolerance = 1e-6};
+  const MultiPhaseSolveResult result =
+      SolveMultiPhase(Validation("bryson-denham-3-phase"), options);
+  REQUIRE(result.mesh_history().size() >= 2);
+  const MultiPhaseMeshIteration& last = result.mesh_history().back();
+  CHECK(last.intervals[1] == 6);
+  CHECK(last.intervals[0] > 6);
+  CHECK(last.intervals[2] > 6);
+  for (double e : last.estimated_errors) CHECK(e < 1e-6);
+  CHECK(RelativeError(result) < RelativeError(SolveMultiPhase(Validation("bryson-denham-3-phase"),
+                                                              Options("trapezoidal", 6))));
+}
 
-  options.solve.transcription = ocplab::transcriptions::MakeTranscription(name);
-  const auto result = ocplab::SolveMultiPhase(problem, options);
-  std::cout << name << " " << nodes << " it " << result.solver_result().iterations << " " << ocplab::solvers::ToString(result.status()) << " J " << std::setprecision(12) << result.objective()
-            << " t1 " << result.phases()[0].trajectory.tf << " t2 " << result.phases()[1].trajectory.tf
-            << " ver " << result.verification().max_relative_state_error << " " << result.verdict().reason << "\n";
-  for (auto& v : result.verification().phases) std::cout << "   phase " << v.max_relative_state_error << " path " << v.max_path_violation << " b " << v.max_boundary_violation << "\n";
-  for (auto& v : result.verification().linkages) std::cout << "   link " << v.junction_error << " viol " << v.violation << "\n";
+TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
+  // Hohmann for r2 = 2 (the problem's header comment): dv1 + dv2 = 0.284457050, both impulses
+  // tangential, the transfer half the ellipse's period, pi (3/2)^(3/2).  Measured with LGR 4 x
+  // 10: |J - J*| / J* = 3e-12, angles below 1e-8 deg.
+  const auto problem = Validation("two-impulse-transfer");
+  const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options("lgr", 10, 4, "ipopt", 1e-10));
+  REQUIRE(solvers::IsSuccess(result.status()));
+  CHECK(problem->reference->objective == Approx(0.2844570504).epsilon(1e-9));
+  CHECK(RelativeError(result) < 1e-8);
+  const auto derived = result.derived();
+  const auto value = [&](const std::string& name) {
+    for (const auto& d : derived) {
+      if (d.name == name) return d.value;
+    }
+    FAIL("no derived value " << name);
+    return 0.0;
+  };
+  CHECK(std::abs(value("dv1_angle_deg")) < 1e-6);
+  CHECK(std::abs(value("dv2_angle_deg")) < 1e-6);
+  CHECK(value("dv1") == Approx(std::sqrt(4.0 / 3.0) - 1.0).epsilon(1e-8));
+  CHECK(value("transfer_time") == Approx(std::numbers::pi * std::pow(1.5, 1.5)).epsilon(1e-7));
+  CHECK(result.verdict().verified);
+}
+
+TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified") {
+  // Benson (2005) / GPOPS-II: m(tf) = 7529.71 kg.  Measured: LGR 2 x 8 per phase 7529.7123 kg
+  // (3.0e-7, state error 5.4e-8, 221 iterations, about 2.4 s), Hermite-Simpson 20 per phase
+  // 7529.7149 kg (6.5e-7, state error 6.8e-7, 200 iterations, about 4 s): the longest test of
+  // the folder, kept because the launch is the multi-phase problem with stage separations.
+  const auto problem = Validation("launch-ascent");
+  for (const auto& [method, nodes, segments] :
+       {std::tuple{"lgr", 8, 2}, std::tuple{"hermite-simpson", 20, 1}}) {
+    CAPTURE(method);
+    const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options(method, nodes, segments));
+    REQUIRE(solvers::IsSuccess(result.status()));
+    CHECK(-result.objective() == Approx(7529.71).epsilon(1e-5));
+    CHECK(result.verdict().verified);
+    CHECK(result.phases().back().trajectory.tf == Approx(924.14).epsilon(1e-4));
   }
 }
 
-#include "tests/support/derivative_checks.h"
-#include "ocplab/transcriptions/multiphase_program.h"
+TEST_CASE("multiphase_solve: an integral constraint without a state of the user's") {
+  // min 1/2 int u^2, x' = u, x(0) = 0, int_0^1 x dt = A: u = -nu (1 - t), nu = -3 A, so
+  // J = nu^2 / 6 = 3 A^2 / 2 (0.06 for A = 0.2); x quadratic, its integral cubic: exact for
+  // Hermite-Simpson.
+  const WithIntegrals<IntegralExample, AreaUnderX> model(IntegralExample{}, AreaUnderX{},
+                                                          Bounds::Fixed({0.2}), {"area"});
+  const SolveResult single = Solve(model, [] {
+    SolveOptions options;
+    options.nodes = 4;
+    return options;
+  }());
+  REQUIRE(solvers::IsSuccess(single.status()));
+  CHECK(single.objective() == Approx(0.06).epsilon(1e-10));
+  CHECK(single.problem().setup().state_names.back() == "area");
+  CHECK(single.verification().max_boundary_violation < 1e-10);
+  // The same as a phase of a multi-phase problem.
+  MultiPhaseProblem problem;
+  problem.AddPhase("with-area", model);
+  const MultiPhaseSolveResult multi =
+      SolveMultiPhase(std::make_shared<MultiPhaseProblem>(std::move(problem)), Options("lgr", 5));
+  CHECK(multi.objective() == Approx(0.06).epsilon(1e-10));
+  // Bounds of the wrong size are refused.
+  using Model = WithIntegrals<IntegralExample, AreaUnderX>;
+  CHECK_THROWS_AS(Model(IntegralExample{}, AreaUnderX{}, Bounds::Fixed({0.2, 0.3})), InvalidInput);
+}
 
-TEST_CASE("multiphase_solve: scratch derivatives") {
-  const auto problem = ocplab::problems::ValidationProblems().Find("bryson-denham-3-phase").MakeMultiPhase();
-  for (const char* name : {"hermite-simpson", "trapezoidal", "lgr"}) {
-    auto t = ocplab::transcriptions::MakeTranscription(name);
-    std::vector<ocplab::transcriptions::PhaseTranscription> phases(3, {std::shared_ptr<const ocplab::transcriptions::Transcription>(std::move(t)), {}});
-    for (auto& p : phases) p.mesh = p.transcription->DefaultMesh(3, 1);
-    ocplab::transcriptions::MultiPhaseProgram nlp(*problem, phases);
-    Eigen::VectorXd x = nlp.initial_point() + 0.01 * Eigen::VectorXd::Random(nlp.num_variables());
-    Eigen::VectorXd lambda = Eigen::VectorXd::Random(nlp.num_constraints());
-    auto work = nlp.MakeWorkspace();
-    const auto d = ocplab::test::EvaluateWithFiniteDifferences(nlp, ocplab::AsSpan(x), 0.7, ocplab::AsSpan(lambda), *work);
-    std::cout << name << " g " << ocplab::test::RelativeError(d.gradient, d.fd_gradient) << " J " << ocplab::test::RelativeError(d.jacobian, d.fd_jacobian)
-              << " H " << ocplab::test::RelativeError(d.hessian, d.fd_hessian) << "\n";
+TEST_CASE("multiphase_solve: the verification replays the jumps between the phases") {
+  const auto problem = Validation("two-impulse-transfer");
+  const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options("lgr", 10, 4, "ipopt", 1e-10));
+  REQUIRE(result.verification().linkages.size() == 2);
+  CHECK(result.verification().linkages[0].junction_error < 1e-9);
+  std::vector<Trajectory> trajectories;
+  for (const PhaseSolution& phase : result.phases()) trajectories.push_back(phase.trajectory);
+  // A first impulse 1e-4 too large in vx: the chained start of the transfer is that far off
+  // (relative to max(|vx|, its scale 1)); the linkage itself holds on the chain, which it
+  // builds.
+  std::vector<double> wrong = result.globals();
+  wrong[0] += 1e-4;
+  const MultiPhaseVerification check = VerifyMultiPhase(*problem, trajectories, wrong);
+  std::vector<double> start(4);
+  trajectories[1].State(trajectories[1].t0, start);
+  CHECK(check.linkages[0].junction_error ==
+        Approx(1e-4 / std::max(1.0, std::abs(start[2]))).epsilon(1e-4));
+  CHECK(check.linkages[0].violation < 1e-14);
+  CHECK(check.max_relative_state_error >= check.linkages[0].junction_error);
+}
+
+TEST_CASE("multiphase_solve: bad options are refused before any work") {
+  const auto problem = Validation("bryson-denham-3-phase");
+  MultiPhaseSolveOptions options = Options("hermite-simpson", 4);
+  options.phases.resize(2);
+  try {
+    SolveMultiPhase(problem, options);
+    FAIL("two phase options for three phases were accepted");
+  } catch (const InvalidInput& e) {
+    const std::string message = e.what();
+    INFO(message);
+    CHECK(message.find("phase options") != std::string::npos);
+    CHECK(message.find("2 entries") != std::string::npos);
+    CHECK(message.find("none or 3") != std::string::npos);
+    CHECK(message.find('\n') == std::string::npos);
   }
+  options = Options("lgl", 2);
+  CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // LGL needs 3 nodes
+  options = Options("hermite-simpson", 4, 2);
+  CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // --segments 2, local
+  options = Options("hermite-simpson", 4);
+  options.verification_tolerance = 0.0;
+  CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);
+  CHECK_THROWS_AS(SolveMultiPhase(nullptr, Options("hermite-simpson", 4)), InvalidInput);
 }
 
-#include "ocplab/papers/paper_problems.h"
-TEST_CASE("multiphase_solve: scratch formation derivatives") {
-  const auto problem = ocplab::papers::PaperProblems().Find("formation-impulse").MakeMultiPhase({"impulse_time=free"});
-  auto t = std::shared_ptr<const ocplab::transcriptions::Transcription>(ocplab::transcriptions::MakeTranscription("lgr"));
-  std::vector<ocplab::transcriptions::PhaseTranscription> phases(2, {t, t->DefaultMesh(4, 2)});
-  ocplab::transcriptions::MultiPhaseProgram nlp(*problem, phases);
-  Eigen::VectorXd x = nlp.initial_point();
-  Eigen::VectorXd lambda = Eigen::VectorXd::Random(nlp.num_constraints());
-  auto work = nlp.MakeWorkspace();
-  const auto d = ocplab::test::EvaluateWithFiniteDifferences(nlp, ocplab::AsSpan(x), 0.7, ocplab::AsSpan(lambda), *work);
-  std::cout << " g " << ocplab::test::RelativeError(d.gradient, d.fd_gradient) << " J " << ocplab::test::RelativeError(d.jacobian, d.fd_jacobian)
-            << " H " << ocplab::test::RelativeError(d.hessian, d.fd_hessian) << "\n";
-  Eigen::MatrixXd diff = (d.jacobian - d.fd_jacobian).cwiseAbs();
-  Eigen::Index r, c; double m = diff.maxCoeff(&r, &c);
-  std::cout << "max J diff " << m << " at " << r << "," << c << " " << d.jacobian(r,c) << " vs " << d.fd_jacobian(r,c) << " n " << nlp.num_variables() << " m " << nlp.num_constraints() << "\n";
-  Eigen::MatrixXd hd = (d.hessian - d.fd_hessian).cwiseAbs();
-  m = hd.maxCoeff(&r, &c);
-  std::cout << "max H diff " << m << " at " << r << "," << c << " " << d.hessian(r,c) << " vs " << d.fd_hessian(r,c) << "\n";
-}
-
-#include "ocplab/papers/geo_reproduction.h"
-TEST_CASE("multiphase_solve: scratch geo") {
-  namespace geo = ocplab::problems::geo;
-  for (auto [window, parts] : {std::pair{1.0, 2}, {0.5, 2}, {0.5, 1}, {1.0, 1}}) {
-    geo::StationKeepingOptions o;
-    o.station_longitude_deg = 128.2;
-    o.initial = geo::Table1Elements(128.2);
-    o.ns_strategy = geo::NsStrategy::kMftWindow;
-    o.ns_burn_solver = ocplab::papers::MakeNsBurnSolver();
-    o.ns_window_days = window;
-    o.ns_burn_parts = parts;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto r = geo::PlanStationKeeping(o);
-    std::cout << "window " << window << " parts " << parts << " ns " << r.ns_dv_m_s << " max i " << r.max_inclination_deg << " fail " << r.mft_failures
-              << " s " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << "\n";
-  }
-}
+}  // namespace ocplab
