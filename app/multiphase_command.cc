@@ -3,61 +3,41 @@
 #include <sstream>
 
 #include "ocplab/core/error.h"
-#include "ocplab/solve/multiphase_report.h"
-#include "ocplab/solve/multiphase_solve.h"
-#include "ocplab/solvers/registry.h"
-#include "ocplab/solvers/solver_status.h"
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::cli {
-namespace {
 
-std::vector<std::string> Split(const std::string& text, char separator) {
+std::vector<std::string> PhaseMethods(const std::string& specification) {
   std::vector<std::string> parts;
-  std::stringstream stream(text);
+  std::stringstream stream(specification);
   std::string part;
-  while (std::getline(stream, part, separator)) parts.push_back(part);
-  if (parts.empty()) parts.push_back("");
+  while (std::getline(stream, part, ',')) parts.push_back(part);
+  if (parts.empty() || specification.ends_with(',')) parts.push_back("");
   return parts;
 }
 
-}  // namespace
-
-int RunSolveMultiPhase(const ProblemEntry& entry, const MultiPhaseCommand& command,
-                       SolveOptions options, bool json, const std::string& out_directory,
-                       std::ostream& out) {
-  std::shared_ptr<const MultiPhaseProblem> problem = entry.MakeMultiPhase(command.assignments);
-  options.solver = solvers::MakeSolver(command.solver);
-  if (!command.warm_start.empty() && command.warm_start != "ceres") {
-    throw InvalidInput("--warm-start", command.warm_start, "ceres (or omit)");
-  }
-  options.feasibility_warm_start = command.warm_start == "ceres";
-  const std::vector<std::string> names = Split(command.transcription, ',');
-  if (names.size() != 1 && static_cast<int>(names.size()) != problem->num_phases()) {
-    throw InvalidInput("--transcription", command.transcription,
-                       "one transcription, or " + std::to_string(problem->num_phases()) +
-                           " separated by ',' (one per phase of " + entry.name + ")");
+MultiPhaseSolveOptions MultiPhaseOptions(const MultiPhaseProblem& problem,
+                                         const std::vector<std::string>& methods,
+                                         const SolveOptions& options) {
+  const int count = problem.num_phases();
+  if (methods.size() != 1 && static_cast<int>(methods.size()) != count) {
+    std::string given;
+    for (const std::string& method : methods) given += (given.empty() ? "" : ",") + method;
+    throw InvalidInput("--transcription", given,
+                       "one transcription, or " + std::to_string(count) +
+                           " separated by ',' (one per phase of " + problem.name() + ")");
   }
   MultiPhaseSolveOptions multiphase;
-  options.nodes = command.nodes;
-  options.segments = command.segments;
-  options.transcription = transcriptions::MakeTranscription(names.front());
-  if (names.size() > 1) {
-    for (const std::string& name : names) {
+  multiphase.solve = options;
+  if (methods.size() > 1) {
+    for (const std::string& method : methods) {
       PhaseSolveOptions phase;
-      phase.transcription = transcriptions::MakeTranscription(name);
+      phase.transcription = transcriptions::MakeTranscription(method);
       multiphase.phases.push_back(phase);
     }
   }
-  multiphase.solve = std::move(options);
-  const MultiPhaseSolveResult outcome = SolveMultiPhase(std::move(problem), multiphase);
-  if (!out_directory.empty()) WriteOutputs(outcome, out_directory);
-  if (json) {
-    out << ToJson(outcome).dump(2) << "\n";
-  } else {
-    PrintSummary(outcome, out);
-  }
-  return solvers::IsSuccess(outcome.status()) ? 0 : 1;
+  multiphase.Validate(problem);
+  return multiphase;
 }
 
 void PrintPhases(const ProblemEntry& entry, std::ostream& out) {

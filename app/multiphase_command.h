@@ -1,38 +1,32 @@
-// The command line's hooks for multi-phase problems (core/multiphase_problem.h): `ocplab solve`
-// on a multi-phase entry, and the phases `ocplab list` shows under it.
+// The command line's hooks for multi-phase problems (core/multiphase_problem.h): the options
+// of `ocplab solve`, `validate` and `bench` turned into MultiPhaseSolveOptions (one method for
+// every phase, or one per phase joined by ','), and the phases `ocplab list` shows.
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "ocplab/core/multiphase_problem.h"
 #include "ocplab/core/problem_registry.h"
+#include "ocplab/solve/multiphase_solve.h"
 #include "ocplab/solve/solve_options.h"
 
 namespace ocplab::cli {
 
-/// `ocplab solve`'s names and numbers for a multi-phase problem.
-struct MultiPhaseCommand {
-  std::vector<std::string> assignments;  ///< "name=value" parameter settings.
-  /// One specification for every phase, or one per phase joined by ','.
-  std::string transcription = "hermite-simpson";
-  int nodes = 100;    ///< For every phase.
-  int segments = 1;   ///< For every phase with a pseudospectral method.
-  std::string solver = "ipopt";
-  std::string warm_start;  ///< "ceres" or empty.
-};
+/// The methods of a `--transcription` value: one, or one per phase separated by ','.
+std::vector<std::string> PhaseMethods(const std::string& specification);
 
-/// Solves the multi-phase `entry` with `options` (solver options and refinement already set)
-/// and the methods, meshes, solver and warm start of `command`; prints the summary or
-/// (json) the JSON object, writes the outputs to `out_directory` when not empty.  Returns
-/// the exit code; throws InvalidInput for a bad name or a count of methods that is neither 1
-/// nor the number of phases.
-int RunSolveMultiPhase(const ProblemEntry& entry, const MultiPhaseCommand& command,
-                       SolveOptions options, bool json, const std::string& out_directory,
-                       std::ostream& out);
+/// `options` (method, mesh size, solver, verdict, refinement already set) for `problem`, with
+/// `methods` (PhaseMethods) applied per phase when there are several; every option checked
+/// (MultiPhaseSolveOptions::Validate, each phase's NLP size).  Throws InvalidInput
+/// ("--transcription") for a count of methods that is neither 1 nor the number of phases.
+MultiPhaseSolveOptions MultiPhaseOptions(const MultiPhaseProblem& problem,
+                                         const std::vector<std::string>& methods,
+                                         const SolveOptions& options);
 
 /// One line per phase of a multi-phase entry (built with its default parameters): name,
-/// sizes, the linkages into it.
+/// sizes, the linkages into it and their jumps.
 void PrintPhases(const ProblemEntry& entry, std::ostream& out);
 
 }  // namespace ocplab::cli

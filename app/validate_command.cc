@@ -1,83 +1,172 @@
 #include "ocplab/app/validate_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "ocplab/app/exit_codes.h"
+#include "ocplab/app/multiphase_command.h"
+#include "ocplab/app/option_values.h"
+#include "ocplab/app/progress.h"
+#include "ocplab/core/error.h"
 #include "ocplab/solve/multiphase_report.h"
-#include "ocplab/solve/multiphase_solve.h"
+#include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::cli {
+namespace {
 
-int RunValidate(const ProblemRegistry& registry, const ValidateRequest& request,
-                std::ostream& out) {
+/// A number of the table ("-" when not finite or absent).
+std::string Cell(double value, bool scientific, int digits) {
+  if (!std::isfinite(value)) return "-";
+  std::ostringstream text;
+  if (scientific) text << std::scientific;
+  text << std::setprecision(digits) << value;
+  return text.str();
+}
+
+}  // namespace
+
+CommandSpec ValidateCommandSpec() {
+  std::string solvers;
+  for (const auto& name : solvers::SolverNames()) solvers += (solvers.empty() ? "" : ", ") + name;
+  return {"validate",
+          "solve every problem with a known optimum, beside it, with the verdict",
+          {},
+          {{"--problems", "A,B",
+            "only these problems with a reference (default: every one, multi-phase problems "
+            "with the method and mesh size in every phase)",
+            false, "all"},
+           {"--transcription", "NAME", "transcription", false, "hermite-simpson"},
+           {"--nodes", "N", NodeRangesText(), false, "100"},
+           {"--segments", "K", "intervals of lgl and lgr", false, "1"},
+           {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
+           {"--json", "", "print one JSON object instead of the table", false, ""},
+           {"--out", "DIR", "write each solution and the table in DIR", false, ""},
+           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+}
+
+int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                       std::ostream& out, std::ostream& err, const CommandContext& context) {
   SolveOptions options;
-  options.transcription = transcriptions::MakeTranscription(request.transcription);
-  options.nodes = request.nodes;
-  options.solver = solvers::MakeSolver(request.solver);
-  options.solver_options = request.options;
+  const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
+  options.transcription = transcriptions::MakeTranscription(specification);
+  options.nodes = NodesOption(arguments, "--nodes", 100, *options.transcription);
+  options.segments = SegmentsOption(arguments, 1, *options.transcription);
+  const std::string solver = arguments.Value("--solver").value_or("ipopt");
+  options.solver = solvers::MakeSolver(solver);
+  const bool json = arguments.Has("--json");
+  const std::optional<std::string> out_directory = arguments.Value("--out");
   options.Validate();
+  // Only the problems with a reference, each built with its defaults, checked before solving;
+  // a multi-phase problem with the method and mesh size in every phase.
+  struct Entry {
+    std::string name;
+    std::shared_ptr<const Problem> problem;
+    std::shared_ptr<const MultiPhaseProblem> phases;
+    MultiPhaseSolveOptions multiphase;
+  };
+  const std::vector<std::string> selected = NameListOption(arguments, "--problems", {});
+  for (const std::string& name : selected) registry.Find(name);  // unknown names refused
+  std::vector<Entry> problems;
+  for (const auto& entry : registry.entries()) {
+    if (!selected.empty() && std::find(selected.begin(), selected.end(), entry.name) == selected.end()) {
+      continue;
+    }
+    if (entry.multiphase()) {
+      std::shared_ptr<const MultiPhaseProblem> phases = entry.MakeMultiPhase();
+      if (!phases->reference && !selected.empty()) {
+        throw InvalidInput("--problems", entry.name, "problems with a reference");
+      }
+      if (!phases->reference) continue;
+      MultiPhaseSolveOptions multiphase = MultiPhaseOptions(*phases, {specification}, options);
+      problems.push_back({entry.name, nullptr, std::move(phases), std::move(multiphase)});
+      continue;
+    }
+    std::shared_ptr<const Problem> problem = entry.Make();
+    if (!problem->setup().reference && !selected.empty()) {
+      throw InvalidInput("--problems", entry.name, "problems with a reference");
+    }
+    if (!problem->setup().reference) continue;  // nothing to validate against
+    CheckNlpFits(*problem, options);
+    problems.push_back({entry.name, std::move(problem), nullptr, {}});
+  }
+  if (out_directory) PrepareOutputDirectory("--out", *out_directory);
+
+  const Progress progress(context.quiet ? nullptr : &err);
+  options.solver_options.progress = progress.SolverCallback();
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream table;
-  table << "| problem | status | objective | reference | relative error | verification error "
-           "| time (s) | reference source |\n|---|---|---|---|---|---|---|---|\n";
-  bool all_succeeded = true;
-  for (const auto& entry : registry.entries()) {
-    nlohmann::json json;
-    bool succeeded = false;
+  table << "| problem | status | verdict | objective | reference | relative error | "
+           "state error | time (s) | reference source |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
+  int code = kExitSuccess;
+  for (Entry& entry : problems) {
+    const std::string& name = entry.name;
+    nlohmann::json row;
+    Verdict verdict;
+    double objective = NAN, state_error = NAN;
+    Reference reference;
     const std::string directory =
-        (std::filesystem::path(request.out_directory) / entry.name).string();
-    if (entry.multiphase()) {  // every phase with the same method and mesh size
-      std::shared_ptr<const MultiPhaseProblem> problem = entry.MakeMultiPhase();
-      if (!problem->reference) continue;
-      MultiPhaseSolveOptions multiphase;
-      multiphase.solve = options;
-      const MultiPhaseSolveResult outcome = SolveMultiPhase(std::move(problem), multiphase);
-      json = ToJson(outcome);
-      succeeded = solvers::IsSuccess(outcome.status());
-      if (!request.out_directory.empty()) WriteOutputs(outcome, directory);
+        out_directory ? (std::filesystem::path(*out_directory) / name).string() : std::string();
+    if (entry.phases) {
+      entry.multiphase.solve.solver_options.progress = options.solver_options.progress;
+      const MultiPhaseSolveResult outcome = SolveMultiPhase(entry.phases, entry.multiphase);
+      row = ToJson(outcome);
+      if (out_directory) WriteOutputs(outcome, directory);
+      verdict = outcome.verdict();
+      objective = outcome.objective();
+      state_error = outcome.verification().max_relative_state_error;
+      reference = *outcome.problem().reference;
     } else {
-      std::shared_ptr<const Problem> problem = entry.Make();
-      if (!problem->setup().reference) continue;  // nothing to validate against
-      const SolveResult outcome = Solve(std::move(problem), options);
-      json = ToJson(outcome);
-      succeeded = solvers::IsSuccess(outcome.status());
-      if (!request.out_directory.empty()) WriteOutputs(outcome, directory);
+      const SolveResult outcome = Solve(entry.problem, options);
+      row = ToJson(outcome);
+      if (out_directory) WriteOutputs(outcome, directory);
+      verdict = outcome.verdict();
+      objective = outcome.objective();
+      state_error = outcome.verification().max_relative_state_error;
+      reference = *outcome.problem().setup().reference;
     }
-    rows.push_back(json);
-    all_succeeded = all_succeeded && succeeded;
-    const nlohmann::json& reference = json["reference"];
-    // A number of the JSON (null for NaN), NaN when absent.
-    const auto number = [](const nlohmann::json& value) {
-      return value.is_number() ? value.get<double>() : std::nan("");
-    };
-    table << std::setprecision(10) << "| " << entry.name << " | " << json["status"].get<std::string>()
-          << " | " << number(json["objective"]) << " | " << number(reference["objective"])
-          << " | " << std::setprecision(2) << std::scientific
-          << number(reference["relative_error"]) << " | "
-          << number(json["verification"]["max_relative_state_error"]) << " | "
-          << std::defaultfloat << std::setprecision(3) << number(json["time_s"]["total"])
-          << " | " << reference["source"].get<std::string>() << " |\n";
+    rows.push_back(row);
+    code = WorseExitCode(code, ExitCodeOf(verdict));
+    const nlohmann::json& relative =
+        row["reference"].is_object() ? row["reference"]["relative_error"] : nlohmann::json(nullptr);
+    table << "| " << name << " | " << row["status"].get<std::string>() << " | "
+          << (verdict.verified ? "verified" : "unverified: " + verdict.reason) << " | "
+          << Cell(objective, false, 10) << " | " << Cell(reference.objective, false, 10) << " | "
+          << Cell(relative.is_number() ? relative.get<double>() : NAN, true, 2) << " | "
+          << Cell(state_error, true, 2) << " | " << Cell(row["time_s"]["total"].get<double>(), false, 3)
+          << " | " << reference.source << " |\n";
   }
-  if (request.json) {
-    out << nlohmann::json{{"validation", rows}}.dump(2) << "\n";
+  const nlohmann::json all = {{"validation", rows}};
+  if (json) {
+    out << all.dump(2) << "\n";
   } else {
-    out << "Validation problems, " << request.transcription << " with " << request.nodes
-        << " intervals, " << request.solver << ":\n\n"
+    out << "Validation problems, " << specification << " with " << options.nodes
+        << (options.transcription->minimum_degree() > 0
+                ? " nodes x " + std::to_string(options.segments) + " intervals"
+                : " intervals")
+        << ", " << solver << ", verification tolerance " << FormatNumber(options.verdict.tolerance)
+        << ":\n\n"
         << table.str();
   }
-  if (!request.out_directory.empty()) {
-    std::ofstream(std::filesystem::path(request.out_directory) / "validation.md") << table.str();
-    std::ofstream(std::filesystem::path(request.out_directory) / "validation.json")
-        << nlohmann::json{{"validation", rows}}.dump(2) << "\n";
+  if (out_directory) {
+    std::ofstream md(std::filesystem::path(*out_directory) / "validation.md");
+    md << table.str();
+    std::ofstream file(std::filesystem::path(*out_directory) / "validation.json");
+    file << all.dump(2) << "\n";
+    md.flush();
+    file.flush();
+    if (!md || !file) throw OutputError("--out " + *out_directory + ": writing the table failed");
   }
-  return all_succeeded ? 0 : 1;
+  return code;
 }
 
 }  // namespace ocplab::cli

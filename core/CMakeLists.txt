@@ -3,7 +3,7 @@
 # takes Ceres' include directories, not its library.
 ocplab_library(core
   SOURCES endpoint_function.cc error.cc finite_difference.cc lagrange_interpolation.cc
-          multiphase_problem.cc nlp.cc parameters.cc
+          multiphase_problem.cc nlp.cc number_text.cc parameters.cc
           phase_setup.cc problem.cc problem_registry.cc sparse_assembly.cc trajectory.cc
           verification.cc
   PUBLIC Eigen3::Eigen Boost::boost)

@@ -7,6 +7,7 @@
 #include <iomanip>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/solve_report.h"
 
 namespace ocplab {
 namespace {
@@ -103,6 +104,7 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
       {"integrator", v.phases.empty() ? std::string() : v.phases.front().integrator},
       {"max_relative_state_error", Number(v.max_relative_state_error)},
       {"max_path_violation", Number(v.max_path_violation)},
+      {"max_interpolation_overshoot", Number(v.max_interpolation_overshoot)},
       {"max_boundary_violation", Number(v.max_boundary_violation)},
       {"max_event_violation", Number(v.max_event_violation)},
       {"worst", v.worst},
@@ -135,7 +137,10 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
         {"nlp", {{"variables", phase.variables}, {"constraints", phase.constraints}}},
         {"verification",
          {{"max_relative_state_error", Number(check.max_relative_state_error)},
+          {"state_errors", StateErrorsJson(check)},
+          {"complete", check.complete},
           {"max_path_violation", Number(check.max_path_violation)},
+          {"max_interpolation_overshoot", Number(check.max_interpolation_overshoot)},
           {"max_boundary_violation", Number(check.max_boundary_violation)},
           {"samples", check.samples}}},
         {"derived", Derived(phase.derived)}};
@@ -212,9 +217,8 @@ void PrintSummary(const MultiPhaseSolveResult& outcome, std::ostream& out) {
       << outcome.options().solve.solver->name() << "\n";
   out << "  status      " << solvers::ToString(result.status) << " after " << result.iterations
       << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
-  out << "  verdict     "
-      << (outcome.verdict().verified ? "verified" : "unverified: " + outcome.verdict().reason)
-      << " (tolerance " << outcome.verdict().tolerance << ")\n";
+  out << "  verdict     " << (outcome.verdict().verified ? "verified: " : "UNVERIFIED: ")
+      << outcome.verdict().reason << "\n";
   out << "  objective   " << outcome.objective();
   if (!outcome.objective_minimised()) {
     out << "   (not minimised: " << outcome.options().solve.solver->name()
@@ -323,6 +327,9 @@ void WriteOutputs(const MultiPhaseSolveResult& outcome, const std::string& direc
   }
   std::ofstream json(std::filesystem::path(directory) / "solution.json");
   json << ToJson(outcome).dump(2) << "\n";
+  csv.flush();
+  json.flush();
+  if (!csv || !json) throw OutputError("--out " + directory + ": writing the files failed");
 }
 
 }  // namespace ocplab

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/solve.h"
 #include "ocplab/solve/trajectory_guess.h"
 #include "ocplab/solvers/ceres_solver.h"
 
@@ -58,12 +59,13 @@ void MultiPhaseSolveOptions::Validate(const MultiPhaseProblem& problem) const {
   }
   for (int k = 0; k < count; ++k) {
     const transcriptions::PhaseTranscription phase = Phase(k);
-    phase.mesh.Validate(phase.transcription->minimum_degree());
+    phase.mesh.Validate(phase.transcription->minimum_degree(),
+                        phase.transcription->maximum_degree());
+    SolveOptions own = solve;
+    own.transcription = phase.transcription;
+    CheckMeshFits(problem.phase(k), own, phase.mesh);  // each phase's NLP block
   }
-  if (!(verification_tolerance > 0.0) || !std::isfinite(verification_tolerance)) {
-    throw InvalidInput("verification tolerance", FormatNumber(verification_tolerance),
-                       "a finite number > 0");
-  }
+  solve.verdict.Validate();
 }
 
 std::vector<double> MultiPhaseSolveResult::Jump(int j) const {
@@ -110,7 +112,9 @@ class MultiPhaseSolveRun {
       step.solver_iterations = result_.solver_result_.iterations;
       step.seconds = SecondsSince(start);
       result_.mesh_history_.push_back(step);
-      if (!solvers::IsSuccess(result_.solver_result_.status) || converged ||
+      const bool past_deadline =
+          options.solve.deadline && std::chrono::steady_clock::now() > *options.solve.deadline;
+      if (!solvers::IsSuccess(result_.solver_result_.status) || converged || past_deadline ||
           iteration >= refinement.max_iterations) {
         break;
       }
@@ -145,13 +149,28 @@ class MultiPhaseSolveRun {
 
     result_.warm_start_.reset();
     result_.times_.warm_start = 0.0;
-    if (options.solve.feasibility_warm_start) {
-      result_.warm_start_ =
-          solvers::CeresSolver().Solve(*result_.nlp_, options.solve.solver_options);
+    // The solver and the warm start share what is left of the deadline.
+    solvers::SolverOptions solver_options = options.solve.solver_options;
+    if (options.solve.deadline) {
+      const double remaining = std::chrono::duration<double>(
+                                   *options.solve.deadline - std::chrono::steady_clock::now())
+                                   .count();
+      solver_options.max_seconds = std::min(solver_options.max_seconds, remaining);
+    }
+    if (options.solve.feasibility_warm_start && solver_options.max_seconds > 0.0) {
+      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, solver_options);
       result_.nlp_->SetInitialPoint(result_.warm_start_->x);
       result_.times_.warm_start = result_.warm_start_->times.total;
+      solver_options.max_seconds -= result_.times_.warm_start;
     }
-    result_.solver_result_ = options.solve.solver->Solve(*result_.nlp_, options.solve.solver_options);
+    if (solver_options.max_seconds > 0.0) {
+      result_.solver_result_ = options.solve.solver->Solve(*result_.nlp_, solver_options);
+    } else {
+      result_.solver_result_ = {};
+      result_.solver_result_.status = solvers::SolverStatus::kTimeLimit;
+      result_.solver_result_.message = "the time limit passed before the solver finished";
+      result_.solver_result_.x = result_.nlp_->initial_point();
+    }
 
     const auto verify_start = std::chrono::steady_clock::now();
     const solvers::SolverResult& solved = result_.solver_result_;
@@ -170,37 +189,51 @@ class MultiPhaseSolveRun {
       phase.constraints = result_.nlp_->phase(k).num_constraints();
       result_.phases_.push_back(std::move(phase));
     }
-    result_.verification_ =
-        VerifyMultiPhase(problem, trajectories, result_.globals_, options.solve.verification);
+    VerificationOptions verification = options.solve.verification;
+    if (options.solve.deadline) verification.deadline = options.solve.deadline;
+    result_.verification_ = VerifyMultiPhase(problem, trajectories, result_.globals_, verification);
     result_.derived_.clear();
     if (problem.derived) result_.derived_ = problem.derived(trajectories, result_.globals_);
-    result_.verdict_ = Judge();
+    result_.verdict_ = JudgeMultiPhase(problem, result_.solver_result_.status,
+                                       result_.verification_, options.solve.verdict);
     result_.times_.verification = SecondsSince(verify_start);
-  }
-
-  MultiPhaseVerdict Judge() const {
-    const MultiPhaseSolveOptions& options = result_.options_;
-    const MultiPhaseVerification& v = result_.verification_;
-    MultiPhaseVerdict verdict;
-    verdict.tolerance = options.verification_tolerance;
-    const auto text = [](double value) { return FormatNumber(value); };
-    const std::string limit = " > " + text(verdict.tolerance);
-    if (!solvers::IsSuccess(result_.solver_result_.status)) {
-      verdict.reason = "the solver did not converge (" +
-                       std::string(solvers::ToString(result_.solver_result_.status)) + ")";
-    } else if (!(v.max_relative_state_error <= verdict.tolerance)) {
-      verdict.reason = "relative state error " + text(v.max_relative_state_error) + limit +
-                       " (" + v.worst + ")";
-    } else if (!(v.max_boundary_violation <= verdict.tolerance)) {
-      verdict.reason = "boundary, linkage or event violation " +
-                       text(v.max_boundary_violation) + limit;
-    }
-    verdict.verified = verdict.reason.empty();
-    return verdict;
   }
 
   MultiPhaseSolveResult result_;
 };
+
+Verdict JudgeMultiPhase(const MultiPhaseProblem& problem, solvers::SolverStatus status,
+                        const MultiPhaseVerification& verification,
+                        const VerdictOptions& options) {
+  // One report over all phases: every state named by its phase, every junction a state.
+  VerificationReport all;
+  all.max_relative_state_error = verification.max_relative_state_error;
+  all.max_path_violation = verification.max_path_violation;
+  all.max_boundary_violation = verification.max_boundary_violation;
+  double worst = -1.0;
+  for (size_t k = 0; k < verification.phases.size(); ++k) {
+    const VerificationReport& phase = verification.phases[k];
+    all.complete = all.complete && phase.complete;
+    if (!phase.complete) all.stopped_at = phase.stopped_at;
+    for (StateError error : phase.state_errors) {
+      error.name = problem.phase_name(static_cast<int>(k)) + "." + error.name;
+      all.state_errors.push_back(error);
+    }
+  }
+  for (const LinkageCheck& linkage : verification.linkages) {
+    StateError junction;
+    junction.name = "junction " + linkage.name;
+    junction.error = linkage.junction_error;
+    all.state_errors.push_back(junction);
+  }
+  for (size_t i = 0; i < all.state_errors.size(); ++i) {
+    if (all.state_errors[i].error > worst) {
+      worst = all.state_errors[i].error;
+      all.worst_state = static_cast<int>(i);
+    }
+  }
+  return JudgeSolution(status, all, options);
+}
 
 MultiPhaseSolveResult SolveMultiPhase(std::shared_ptr<const MultiPhaseProblem> problem,
                                       const MultiPhaseSolveOptions& options) {

@@ -12,11 +12,12 @@
 //   const ocplab::MultiPhaseSolveResult result = ocplab::SolveMultiPhase(problem, options);
 //   result.objective(); result.phases()[k].trajectory; result.verdict().verified;
 //
-// The verdict: `verified` when the solver succeeded and the largest relative state error
-// (phases and junctions), the phases' boundary violations and the linkages' and events'
-// violations (in their NLP row scaling) are all at most `verification_tolerance`; the path
-// violation on the dense grid between nodes (where an interpolated control may overshoot its
-// bounds) is reported, not judged.
+// The verdict is the single-phase one (solve/verdict.h, with `solve.verdict`'s tolerance and
+// acceptance) over all phases: `verified` when the solver converged, the largest relative
+// state error of every state of every phase and of every junction, the path violation at the
+// nodes of every phase, the phases' boundary violations and the linkages' and events'
+// violations (in their NLP row scaling) are all at most the tolerance, and every phase was
+// verified to its end; the interpolation overshoot between nodes is reported, not judged.
 #pragma once
 
 #include <memory>
@@ -29,6 +30,7 @@
 #include "ocplab/solve/mesh_refinement.h"
 #include "ocplab/solve/multiphase_verification.h"
 #include "ocplab/solve/solve_options.h"
+#include "ocplab/solve/verdict.h"
 #include "ocplab/solvers/solver.h"
 #include "ocplab/transcriptions/multiphase_program.h"
 
@@ -48,14 +50,12 @@ struct MultiPhaseSolveOptions {
   SolveOptions solve;
   /// Empty, or one entry per phase that overrides `solve`'s method and mesh.
   std::vector<PhaseSolveOptions> phases;
-  /// The verdict's tolerance (see the header comment); > 0.
-  double verification_tolerance = 1e-6;
 
   /// Phase k's method and first mesh.
   transcriptions::PhaseTranscription Phase(int k) const;
   /// Throws InvalidInput naming the first field that cannot be used: SolveOptions::Validate,
   /// `phases` with neither 0 nor problem.num_phases() entries, a mesh a phase's method
-  /// rejects, a tolerance out of range.
+  /// rejects, verdict options out of range.
   void Validate(const MultiPhaseProblem& problem) const;
 };
 
@@ -68,13 +68,6 @@ struct PhaseSolution {
   std::vector<DerivedValue> derived;
   std::vector<double> interval_errors;  ///< With refinement: the final estimates e_k.
   int variables = 0, constraints = 0;   ///< Its block of the NLP.
-};
-
-/// Pass or fail of the verification, with the reason.
-struct MultiPhaseVerdict {
-  bool verified = false;
-  std::string reason;  ///< Empty when verified.
-  double tolerance = 0.0;
 };
 
 /// One solve of the refinement loop.
@@ -116,7 +109,8 @@ class MultiPhaseSolveResult {
   /// The value of static parameter `s`.
   double Static(int s) const { return globals_[problem_->statics()[s]]; }
   const MultiPhaseVerification& verification() const { return verification_; }
-  const MultiPhaseVerdict& verdict() const { return verdict_; }
+  /// Whether the solution is verified over all phases (the header comment), and why.
+  const Verdict& verdict() const { return verdict_; }
   /// The problem's derived values (MultiPhaseProblem::derived), then each phase's.
   const std::vector<DerivedValue>& derived() const { return derived_; }
   const std::optional<solvers::SolverResult>& warm_start_result() const { return warm_start_; }
@@ -134,11 +128,15 @@ class MultiPhaseSolveResult {
   std::vector<PhaseSolution> phases_;
   std::vector<double> globals_;
   MultiPhaseVerification verification_;
-  MultiPhaseVerdict verdict_;
+  Verdict verdict_;
   std::vector<DerivedValue> derived_;
   MultiPhaseSolveTimes times_;
   std::vector<MultiPhaseMeshIteration> mesh_history_;
 };
+
+/// The verdict over all phases of `verification` for a solve that ended with `status`.
+Verdict JudgeMultiPhase(const MultiPhaseProblem& problem, solvers::SolverStatus status,
+                        const MultiPhaseVerification& verification, const VerdictOptions& options);
 
 /// Solves `problem` as `options` say.  Invalid options throw InvalidInput before any work; a
 /// solver failure is a status in the result, never an exception.

@@ -158,6 +158,8 @@ MultiPhaseVerification VerifyMultiPhase(const MultiPhaseProblem& problem,
     report.max_relative_state_error =
         std::max(report.max_relative_state_error, v.max_relative_state_error);
     report.max_path_violation = std::max(report.max_path_violation, v.max_path_violation);
+    report.max_interpolation_overshoot =
+        std::max(report.max_interpolation_overshoot, v.max_interpolation_overshoot);
     report.max_boundary_violation =
         std::max(report.max_boundary_violation, v.max_boundary_violation);
   }

@@ -43,7 +43,8 @@ struct MultiPhaseVerification {
   std::vector<LinkageCheck> linkages;
   double max_event_violation = 0.0;  ///< Events and parameter bindings (scaled rows).
   double max_relative_state_error = 0.0;
-  double max_path_violation = 0.0;
+  double max_path_violation = 0.0;  ///< At the nodes (VerificationReport).
+  double max_interpolation_overshoot = 0.0;  ///< On the dense grids, reported, not judged.
   double max_boundary_violation = 0.0;
   /// Name of the phase or linkage with the largest state error.
   std::string worst;

@@ -19,6 +19,10 @@
 // deps < 0 (c(u) <= 0 when deps > 0): the same minimiser, since f is convex with its
 // unconstrained minimum u = 0 outside that set, so the minimiser lies on its boundary c = 0;
 // it lets solvers without equality constraints (NLopt MMA) take the problem.
+// The impulse stated as a multi-phase optimal-control problem is ImpulseMultiPhase
+// (impulse_multiphase.h); this NLP stays for the reproduction's comparison of four solvers on
+// one small NLP (Ipopt, SLSQP, Ceres' least-squares mode, MMA through the inequality form),
+// which the multi-phase statement, with its coasts, cannot offer.
 #ifndef OCPLAB_PROBLEMS_FORMATION_IMPULSE_NLP_H_
 #define OCPLAB_PROBLEMS_FORMATION_IMPULSE_NLP_H_
 

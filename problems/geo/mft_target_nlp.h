@@ -11,6 +11,10 @@
 // f = |y - y0|^2, g_j = |y + d_j|^2 <= 1 (y0 = (i0 - c)/R, d_j = delta_j/R): both convex,
 // with exact gradient, Jacobian (2 (y + d_j)) and Hessian (2 sigma + 2 sum lambda_j) I.
 // The start is the track-back chord target y = -d_m/2.
+// The same problem stated as a multi-phase optimal-control problem is MftMultiPhase
+// (ns_targeting_multiphase.h), through which `reproduce geo-station-keeping` solves MFT; this
+// NLP stays as the planner's statement of a targeting problem (geo::MftSolver), the "mft"
+// strategy's direct solve and the oracle the multi-phase statement is tested against (1e-8).
 #ifndef OCPLAB_PROBLEMS_GEO_MFT_TARGET_NLP_H_
 #define OCPLAB_PROBLEMS_GEO_MFT_TARGET_NLP_H_
 

@@ -1,36 +1,17 @@
 // The `ocplab` command as a user runs it: JSON fields, exit codes, one-line errors.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ocplab/app/cli.h"
-#include "tests/support/program_cli.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Run Cli(const std::vector<std::string>& arguments) {
-  std::ostringstream out, err;
-  const int code = ocplab::test::RunProgram(arguments, out, err);
-  return {code, out.str(), err.str()};
-}
-
-/// A one-line error message that names every given word.
-void RequireOneLineError(const Run& run, const std::vector<std::string>& words) {
-  CHECK(run.code == ocplab::kExitBadInput);
-  CHECK(run.out.empty());
-  REQUIRE(!run.err.empty());
-  CHECK(run.err.find('\n') == run.err.size() - 1);
-  for (const auto& word : words) {
-    INFO(run.err);
-    CHECK(run.err.find(word) != std::string::npos);
-  }
-}
+using ocplab::test::Cli;
+using ocplab::test::RequireOneLineError;
+using Run = ocplab::test::CliRun;
 
 }  // namespace
 
@@ -39,10 +20,11 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
                        "60", "--json"});
   REQUIRE(run.code == 0);
   const auto json = nlohmann::json::parse(run.out);
-  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "objective",
-                            "reference", "iterations", "time_s", "nlp",
-                            "max_constraint_violation", "verification", "parameters",
-                            "derived"}) {
+  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "verdict",
+                            "objective", "reference", "iterations", "time_s", "nlp",
+                            "max_constraint_violation_scaled",
+                            "max_constraint_violation_problem_units", "verification",
+                            "parameters", "derived"}) {
     INFO(field);
     CHECK(json.contains(field));
   }
@@ -61,7 +43,17 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
   CHECK(json["nlp"]["variables"] == 121 * 3);
   CHECK(json["nlp"]["constraints"] == 60 * 2 * 2);
   CHECK(json["verification"]["max_relative_state_error"].get<double>() < 1e-5);
-  CHECK(json["max_constraint_violation"].get<double>() < 1e-8);
+  // Ipopt's bound relaxation, 1e-8 max(1, |l|), is the most the converged point may violate.
+  CHECK(json["max_constraint_violation_scaled"].get<double>() <= 1e-8 * 1.001);
+  CHECK(json["verdict"]["verified"] == true);
+  CHECK(json["verdict"]["tolerance"] == 1e-6);
+  const auto& errors = json["verification"]["state_errors"];
+  REQUIRE(errors.size() == 2);
+  CHECK(errors[0]["state"] == "x");
+  CHECK(errors[1]["state"] == "v");
+  CHECK(json["verification"].contains("max_interpolation_overshoot"));
+  CHECK(json["verification"]["propagated_final_state"]["v"].get<double>() ==
+        Approx(-1.0).margin(1e-5));
 }
 
 TEST_CASE("cli: --set changes a parameter and the reference follows it") {
@@ -102,7 +94,7 @@ TEST_CASE("cli: bad input gives a one-line error naming field and value, exit co
   RequireOneLineError(Cli({"solve", "lq-scalar", "--tol", "nan"}), {"tol", "nan"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--max-iter", "0"}), {"max-iter", "0"});
   RequireOneLineError(Cli({"frobnicate"}), {"command", "frobnicate", "solve"});
-  RequireOneLineError(Cli({}), {"subcommand"});
+  RequireOneLineError(Cli({}), {"command", "list, solve"});
 }
 
 TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a crash") {
@@ -113,18 +105,74 @@ TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a cr
   CHECK(json["iterations"] == 2);
 }
 
-TEST_CASE("cli: validate solves every reference problem beside its optimum") {
-  const Run run = Cli({"validate", "--nodes", "100", "--json"});
-  REQUIRE(run.code == 0);
+// Every reference problem but the four-phase launch, whose 400 Hermite-Simpson intervals at
+// --nodes 100 do not converge within minutes (tests/solve solve it on 20 per phase).
+const char* const kValidated =
+    "bryson-denham,brachistochrone,lq-scalar,orbit-raising,goddard,bryson-denham-3-phase,"
+    "two-impulse-transfer";
+
+TEST_CASE("cli: validate solves every reference problem beside its optimum, with its verdict") {
+  const Run run = Cli({"validate", "--nodes", "100", "--json", "--problems", kValidated});
+  // Goddard's interpolated bang-singular-bang thrust leaves its solution unverified: exit 3.
+  REQUIRE(run.code == ocplab::kExitUnverified);
   const auto rows = nlohmann::json::parse(run.out)["validation"];
-  REQUIRE(rows.size() == 5);
+  REQUIRE(rows.size() == 7);
   for (const auto& row : rows) {
     INFO(row["problem"]);
     CHECK(row["status"] == "converged");
     // Hermite-Simpson at 100 intervals: every reference to 1e-4 relative (Goddard's singular
     // arc and Bryson-Denham's junctions are the least accurate, about 1e-5).
     CHECK(row["reference"]["relative_error"].get<double>() < 1e-4);
+    CHECK(row["verdict"]["verified"] == (row["problem"] != "goddard"));
   }
+  const Run table = Cli({"validate", "--nodes", "100", "--problems", kValidated});
+  CHECK(table.out.find("| verdict |") != std::string::npos);
+  CHECK(table.out.find("| goddard | converged | unverified: state error") != std::string::npos);
+}
+
+TEST_CASE("cli: a multi-phase problem through list, solve, --out, validate and bench") {
+  const Run list = Cli({"list"});
+  CHECK(list.out.find("phase 1 boundary-arc: 2 states, 1 controls, from arc-1") !=
+        std::string::npos);
+  const std::string directory = "cli-test-multiphase-out";
+  std::filesystem::remove_all(directory);
+  const Run run = Cli({"solve", "bryson-denham-3-phase", "--transcription", "lgr,hermite-simpson,lgr",
+                       "--nodes", "4", "--tol", "1e-12", "--json", "--out", directory});
+  REQUIRE(run.code == 0);
+  const auto json = nlohmann::json::parse(run.out);
+  // 4/(9 l) = 4 (Bryson and Ho 1975), junctions at 3 l = 1/3 and 1 - 3 l = 2/3; cubic arcs are
+  // exact for LGR on 4 nodes and Hermite-Simpson; J is flat to second order in the junction
+  // times, which the stationarity tolerance 1e-12 pins to 1e-6.
+  CHECK(json["objective"].get<double>() == Approx(4.0).epsilon(1e-8));
+  CHECK(json["verdict"]["verified"] == true);
+  REQUIRE(json["phases"].size() == 3);
+  CHECK(json["phases"][0]["transcription"] == "lgr");
+  CHECK(json["phases"][1]["transcription"] == "hermite-simpson");
+  CHECK(json["phases"][0]["tf"].get<double>() == Approx(1.0 / 3.0).margin(1e-6));
+  CHECK(json["phases"][2]["t0"].get<double>() == Approx(2.0 / 3.0).margin(1e-6));
+  for (const auto& phase : json["phases"]) {
+    CHECK(phase["nodes"].get<int>() > 0);
+    CHECK(phase["verification"]["state_errors"].size() == 2);
+    CHECK(phase["verification"]["max_relative_state_error"].get<double>() < 1e-6);
+  }
+  std::ifstream csv(std::filesystem::path(directory) / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header.starts_with("phase,t,x,v,u"));
+  std::string row;
+  std::getline(csv, row);
+  CHECK(row.starts_with("arc-1,0,"));
+  std::filesystem::remove_all(directory);
+  RequireOneLineError(Cli({"solve", "bryson-denham-3-phase", "--transcription", "lgr,lgr"}),
+                      {"--transcription", "lgr,lgr", "3 separated by ','"});
+  const Run validate = Cli({"validate", "--problems", "bryson-denham-3-phase", "--nodes", "4",
+                            "--json"});
+  CHECK(validate.code == 0);
+  const Run bench = Cli({"bench", "bryson-denham-3-phase", "--nodes", "4", "--repeat", "1",
+                         "--json"});
+  REQUIRE(bench.code == 0);
+  CHECK(nlohmann::json::parse(bench.out)["rows"][0]["status"] == "converged");
+  RequireOneLineError(Cli({"validate", "--problems", "nope"}), {"problem", "nope"});
 }
 
 TEST_CASE("cli: bench keeps the single-problem form and rejects bad lists with exit code 2") {
@@ -160,4 +208,18 @@ TEST_CASE("cli: multiple-shooting options in the transcription name") {
   RequireOneLineError(Cli({"solve", "lq-scalar", "--transcription", "lgl:substeps=2"}),
                       {"lgl:substeps=2"});
   RequireOneLineError(Cli({"solve", "lq-scalar", "--warm-start", "ipopt"}), {"--warm-start"});
+}
+
+TEST_CASE("cli: reproduce prints progress lines on stderr with the elapsed time, --quiet none") {
+  const Run run = Cli({"reproduce", "formation-keeping", "--json"});
+  REQUIRE(run.code == ocplab::kExitSuccess);
+  CHECK(nlohmann::json::parse(run.out).at("paper") == "formation-keeping");
+  CHECK(run.err.find("] formation-keeping: start") != std::string::npos);
+  CHECK(run.err.find("] formation-keeping: done in ") != std::string::npos);
+  CHECK(run.err.rfind("[0.", 0) == 0);  // "[T s] ..." from the command's start
+  const Run quiet = Cli({"reproduce", "formation-keeping", "--json", "--quiet"});
+  REQUIRE(quiet.code == ocplab::kExitSuccess);
+  CHECK(quiet.err.empty());
+  const auto json = nlohmann::json::parse(quiet.out);
+  CHECK(json.at("counts").at("alternative") == 1);
 }

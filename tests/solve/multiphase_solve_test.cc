@@ -210,9 +210,10 @@ TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
 
 TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified") {
   // Benson (2005) / GPOPS-II: m(tf) = 7529.71 kg.  Measured: LGR 2 x 8 per phase 7529.7123 kg
-  // (3.0e-7, state error 5.4e-8, 221 iterations, about 2.4 s), Hermite-Simpson 20 per phase
-  // 7529.7149 kg (6.5e-7, state error 6.8e-7, 200 iterations, about 4 s): the longest test of
-  // the folder, kept because the launch is the multi-phase problem with stage separations.
+  // (3.0e-7, state error 5.4e-8, 292 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
+  // (6.5e-7, state error 6.8e-7, 145 iterations); the longest test of the folder (18 s on
+  // the shared machine under load), kept because the launch is the multi-phase problem with
+  // stage separations, checked with two transcriptions.
   const auto problem = Validation("launch-ascent");
   for (const auto& [method, nodes, segments] :
        {std::tuple{"lgr", 8, 2}, std::tuple{"hermite-simpson", 20, 1}}) {
@@ -292,7 +293,7 @@ TEST_CASE("multiphase_solve: bad options are refused before any work") {
   options = Options("hermite-simpson", 4, 2);
   CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // --segments 2, local
   options = Options("hermite-simpson", 4);
-  options.verification_tolerance = 0.0;
+  options.solve.verdict.tolerance = 0.0;
   CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);
   CHECK_THROWS_AS(SolveMultiPhase(nullptr, Options("hermite-simpson", 4)), InvalidInput);
 }
