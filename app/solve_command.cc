@@ -173,10 +173,8 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
       std::_Exit(kExitSolverFailure);
     });
   }
-  if (phases) {
-    multiphase.solve.deadline = options.deadline;
-    multiphase.solve.solver_options = solver;
-    const MultiPhaseSolveResult outcome = SolveMultiPhase(std::move(phases), multiphase);
+  // The outputs of either kind of solve.
+  const auto finish = [&](const auto& outcome) {
     if (watchdog) watchdog->Disarm();
     if (out_directory) WriteOutputs(outcome, *out_directory);
     if (json) {
@@ -185,16 +183,13 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
       PrintSummary(outcome, out);
     }
     return ExitCodeOf(outcome.verdict());
+  };
+  if (phases) {
+    multiphase.solve.deadline = options.deadline;
+    multiphase.solve.solver_options = solver;
+    return finish(SolveMultiPhase(std::move(phases), multiphase));
   }
-  const SolveResult outcome = Solve(std::move(problem), options);
-  if (watchdog) watchdog->Disarm();
-  if (out_directory) WriteOutputs(outcome, *out_directory);
-  if (json) {
-    out << ToJson(outcome).dump(2) << "\n";
-  } else {
-    PrintSummary(outcome, out);
-  }
-  return ExitCodeOf(outcome.verdict());
+  return finish(Solve(std::move(problem), options));
 }
 
 }  // namespace ocplab::cli
