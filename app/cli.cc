@@ -9,6 +9,7 @@
 
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
+#include "ocplab/app/multiphase_command.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/reproduce_command.h"
 #include "ocplab/app/solve_command.h"
@@ -69,6 +70,7 @@ void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
           << (spec.is_choice() ? spec.default_choice : FormatNumber(spec.default_value)) << "  ("
           << spec.AllowedText() << ")  " << spec.description << "\n";
     }
+    if (entry.multiphase()) PrintPhases(entry, out);
   }
   out << "transcriptions:\n";
   for (const auto& transcription : transcriptions::AllTranscriptions()) {

@@ -8,10 +8,12 @@
 #include <optional>
 
 #include "ocplab/app/exit_codes.h"
+#include "ocplab/app/multiphase_command.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/app/time_limit.h"
 #include "ocplab/core/error.h"
+#include "ocplab/solve/multiphase_report.h"
 #include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
@@ -62,7 +64,10 @@ CommandSpec SolveCommandSpec() {
       "solve",
       "transcribe and solve a problem, verify the solution and judge it",
       {{"problem", "problem name (see `ocplab list`)"}},
-      {{"--transcription", "NAME", "transcription, e.g. lgr or multiple-shooting:substeps=4", false,
+      {{"--transcription", "NAME",
+        "transcription, e.g. lgr or multiple-shooting:substeps=4 (a multi-phase problem: one, "
+        "or one per phase separated by ',')",
+        false,
         "hermite-simpson"},
        {"--nodes", "N", NodeRangesText(), false, "100"},
        {"--segments", "K",
@@ -102,8 +107,11 @@ CommandSpec SolveCommandSpec() {
 
 SolveOptions ReadSolveOptions(const ParsedArguments& arguments) {
   const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
+  // A multi-phase problem takes one method, or one per phase (the first sets the mesh checks).
+  const std::vector<std::string> methods =
+      entry.multiphase() ? PhaseMethods(specification) : std::vector<std::string>{specification};
   SolveOptions options;
-  options.transcription = transcriptions::MakeTranscription(specification);
+  options.transcription = transcriptions::MakeTranscription(methods.front());
   const transcriptions::Transcription& transcription = *options.transcription;
   options.nodes = NodesOption(arguments, "--nodes", 100, transcription);
   options.segments = SegmentsOption(arguments, 1, transcription);
@@ -146,8 +154,16 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
 
-  std::shared_ptr<const Problem> problem = entry.Make(arguments.Values("--set"));
-  CheckNlpFits(*problem, options);  // every remaining check, before any allocation
+  std::shared_ptr<const Problem> problem;
+  std::shared_ptr<const MultiPhaseProblem> phases;
+  MultiPhaseSolveOptions multiphase;
+  if (entry.multiphase()) {
+    phases = entry.MakeMultiPhase(arguments.Values("--set"));
+    multiphase = MultiPhaseOptions(*phases, methods, options);  // every remaining check
+  } else {
+    problem = entry.Make(arguments.Values("--set"));
+    CheckNlpFits(*problem, options);  // every remaining check, before any allocation
+  }
   if (out_directory) PrepareOutputDirectory("--out", *out_directory);
 
   // Every solve of the command shares the limit; the watchdog covers what cannot stop.
@@ -172,15 +188,23 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
       std::_Exit(kExitSolverFailure);
     });
   }
-  const SolveResult outcome = Solve(std::move(problem), options);
-  if (watchdog) watchdog->Disarm();
-  if (out_directory) WriteOutputs(outcome, *out_directory);
-  if (json) {
-    out << ToJson(outcome).dump(2) << "\n";
-  } else {
-    PrintSummary(outcome, out);
+  // The outputs of either kind of solve.
+  const auto finish = [&](const auto& outcome) {
+    if (watchdog) watchdog->Disarm();
+    if (out_directory) WriteOutputs(outcome, *out_directory);
+    if (json) {
+      out << ToJson(outcome).dump(2) << "\n";
+    } else {
+      PrintSummary(outcome, out);
+    }
+    return ExitCodeOf(outcome.verdict());
+  };
+  if (phases) {
+    multiphase.solve.deadline = options.deadline;
+    multiphase.solve.solver_options = solver;
+    return finish(SolveMultiPhase(std::move(phases), multiphase));
   }
-  return ExitCodeOf(outcome.verdict());
+  return finish(Solve(std::move(problem), options));
 }
 
 }  // namespace ocplab::cli

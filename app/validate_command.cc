@@ -1,5 +1,6 @@
 #include "ocplab/app/validate_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,9 +9,11 @@
 #include <sstream>
 
 #include "ocplab/app/exit_codes.h"
+#include "ocplab/app/multiphase_command.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/core/error.h"
+#include "ocplab/solve/multiphase_report.h"
 #include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
@@ -37,7 +40,11 @@ CommandSpec ValidateCommandSpec() {
   return {"validate",
           "solve every problem with a known optimum, beside it, with the verdict",
           {},
-          {{"--transcription", "NAME", "transcription", false, "hermite-simpson"},
+          {{"--problems", "A,B",
+            "only these problems with a reference (default: every one, multi-phase problems "
+            "with the method and mesh size in every phase)",
+            false, "all"},
+           {"--transcription", "NAME", "transcription", false, "hermite-simpson"},
            {"--nodes", "N", NodeRangesText(), false, "100"},
            {"--segments", "K", "intervals of lgl and lgr", false, "1"},
            {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
@@ -58,13 +65,38 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
   options.Validate();
-  // Only the problems with a reference, each built with its defaults, checked before solving.
-  std::vector<std::pair<std::string, std::shared_ptr<const Problem>>> problems;
+  // Only the problems with a reference, each built with its defaults, checked before solving;
+  // a multi-phase problem with the method and mesh size in every phase.
+  struct Entry {
+    std::string name;
+    std::shared_ptr<const Problem> problem;
+    std::shared_ptr<const MultiPhaseProblem> phases;
+    MultiPhaseSolveOptions multiphase;
+  };
+  const std::vector<std::string> selected = NameListOption(arguments, "--problems", {});
+  for (const std::string& name : selected) registry.Find(name);  // unknown names refused
+  std::vector<Entry> problems;
   for (const auto& entry : registry.entries()) {
+    if (!selected.empty() && std::find(selected.begin(), selected.end(), entry.name) == selected.end()) {
+      continue;
+    }
+    if (entry.multiphase()) {
+      std::shared_ptr<const MultiPhaseProblem> phases = entry.MakeMultiPhase();
+      if (!phases->reference && !selected.empty()) {
+        throw InvalidInput("--problems", entry.name, "problems with a reference");
+      }
+      if (!phases->reference) continue;
+      MultiPhaseSolveOptions multiphase = MultiPhaseOptions(*phases, {specification}, options);
+      problems.push_back({entry.name, nullptr, std::move(phases), std::move(multiphase)});
+      continue;
+    }
     std::shared_ptr<const Problem> problem = entry.Make();
+    if (!problem->setup().reference && !selected.empty()) {
+      throw InvalidInput("--problems", entry.name, "problems with a reference");
+    }
     if (!problem->setup().reference) continue;  // nothing to validate against
     CheckNlpFits(*problem, options);
-    problems.emplace_back(entry.name, std::move(problem));
+    problems.push_back({entry.name, std::move(problem), nullptr, {}});
   }
   if (out_directory) PrepareOutputDirectory("--out", *out_directory);
 
@@ -76,25 +108,42 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
            "state error | time (s) | reference source |\n"
            "|---|---|---|---|---|---|---|---|---|\n";
   int code = kExitSuccess;
-  for (auto& [name, problem] : problems) {
-    const SolveResult outcome = Solve(problem, options);
-    const nlohmann::json row = ToJson(outcome);
-    rows.push_back(row);
-    code = WorseExitCode(code, ExitCodeOf(outcome.verdict()));
-    if (out_directory) {
-      WriteOutputs(outcome, (std::filesystem::path(*out_directory) / name).string());
+  for (Entry& entry : problems) {
+    const std::string& name = entry.name;
+    nlohmann::json row;
+    Verdict verdict;
+    double objective = NAN, state_error = NAN;
+    Reference reference;
+    const std::string directory =
+        out_directory ? (std::filesystem::path(*out_directory) / name).string() : std::string();
+    if (entry.phases) {
+      entry.multiphase.solve.solver_options.progress = options.solver_options.progress;
+      const MultiPhaseSolveResult outcome = SolveMultiPhase(entry.phases, entry.multiphase);
+      row = ToJson(outcome);
+      if (out_directory) WriteOutputs(outcome, directory);
+      verdict = outcome.verdict();
+      objective = outcome.objective();
+      state_error = outcome.verification().max_relative_state_error;
+      reference = *outcome.problem().reference;
+    } else {
+      const SolveResult outcome = Solve(entry.problem, options);
+      row = ToJson(outcome);
+      if (out_directory) WriteOutputs(outcome, directory);
+      verdict = outcome.verdict();
+      objective = outcome.objective();
+      state_error = outcome.verification().max_relative_state_error;
+      reference = *outcome.problem().setup().reference;
     }
-    const Reference& reference = *outcome.problem().setup().reference;
+    rows.push_back(row);
+    code = WorseExitCode(code, ExitCodeOf(verdict));
     const nlohmann::json& relative =
         row["reference"].is_object() ? row["reference"]["relative_error"] : nlohmann::json(nullptr);
-    const Verdict& verdict = outcome.verdict();
     table << "| " << name << " | " << row["status"].get<std::string>() << " | "
           << (verdict.verified ? "verified" : "unverified: " + verdict.reason) << " | "
-          << Cell(outcome.objective(), false, 10) << " | " << Cell(reference.objective, false, 10)
-          << " | " << Cell(relative.is_number() ? relative.get<double>() : NAN, true, 2) << " | "
-          << Cell(outcome.verification().max_relative_state_error, true, 2) << " | "
-          << Cell(row["time_s"]["total"].get<double>(), false, 3) << " | " << reference.source
-          << " |\n";
+          << Cell(objective, false, 10) << " | " << Cell(reference.objective, false, 10) << " | "
+          << Cell(relative.is_number() ? relative.get<double>() : NAN, true, 2) << " | "
+          << Cell(state_error, true, 2) << " | " << Cell(row["time_s"]["total"].get<double>(), false, 3)
+          << " | " << reference.source << " |\n";
   }
   const nlohmann::json all = {{"validation", rows}};
   if (json) {

@@ -12,8 +12,9 @@
 #include <string>
 
 #include "ocplab/core/error.h"
-#include "ocplab/solvers/ceres_solver.h"
 #include "ocplab/solve/solver_defaults.h"
+#include "ocplab/solve/trajectory_guess.h"
+#include "ocplab/solvers/ceres_solver.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
 
@@ -23,23 +24,6 @@ namespace {
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-
-}  // namespace
-
-InitialGuess GuessFrom(const Trajectory& previous) {
-  auto trajectory = std::make_shared<const Trajectory>(previous);
-  InitialGuess guess;
-  guess.t0 = previous.t0;
-  guess.tf = previous.tf;
-  guess.parameters = previous.parameters;
-  guess.at = [trajectory](double t, std::span<double> x, std::span<double> u) {
-    trajectory->State(t, x);
-    trajectory->Control(t, u);
-  };
-  return guess;
-}
-
-namespace {
 
 /// Physical memory, or the address-space limit of the process when lower [bytes].
 double AvailableMemoryBytes() {
@@ -102,9 +86,6 @@ void SolveOptions::Validate() const {
   }
 }
 
-namespace {
-
-/// Refuses `mesh` when its NLP would not fit in memory, by its size estimate.
 void CheckMeshFits(const Problem& problem, const SolveOptions& options,
                    const transcriptions::Mesh& mesh) {
   const transcriptions::NlpSizeEstimate size =
@@ -124,8 +105,6 @@ void CheckMeshFits(const Problem& problem, const SolveOptions& options,
                            " GB of memory; this one would have " + size.Describe());
   }
 }
-
-}  // namespace
 
 void CheckNlpFits(const Problem& problem, const SolveOptions& options) {
   options.Validate();

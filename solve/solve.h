@@ -19,6 +19,7 @@
 #include "ocplab/core/problem.h"
 #include "ocplab/solve/solve_options.h"
 #include "ocplab/solve/solve_result.h"
+#include "ocplab/solve/trajectory_guess.h"
 
 namespace ocplab {
 
@@ -32,13 +33,14 @@ namespace ocplab {
 /// (SolveResult::refinement_note() says which was kept and why the loop ended).
 SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options = {});
 
-/// A guess that follows `trajectory` (its states and controls as its interpolation gives
-/// them, its times and parameters): the warm start from a previous solution.
-InitialGuess GuessFrom(const Trajectory& trajectory);
 /// Throws InvalidInput (field "mesh", with the estimate) when the NLP of the first mesh of
 /// `options` would not fit in options.memory_limit_bytes (transcriptions/nlp_size.h), before
 /// anything is allocated; Solve checks every mesh of its loop the same way.
 void CheckNlpFits(const Problem& problem, const SolveOptions& options);
+
+/// The same check for `mesh` with options.transcription (a multi-phase solve checks each phase's).
+void CheckMeshFits(const Problem& problem, const SolveOptions& options,
+                   const transcriptions::Mesh& mesh);
 
 /// The problem of model M (automatic differentiation, core/autodiff_problem.h) under `name`,
 /// with `values` reported as its parameters.

@@ -18,6 +18,18 @@ nlohmann::json Number(double value) {
 
 }  // namespace
 
+nlohmann::json StateErrorsJson(const VerificationReport& report) {
+  nlohmann::json state_errors = nlohmann::json::array();
+  for (const StateError& e : report.state_errors) {
+    state_errors.push_back({{"state", e.name},
+                            {"error", Number(e.error)},
+                            {"absolute_error", Number(e.absolute_error)},
+                            {"time", Number(e.time)},
+                            {"scale", Number(e.scale)}});
+  }
+  return state_errors;
+}
+
 nlohmann::json ToJson(const SolveResult& outcome) {
   const solvers::SolverResult& result = outcome.solver_result();
   const PhaseSetup& setup = outcome.problem().setup();
@@ -79,14 +91,7 @@ nlohmann::json ToJson(const SolveResult& outcome) {
   json["max_constraint_violation_scaled"] = Number(result.max_constraint_violation);
   json["max_constraint_violation_problem_units"] = Number(outcome.max_violation_problem_units());
   const VerificationReport& v = outcome.verification();
-  nlohmann::json state_errors = nlohmann::json::array();
-  for (const StateError& e : v.state_errors) {
-    state_errors.push_back({{"state", e.name},
-                            {"error", Number(e.error)},
-                            {"absolute_error", Number(e.absolute_error)},
-                            {"time", Number(e.time)},
-                            {"scale", Number(e.scale)}});
-  }
+  const nlohmann::json state_errors = StateErrorsJson(v);
   nlohmann::json propagated = nlohmann::json::object();
   for (size_t i = 0; i < v.propagated_final_state.size() && i < setup.state_names.size(); ++i) {
     propagated[setup.state_names[i]] = Number(v.propagated_final_state[i]);

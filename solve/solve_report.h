@@ -10,6 +10,10 @@
 
 namespace ocplab {
 
+/// The per-state errors of `report` as the JSON array of "verification.state_errors": state,
+/// error, absolute_error, time, scale.
+nlohmann::json StateErrorsJson(const VerificationReport& report);
+
 /// problem, transcription, solver, nodes, status, message, verdict, objective, reference,
 /// iterations (every solve's), time_s, nlp, max_constraint_violation_scaled and
 /// _problem_units, verification (with state_errors), parameters, derived; with refinement

@@ -55,6 +55,7 @@ class CollocationProgram final : public TranscribedNlp {
   const Eigen::VectorXd& constraint_scales() const override { return constraint_scale_; }
 
   const CollocationScheme& scheme() const { return scheme_; }
+  const VariableLayout& layout() const override { return layout_; }
 
  private:
   class Workspace;

@@ -98,6 +98,7 @@ class MultipleShootingProgram final : public TranscribedNlp {
   const Eigen::VectorXd& constraint_scales() const override { return constraint_scale_; }
 
   int intervals() const { return static_cast<int>(tau_.size()) - 1; }
+  const VariableLayout& layout() const override { return layout_; }
   const MultipleShootingOptions& options() const { return options_; }
 
  private:

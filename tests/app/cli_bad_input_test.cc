@@ -170,11 +170,16 @@ TEST_CASE("valid input: internal trouble is a status, and --json is still one ob
   // These died with nlohmann::json type errors or printed no JSON.
   for (const char* solver : {"ceres-feasibility", "ceres", "nlopt-mma"}) {
     INFO(solver);
-    const CliRun run = Cli({"validate", "--nodes", "5", "--solver", solver, "--json"});
+    // The five single-phase problems and one multi-phase problem: Ceres' feasibility mode
+    // takes its 3000 iterations on the launch.
+    const char* problems =
+        "bryson-denham,brachistochrone,lq-scalar,orbit-raising,goddard,bryson-denham-3-phase";
+    const CliRun run =
+        Cli({"validate", "--nodes", "5", "--solver", solver, "--json", "--problems", problems});
     CHECK((run.code == kExitSolverFailure || run.code == kExitUnverified));
     const auto rows = nlohmann::json::parse(run.out).at("validation");
-    CHECK(rows.size() == 5);
-    const CliRun table = Cli({"validate", "--nodes", "5", "--solver", solver});
+    CHECK(rows.size() == 6);
+    const CliRun table = Cli({"validate", "--nodes", "5", "--solver", solver, "--problems", problems});
     CHECK(table.out.find("| goddard |") != std::string::npos);
   }
   const CliRun refused = Cli({"solve", "brachistochrone", "--transcription", "lgl", "--nodes", "3",

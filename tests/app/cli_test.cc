@@ -1,6 +1,8 @@
 // The `ocplab` command as a user runs it: JSON fields, exit codes, one-line errors.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "ocplab/app/cli.h"
@@ -104,12 +106,18 @@ TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a cr
   CHECK(json["iterations"] == 2);
 }
 
+// Every reference problem but the four-phase launch, whose 400 Hermite-Simpson intervals at
+// --nodes 100 do not converge within minutes (tests/solve solve it on 20 per phase).
+const char* const kValidated =
+    "bryson-denham,brachistochrone,lq-scalar,orbit-raising,goddard,bryson-denham-3-phase,"
+    "two-impulse-transfer";
+
 TEST_CASE("cli: validate solves every reference problem beside its optimum, with its verdict") {
-  const Run run = Cli({"validate", "--nodes", "100", "--json"});
+  const Run run = Cli({"validate", "--nodes", "100", "--json", "--problems", kValidated});
   // Goddard's interpolated bang-singular-bang thrust leaves its solution unverified: exit 3.
   REQUIRE(run.code == ocplab::kExitUnverified);
   const auto rows = nlohmann::json::parse(run.out)["validation"];
-  REQUIRE(rows.size() == 5);
+  REQUIRE(rows.size() == 7);
   for (const auto& row : rows) {
     INFO(row["problem"]);
     CHECK(row["status"] == "converged");
@@ -118,9 +126,54 @@ TEST_CASE("cli: validate solves every reference problem beside its optimum, with
     CHECK(row["reference"]["relative_error"].get<double>() < 1e-4);
     CHECK(row["verdict"]["verified"] == (row["problem"] != "goddard"));
   }
-  const Run table = Cli({"validate", "--nodes", "100"});
+  const Run table = Cli({"validate", "--nodes", "100", "--problems", kValidated});
   CHECK(table.out.find("| verdict |") != std::string::npos);
   CHECK(table.out.find("| goddard | converged | unverified: state error") != std::string::npos);
+}
+
+TEST_CASE("cli: a multi-phase problem through list, solve, --out, validate and bench") {
+  const Run list = Cli({"list"});
+  CHECK(list.out.find("phase 1 boundary-arc: 2 states, 1 controls, from arc-1") !=
+        std::string::npos);
+  const std::string directory = "cli-test-multiphase-out";
+  std::filesystem::remove_all(directory);
+  const Run run = Cli({"solve", "bryson-denham-3-phase", "--transcription", "lgr,hermite-simpson,lgr",
+                       "--nodes", "4", "--tol", "1e-12", "--json", "--out", directory});
+  REQUIRE(run.code == 0);
+  const auto json = nlohmann::json::parse(run.out);
+  // 4/(9 l) = 4 (Bryson and Ho 1975), junctions at 3 l = 1/3 and 1 - 3 l = 2/3; cubic arcs are
+  // exact for LGR on 4 nodes and Hermite-Simpson; J is flat to second order in the junction
+  // times, which the stationarity tolerance 1e-12 pins to 1e-6.
+  CHECK(json["objective"].get<double>() == Approx(4.0).epsilon(1e-8));
+  CHECK(json["verdict"]["verified"] == true);
+  REQUIRE(json["phases"].size() == 3);
+  CHECK(json["phases"][0]["transcription"] == "lgr");
+  CHECK(json["phases"][1]["transcription"] == "hermite-simpson");
+  CHECK(json["phases"][0]["tf"].get<double>() == Approx(1.0 / 3.0).margin(1e-6));
+  CHECK(json["phases"][2]["t0"].get<double>() == Approx(2.0 / 3.0).margin(1e-6));
+  for (const auto& phase : json["phases"]) {
+    CHECK(phase["nodes"].get<int>() > 0);
+    CHECK(phase["verification"]["state_errors"].size() == 2);
+    CHECK(phase["verification"]["max_relative_state_error"].get<double>() < 1e-6);
+  }
+  std::ifstream csv(std::filesystem::path(directory) / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header.starts_with("phase,t,x,v,u"));
+  std::string row;
+  std::getline(csv, row);
+  CHECK(row.starts_with("arc-1,0,"));
+  std::filesystem::remove_all(directory);
+  RequireOneLineError(Cli({"solve", "bryson-denham-3-phase", "--transcription", "lgr,lgr"}),
+                      {"--transcription", "lgr,lgr", "3 separated by ','"});
+  const Run validate = Cli({"validate", "--problems", "bryson-denham-3-phase", "--nodes", "4",
+                            "--json"});
+  CHECK(validate.code == 0);
+  const Run bench = Cli({"bench", "bryson-denham-3-phase", "--nodes", "4", "--repeat", "1",
+                         "--json"});
+  REQUIRE(bench.code == 0);
+  CHECK(nlohmann::json::parse(bench.out)["rows"][0]["status"] == "converged");
+  RequireOneLineError(Cli({"validate", "--problems", "nope"}), {"problem", "nope"});
 }
 
 TEST_CASE("cli: bench keeps the single-problem form and rejects bad lists with exit code 2") {

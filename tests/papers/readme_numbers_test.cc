@@ -57,9 +57,13 @@ void CheckPrinted(double ours, const std::string& text) {
 }
 
 TEST_CASE("README: the validation table is what `ocplab validate` measures") {
-  const CliRun run = Cli({"validate", "--json", "--quiet"});
+  // The table's problems: every reference problem but the launch and formation-impulse (the
+  // README says why).
+  const CliRun run = Cli({"validate", "--json", "--quiet", "--problems",
+                          "bryson-denham,brachistochrone,lq-scalar,orbit-raising,goddard,"
+                          "bryson-denham-3-phase,two-impulse-transfer"});
   const nlohmann::json rows = nlohmann::json::parse(run.out).at("validation");
-  REQUIRE(rows.size() == 5);
+  REQUIRE(rows.size() == 7);
   for (const auto& row : rows) {
     const std::string name = row["problem"];
     INFO(name);
