@@ -106,12 +106,13 @@ CommandSpec SolveCommandSpec() {
 }
 
 SolveOptions ReadSolveOptions(const ParsedArguments& arguments) {
-  const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
-  // A multi-phase problem takes one method, or one per phase (the first sets the mesh checks).
-  const std::vector<std::string> methods =
-      entry.multiphase() ? PhaseMethods(specification) : std::vector<std::string>{specification};
+  return ReadSolveOptions(arguments,
+                          arguments.Value("--transcription").value_or("hermite-simpson"));
+}
+
+SolveOptions ReadSolveOptions(const ParsedArguments& arguments, const std::string& method) {
   SolveOptions options;
-  options.transcription = transcriptions::MakeTranscription(methods.front());
+  options.transcription = transcriptions::MakeTranscription(method);
   const transcriptions::Transcription& transcription = *options.transcription;
   options.nodes = NodesOption(arguments, "--nodes", 100, transcription);
   options.segments = SegmentsOption(arguments, 1, transcription);
@@ -147,9 +148,12 @@ SolveOptions ReadSolveOptions(const ParsedArguments& arguments) {
 int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
                     std::ostream& out, std::ostream& err, const CommandContext& context) {
   const ProblemEntry& entry = registry.Find(arguments.positionals().front());
-  SolveOptions options = ReadSolveOptions(arguments);
-  solvers::SolverOptions& solver = options.solver_options;
   const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
+  // A multi-phase problem takes one method, or one per phase (the first sets the mesh checks).
+  const std::vector<std::string> methods =
+      entry.multiphase() ? PhaseMethods(specification) : std::vector<std::string>{specification};
+  SolveOptions options = ReadSolveOptions(arguments, methods.front());
+  solvers::SolverOptions& solver = options.solver_options;
   const std::string solver_name = arguments.Value("--solver").value_or("ipopt");
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");

@@ -21,6 +21,9 @@ CommandSpec SolveCommandSpec();
 /// first option that cannot be used.  The Python module reads its keywords through it.
 SolveOptions ReadSolveOptions(const ParsedArguments& arguments);
 
+/// The same with `method` as the transcription (a multi-phase problem's first phase method).
+SolveOptions ReadSolveOptions(const ParsedArguments& arguments, const std::string& method);
+
 /// Runs `solve`; returns the exit code (app/exit_codes.h); throws InvalidInput for bad input.
 int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
                     std::ostream& out, std::ostream& err, const CommandContext& context);
