@@ -3,12 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ocplab/core/autodiff_problem.h"
+#include "ocplab/core/multiphase_problem.h"
 #include "tests/support/registered_problems.h"
 
 namespace ocplab {
@@ -136,9 +139,21 @@ TEST_CASE("Every registered problem's derivatives vanish outside its traced patt
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const ProblemRegistry registry = test::AllProblems();
+  // A multi-phase problem's phases are problems of their own, each with its patterns.
+  std::vector<std::pair<std::string, std::shared_ptr<const Problem>>> problems;
   for (const auto& entry : registry.entries()) {
-    CAPTURE(entry.name);
-    const std::shared_ptr<const Problem> problem = entry.Make();
+    if (!entry.multiphase()) {
+      problems.emplace_back(entry.name, entry.Make());
+      continue;
+    }
+    const std::shared_ptr<const MultiPhaseProblem> phases = entry.MakeMultiPhase();
+    for (int k = 0; k < phases->num_phases(); ++k) {
+      problems.emplace_back(entry.name + " phase " + std::to_string(k),
+                            std::shared_ptr<const Problem>(phases, &phases->phase(k)));
+    }
+  }
+  for (const auto& [name, problem] : problems) {
+    CAPTURE(name);
     const DerivativePattern& point = problem->point_pattern();
     const DerivativePattern& boundary = problem->boundary_pattern();
     const int n = problem->point_size(), m = problem->point_outputs();
