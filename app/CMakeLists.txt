@@ -2,7 +2,7 @@
 # `ocplab` program adds the papers' problems and reproductions to it.
 ocplab_library(cli
   SOURCES arguments.cc cli.cc option_values.cc progress.cc reproduce_command.cc
-          solve_command.cc time_limit.cc validate_command.cc
+          solve_command.cc sweep_command.cc time_limit.cc validate_command.cc
   PUBLIC ocplab::bench ocplab::problems Threads::Threads)
 ocplab_install_headers()
 

@@ -12,6 +12,7 @@
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/reproduce_command.h"
 #include "ocplab/app/solve_command.h"
+#include "ocplab/app/sweep_command.h"
 #include "ocplab/app/validate_command.h"
 #include "ocplab/benchmarks/bench_matrix.h"
 #include "ocplab/core/error.h"
@@ -183,7 +184,8 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
   context.owns_process = owns_process;
   const std::vector<CommandSpec> commands = {ListCommandSpec(), SolveCommandSpec(),
                                              ValidateCommandSpec(), BenchCommandSpec(),
-                                             ReproduceCommandSpec(catalogue.papers)};
+                                             ReproduceCommandSpec(catalogue.papers),
+                                             SweepCommandSpec()};
   bool json = false;
   int code = kExitSuccess;
   try {
@@ -214,6 +216,8 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
           code = RunSolveCommand(catalogue.problems, parsed, out, err, context);
         } else if (command->name == "validate") {
           code = RunValidateCommand(catalogue.problems, parsed, out, err, context);
+        } else if (command->name == "sweep") {
+          code = RunSweepCommand(catalogue.problems, parsed, out, err, context);
         } else if (command->name == "bench") {
           code = RunBenchCommand(catalogue, parsed, out, err, context);
         } else {

@@ -77,14 +77,18 @@ SweepRow SweepCase(const ProblemRegistry& registry, const SweepRequest& request,
   return row;
 }
 
-std::vector<SweepRow> Sweep(const SweepRequest& request, const ProblemRegistry& registry,
-                            std::ostream* progress) {
-  request.Validate(registry);
-  const std::vector<std::vector<std::string>> cases = request.Cases();
-  for (const auto& assignments : cases) {  // every mesh fits before the first solve
+void CheckSweepFits(const ProblemRegistry& registry, const SweepRequest& request) {
+  for (const auto& assignments : request.Cases()) {
     CheckNlpFits(*registry.Find(request.problem).Make(AllAssignments(request, assignments)),
                  request.options);
   }
+}
+
+std::vector<SweepRow> Sweep(const SweepRequest& request, const ProblemRegistry& registry,
+                            std::ostream* progress) {
+  request.Validate(registry);
+  CheckSweepFits(registry, request);  // every mesh fits before the first solve
+  const std::vector<std::vector<std::string>> cases = request.Cases();
   std::vector<SweepRow> rows;
   for (const auto& assignments : cases) {
     rows.push_back(SweepCase(registry, request, assignments));

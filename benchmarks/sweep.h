@@ -49,6 +49,10 @@ using SweepRow = nlohmann::json;
 SweepRow SweepCase(const ProblemRegistry& registry, const SweepRequest& request,
                    const std::vector<std::string>& assignments);
 
+/// Throws InvalidInput when the NLP of some case of a validated request would not fit
+/// (CheckNlpFits), before any solve.
+void CheckSweepFits(const ProblemRegistry& registry, const SweepRequest& request);
+
 /// Validates the request, then solves every case in order; one progress line per case on
 /// `progress` when not null.  A failed solve is a row with its status, never an exception.
 std::vector<SweepRow> Sweep(const SweepRequest& request, const ProblemRegistry& registry,

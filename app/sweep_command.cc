@@ -1,0 +1,416 @@
+#include "ocplab/app/sweep_command.h"
+
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "ocplab/app/exit_codes.h"
+#include "ocplab/app/option_values.h"
+#include "ocplab/app/progress.h"
+#include "ocplab/app/solve_command.h"
+#include "ocplab/benchmarks/case_pool.h"
+#include "ocplab/benchmarks/gnuplot.h"
+#include "ocplab/benchmarks/sweep.h"
+#include "ocplab/benchmarks/sweep_journal.h"
+#include "ocplab/core/error.h"
+#include "ocplab/core/number_text.h"
+#include "ocplab/solve/output_directory.h"
+
+namespace ocplab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const IntegerRange kJobsRange{1, 1024};
+constexpr long long kMaxAxisValues = 1000000;
+
+/// The options a worker does not take (the parent's own) and the internal one.
+const std::set<std::string> kParentOnlyOptions = {"--jobs", "--resume", "--plot",
+                                                  "--json", "--quiet",  "--worker"};
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void OnInterrupt(int) { interrupted.store(true); }
+
+/// SIGINT sets `interrupted` while it lives, in a process the command owns.
+class InterruptGuard {
+ public:
+  explicit InterruptGuard(bool install) : installed_(install) {
+    interrupted.store(false);
+    if (installed_) previous_ = std::signal(SIGINT, OnInterrupt);
+  }
+  ~InterruptGuard() {
+    if (installed_) std::signal(SIGINT, previous_);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  bool installed_;
+  void (*previous_)(int) = SIG_DFL;
+};
+
+std::vector<std::string> Split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream stream(text);
+  while (std::getline(stream, part, separator)) parts.push_back(part);
+  if (!text.empty() && text.back() == separator) parts.push_back("");
+  return parts;
+}
+
+/// "NAME=START:STOP:STEP" (STOP included when a whole number of steps away) or
+/// "NAME=V1,V2,...".
+bench::SweepAxis ReadAxis(const std::string& text) {
+  const size_t equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw InvalidInput("--grid", text, "NAME=START:STOP:STEP or NAME=V1,V2,...");
+  }
+  bench::SweepAxis axis;
+  axis.parameter = text.substr(0, equals);
+  const std::string field = "--grid " + axis.parameter;
+  const std::string values = text.substr(equals + 1);
+  if (values.empty()) throw InvalidInput(field, "", "one or more values (the grid is empty)");
+  if (values.find(':') != std::string::npos) {
+    const std::vector<std::string> parts = Split(values, ':');
+    const std::string allowed = "a range START:STOP:STEP of numbers";
+    if (parts.size() != 3) throw InvalidInput(field, values, allowed);
+    const double start = ParseReal(field, parts[0], allowed);
+    const double stop = ParseReal(field, parts[1], allowed);
+    const double step = ParseReal(field, parts[2], allowed);
+    if (step == 0.0) throw InvalidInput(field, values, "a range whose STEP is not zero");
+    const double steps = (stop - start) / step;
+    if (steps < 0.0) {
+      throw InvalidInput(field, values, "a range whose STEP goes from START towards STOP");
+    }
+    const double count = std::floor(steps + 1e-9) + 1.0;
+    if (count > kMaxAxisValues) {
+      throw InvalidInput(field, values,
+                         "a range of at most " + std::to_string(kMaxAxisValues) + " values");
+    }
+    for (long long k = 0; k < static_cast<long long>(count); ++k) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.12g", start + static_cast<double>(k) * step);
+      axis.values.push_back(buffer);
+    }
+    return axis;
+  }
+  for (const std::string& value : Split(values, ',')) {
+    if (value.empty()) throw InvalidInput(field, values, "values separated by commas, none empty");
+    axis.values.push_back(value);
+  }
+  return axis;
+}
+
+/// A cases file: a header line of parameter names, then one line of values per case, all
+/// separated by commas (no quotes; blank lines ignored).
+std::vector<std::vector<std::string>> ReadCasesFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InvalidInput("--cases", path, "a readable CSV file");
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> cases;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const std::string where = path + " line " + std::to_string(number);
+    if (line.find('"') != std::string::npos) {
+      throw InvalidInput("--cases", where, "values without quotes");
+    }
+    std::vector<std::string> fields = Split(line, ',');
+    for (std::string& field : fields) {
+      const size_t first = field.find_first_not_of(" \t");
+      const size_t last = field.find_last_not_of(" \t");
+      field = first == std::string::npos ? "" : field.substr(first, last - first + 1);
+      if (field.empty()) throw InvalidInput("--cases", where, "no empty value");
+    }
+    if (header.empty()) {
+      if (std::set<std::string>(fields.begin(), fields.end()).size() != fields.size()) {
+        throw InvalidInput("--cases", where, "a header naming each parameter once");
+      }
+      header = fields;
+      continue;
+    }
+    if (fields.size() != header.size()) {
+      throw InvalidInput("--cases", where,
+                         std::to_string(header.size()) + " values, one per header name");
+    }
+    std::vector<std::string> assignments;
+    for (size_t i = 0; i < fields.size(); ++i) assignments.push_back(header[i] + "=" + fields[i]);
+    cases.push_back(std::move(assignments));
+  }
+  if (cases.empty()) {
+    throw InvalidInput("--cases", path, "a header line of parameter names and one or more cases");
+  }
+  return cases;
+}
+
+/// The arguments as words again (positionals, then the options in the grammar's order),
+/// without the options in `left_out`.
+std::vector<std::string> Words(const ParsedArguments& arguments,
+                               const std::set<std::string>& left_out) {
+  std::vector<std::string> words = arguments.positionals();
+  for (const OptionSpec& option : SweepCommandSpec().options) {
+    if (left_out.count(option.name) || !arguments.Has(option.name)) continue;
+    if (option.value_name.empty()) {
+      words.push_back(option.name);
+      continue;
+    }
+    for (const std::string& value : arguments.Values(option.name)) {
+      words.push_back(option.name);
+      words.push_back(value);
+    }
+  }
+  return words;
+}
+
+/// The words that define the sweep's results (not where it is written or how it runs).
+std::vector<std::string> ManifestWords(const ParsedArguments& arguments) {
+  std::set<std::string> left_out = kParentOnlyOptions;
+  left_out.insert("--out");
+  return Words(arguments, left_out);
+}
+
+/// 0 verified, 3 converged but not verified, 1 otherwise.
+int ExitCodeOfRow(const bench::SweepRow& row) {
+  if (row.contains("verdict") && row["verdict"].value("verified", false)) return kExitSuccess;
+  return row.value("status", "") == "converged" ? kExitUnverified : kExitSolverFailure;
+}
+
+/// DIR/plot.gp drawing each derived value against the first swept parameter, when its
+/// values are numbers; returns whether gnuplot drew them.
+bool Plot(const std::string& directory, const std::map<int, bench::SweepRow>& rows) {
+  if (rows.empty()) return false;
+  const bench::SweepRow& first = rows.begin()->second;
+  if (!first.contains("case") || first["case"].empty() || !first.contains("derived")) return false;
+  const std::string x = first["case"].begin().key();
+  for (const auto& [index, row] : rows) {
+    if (!row.contains("case") || !row["case"].contains(x) ||
+        !ReadDecimalReal(row["case"][x].get<std::string>())) {
+      return false;
+    }
+  }
+  std::ostringstream script;
+  script << "set datafile separator ','\nset datafile columnheaders\n"
+         << "set terminal pngcairo size 800,500\nset grid\nset xlabel '" << x << "'\n";
+  for (const auto& [name, value] : first["derived"].items()) {
+    std::string file;
+    for (char c : name) file += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    script << "set output 'derived_" << file << ".png'\nset ylabel '" << file << "'\n"
+           << "plot 'results.csv' using '" << x << "':'derived." << name
+           << "' with linespoints notitle\n";
+  }
+  std::ofstream((fs::path(directory) / "plot.gp").string()) << script.str();
+  return bench::RunGnuplot(directory, "plot.gp");
+}
+
+/// The row of a case whose worker was lost twice.
+bench::SweepRow LostRow(const std::vector<std::string>& assignments, const std::string& reason) {
+  nlohmann::json setting = nlohmann::json::object();
+  for (const std::string& assignment : assignments) {
+    const size_t equals = assignment.find('=');
+    setting[assignment.substr(0, equals)] = assignment.substr(equals + 1);
+  }
+  return {{"case", setting},
+          {"status", "worker_lost"},
+          {"message", reason},
+          {"verdict", {{"verified", false}, {"reason", reason}, {"tolerance", nullptr}}}};
+}
+
+}  // namespace
+
+CommandSpec SweepCommandSpec() {
+  CommandSpec spec = SolveCommandSpec();
+  spec.name = "sweep";
+  spec.summary = "solve a problem for each case of a parameter grid or list, in parallel, resumable";
+  std::erase_if(spec.options, [](const OptionSpec& option) {
+    return option.name == "--out" || option.name == "--json" || option.name == "--quiet" ||
+           option.name == "--set";
+  });
+  for (OptionSpec& option : spec.options) {
+    if (option.name == "--max-seconds") {
+      option.help = "time limit of each case's solve, " + kMaxSecondsRange.Text();
+    }
+  }
+  spec.options.insert(
+      spec.options.end(),
+      {{"--grid", "NAME=SPEC",
+        "a swept parameter: NAME=START:STOP:STEP or NAME=V1,V2,...; the cases are the product "
+        "of the grids (the first outermost)",
+        true, ""},
+       {"--cases", "FILE.csv", "the cases instead of a grid: a header of parameter names, one "
+                               "line of values per case",
+        false, ""},
+       {"--set", "NAME=VALUE", "problem parameter of every case (see `ocplab list`)", true, ""},
+       {"--out", "DIR", "the sweep's directory (required): journal, results.csv, results.json",
+        false, ""},
+       {"--jobs", "N", "worker processes, " + kJobsRange.Text(), false, "the number of cores"},
+       {"--resume", "", "continue the sweep journaled in --out, skipping finished cases", false,
+        ""},
+       {"--plot", "", "draw each derived value against the first parameter (gnuplot)", false, ""},
+       {"--json", "", "print results.json on stdout instead of the summary", false, ""},
+       {"--quiet", "", "no progress lines on stderr", false, ""},
+       {"--worker", "ID", "internal: serve cases for a parallel sweep", false, ""}});
+  return spec;
+}
+
+int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                    std::ostream& out, std::ostream& err, const CommandContext& context) {
+  bench::SweepRequest request;
+  request.problem = arguments.positionals().front();
+  registry.Find(request.problem);
+  for (const std::string& text : arguments.Values("--grid")) request.grid.push_back(ReadAxis(text));
+  if (const auto cases = arguments.Value("--cases")) request.cases = ReadCasesFile(*cases);
+  request.assignments = arguments.Values("--set");
+  request.options = ReadSolveOptions(arguments);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = IntegerOption(arguments, "--jobs",
+                                 context.owns_process ? static_cast<int>(cores) : 1, kJobsRange);
+  if (jobs > 1 && !context.owns_process) {
+    throw InvalidInput("--jobs", std::to_string(jobs),
+                       "1 when the command line runs inside another program (workers are "
+                       "copies of the `ocplab` program)");
+  }
+  const std::string directory = arguments.Value("--out").value_or("");
+  if (directory.empty()) {
+    throw InvalidInput("--out", "", "a directory for the sweep's journal and results (required)");
+  }
+  request.Validate(registry);
+  const std::vector<std::vector<std::string>> cases = request.Cases();
+
+  if (const auto worker = arguments.Value("--worker")) {
+    bench::JournalWriter journal(directory, *worker);
+    bench::ServeCases([&](int index) {
+      if (index < 0 || index >= static_cast<int>(cases.size())) return kExitBadInput;
+      const bench::SweepRow row = bench::SweepCase(registry, request, cases[index]);
+      journal.Append(index, row);
+      return ExitCodeOfRow(row);
+    });
+    return kExitSuccess;
+  }
+
+  bench::CheckSweepFits(registry, request);
+  PrepareOutputDirectory("--out", directory);
+  const fs::path manifest_path = fs::path(directory) / "sweep.json";
+  const nlohmann::json manifest = {{"problem", request.problem},
+                                   {"cases", cases},
+                                   {"arguments", ManifestWords(arguments)}};
+  if (arguments.Has("--resume")) {
+    std::ifstream in(manifest_path);
+    const nlohmann::json previous = nlohmann::json::parse(in, nullptr, false);
+    if (!in.is_open() || previous != manifest) {
+      throw InvalidInput("--resume", directory,
+                         in.is_open() ? "the directory of the same sweep (its sweep.json records "
+                                        "other cases or options)"
+                                      : "a directory holding a sweep (there is no sweep.json)");
+    }
+  } else {
+    if (fs::exists(manifest_path) || bench::HasJournal(directory)) {
+      throw InvalidInput("--out", directory,
+                         "a directory without a sweep journal (or --resume to continue it)");
+    }
+    std::ofstream file(manifest_path);
+    file << manifest.dump(2) << "\n";
+    file.flush();
+    if (!file) throw OutputError("cannot write " + manifest_path.string());
+  }
+
+  // The cases still to run: not journaled, or journaled as lost.
+  const std::map<int, bench::SweepRow> previous = bench::ReadJournal(directory);
+  std::vector<int> todo;
+  int failures = 0;
+  for (int i = 0; i < static_cast<int>(cases.size()); ++i) {
+    const auto found = previous.find(i);
+    if (found == previous.end() || found->second.value("status", "") == "worker_lost") {
+      todo.push_back(i);
+    } else if (ExitCodeOfRow(found->second) != kExitSuccess) {
+      ++failures;
+    }
+  }
+  const int total = static_cast<int>(cases.size());
+  int done = total - static_cast<int>(todo.size());
+  const int done_before = done;
+  const Progress progress(context.quiet ? nullptr : &err);
+  const auto start = std::chrono::steady_clock::now();
+  progress.Line("sweep " + request.problem + ": " + std::to_string(total) + " cases, " +
+                std::to_string(done) + " already done, " + std::to_string(jobs) +
+                (jobs == 1 ? " process" : " worker processes"));
+  const auto report = [&](int row_code) {
+    ++done;
+    if (row_code != kExitSuccess) ++failures;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double left = elapsed / (done - done_before) * (total - done);
+    progress.Line(std::to_string(done) + "/" + std::to_string(total) + " done, " +
+                  std::to_string(failures) + " failed, " + FormatNumber(std::round(elapsed * 10) / 10) +
+                  " s elapsed, about " + FormatNumber(std::round(left * 10) / 10) + " s left");
+  };
+
+  const InterruptGuard guard(context.owns_process);
+  if (jobs == 1) {
+    bench::JournalWriter journal(directory, "0");
+    for (const int index : todo) {
+      if (interrupted.load()) break;
+      const bench::SweepRow row = bench::SweepCase(registry, request, cases[index]);
+      journal.Append(index, row);
+      report(ExitCodeOfRow(row));
+    }
+  } else {
+    bench::CasePoolOptions pool;
+    pool.arguments = {"sweep"};
+    const std::vector<std::string> words = Words(arguments, kParentOnlyOptions);
+    pool.arguments.insert(pool.arguments.end(), words.begin(), words.end());
+    pool.arguments.push_back("--quiet");
+    pool.jobs = jobs;
+    pool.stop = &interrupted;
+    std::optional<bench::JournalWriter> lost_journal;  // created at the first lost case
+    bench::RunCasePool(
+        pool, todo,
+        [&](int, int row_code) { report(row_code); },
+        [&](int index, const std::string& reason) {
+          const bench::SweepRow row = LostRow(cases[index], reason);
+          if (!lost_journal) lost_journal.emplace(directory, "lost");
+          lost_journal->Append(index, row);
+          report(ExitCodeOfRow(row));
+        });
+  }
+
+  const std::map<int, bench::SweepRow> rows = bench::ReadJournal(directory);
+  bench::WriteSweepResults(directory, request.problem, total, rows);
+  int code = kExitSuccess;
+  failures = 0;
+  for (const auto& [index, row] : rows) {
+    code = WorseExitCode(code, ExitCodeOfRow(row));
+    failures += ExitCodeOfRow(row) != kExitSuccess;
+  }
+  if (arguments.Has("--plot") && !Plot(directory, rows)) {
+    progress.Line("no plots: gnuplot is missing or the first parameter is not a number");
+  }
+  if (arguments.Has("--json")) {
+    std::ifstream in(fs::path(directory) / "results.json");
+    out << in.rdbuf();
+  } else {
+    out << request.problem << ": " << rows.size() << " of " << total << " cases done, "
+        << failures << " not verified; results in "
+        << (fs::path(directory) / "results.csv").string() << "\n";
+  }
+  if (interrupted.load() && static_cast<int>(rows.size()) < total) {
+    err << "interrupted: " << rows.size() << " of " << total
+        << " cases kept; --resume continues the sweep\n";
+    return kExitInterrupted;
+  }
+  return code;
+}
+
+}  // namespace ocplab::cli

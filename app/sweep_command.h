@@ -1,0 +1,31 @@
+// `ocplab sweep PROBLEM --grid NAME=... | --cases FILE.csv --out DIR [solve options]`: a
+// parameter study (benchmarks/sweep.h) run serially or on `--jobs N` worker processes of
+// this program (benchmarks/case_pool.h), every finished case journaled in DIR
+// (benchmarks/sweep_journal.h) so that `--resume` continues an interrupted or killed run,
+// and the journal merged into DIR/results.csv and DIR/results.json in case order.  Every
+// argument, every case's parameters, every mesh size and DIR are checked before the first
+// solve.  SIGINT stops after the running cases, keeping them.
+#pragma once
+
+#include <ostream>
+
+#include "ocplab/app/arguments.h"
+#include "ocplab/app/command_context.h"
+#include "ocplab/core/problem_registry.h"
+
+namespace ocplab::cli {
+
+/// Exit code of a sweep stopped by SIGINT (the shell's 128 + 2); the finished cases are
+/// kept and `--resume` continues.
+inline constexpr int kExitInterrupted = 130;
+
+/// The grammar and help of `sweep` (the options of `solve`, then the sweep's own).
+CommandSpec SweepCommandSpec();
+
+/// Runs `sweep` (or, with the internal --worker, one worker of a parallel sweep); returns
+/// the exit code: 0 when every case is verified, else 1 when some case did not converge,
+/// else 3; 130 when interrupted.  Throws InvalidInput for bad input.
+int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
+                    std::ostream& out, std::ostream& err, const CommandContext& context);
+
+}  // namespace ocplab::cli

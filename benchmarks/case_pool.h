@@ -1,0 +1,42 @@
+// Independent cases run in worker processes of the same program (Ipopt with MUMPS is not
+// thread-safe, so a process is the unit of parallelism).  Each worker is started with
+// fork/exec and an argument vector (never a shell) and serves cases one at a time: the parent
+// writes a case index on the worker's descriptor 3, the worker runs the case (journaling its
+// row itself, benchmarks/sweep_journal.h) and answers "INDEX CODE" on descriptor 4.  The parent
+// hands the next case to whichever worker is free, so the order of completion varies but
+// every case runs exactly once; a worker that dies (a crash, SIGKILL) loses only the case it
+// held, which is given once more to a fresh worker and reported lost after a second loss.
+// Workers ignore SIGINT and die with the parent (PR_SET_PDEATHSIG).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ocplab::bench {
+
+struct CasePoolOptions {
+  std::string program = "/proc/self/exe";  ///< The worker program.
+  /// The worker's arguments after the program name; "--worker ID" is appended (ID counts
+  /// the workers started, from 1).
+  std::vector<std::string> arguments;
+  int jobs = 1;  ///< Workers at once.
+  /// When it becomes true no further case is started; running cases finish.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// Runs `indices` on the workers; `done(index, code)` when a worker reported the case
+/// finished with the code its `run` returned,
+/// `lost(index, reason)` when it was lost twice.  Returns when every case is done or lost,
+/// or when `stop` is set and the running cases have finished.
+void RunCasePool(const CasePoolOptions& options, const std::vector<int>& indices,
+                 const std::function<void(int, int)>& done,
+                 const std::function<void(int, const std::string&)>& lost);
+
+/// The worker's side: reads case indices from descriptor 3 until it closes, calls
+/// `run(index)` for each and then answers "INDEX CODE" (the code `run` returned) on
+/// descriptor 4.
+void ServeCases(const std::function<int(int)>& run);
+
+}  // namespace ocplab::bench
