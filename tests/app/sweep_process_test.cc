@@ -1,0 +1,230 @@
+// `ocplab sweep --jobs N` as a user runs it (the program as a child process, its workers
+// copies of it): merged results independent of the number of workers, a killed worker
+// losing only its case (retried), a killed sweep resumed with every case exactly once, and
+// SIGINT keeping the finished cases.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "ocplab/app/exit_codes.h"
+#include "ocplab/app/sweep_command.h"
+#include "tests/support/child_process.h"
+
+namespace ocplab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ocplab_sweep_process_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The results without their timing fields (time_s, mesh total_s), which vary run to run.
+nlohmann::json WithoutTiming(const nlohmann::json& value) {
+  if (value.is_object()) {
+    nlohmann::json kept = nlohmann::json::object();
+    for (const auto& [key, item] : value.items()) {
+      if (key != "time_s" && key != "total_s") kept[key] = WithoutTiming(item);
+    }
+    return kept;
+  }
+  if (value.is_array()) {
+    nlohmann::json kept = nlohmann::json::array();
+    for (const auto& item : value) kept.push_back(WithoutTiming(item));
+    return kept;
+  }
+  return value;
+}
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+/// Journal lines per case index, over all shards.
+std::map<int, int> JournalCounts(const fs::path& directory) {
+  std::map<int, int> counts;
+  for (const auto& entry : fs::directory_iterator(directory)) {
+    if (entry.path().filename().string().rfind("journal-", 0) != 0) continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto record = nlohmann::json::parse(line, nullptr, false);
+      if (record.is_object()) ++counts[record["index"].get<int>()];
+    }
+  }
+  return counts;
+}
+
+/// 16 cases of about 20 ms each.
+std::vector<std::string> LqSweep(const fs::path& out, const std::string& jobs) {
+  return {"sweep",   "lq-scalar", "--grid", "x0=-4:3.5:0.5", "--nodes", "60",
+          "--out",   out.string(), "--jobs", jobs,           "--quiet"};
+}
+
+/// Starts the program with `arguments` without waiting (stdout and stderr discarded).
+pid_t Start(const std::vector<std::string>& arguments) {
+  std::vector<std::string> words = {ProgramPath()};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  if (child == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return child;
+}
+
+/// Waits until the journal of `directory` holds `lines` lines (or 20 s pass).
+void WaitForJournal(const fs::path& directory, int lines) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
+    int count = 0;
+    if (fs::exists(directory)) {
+      for (const auto& [index, n] : JournalCounts(directory)) count += n;
+    }
+    if (count >= lines) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+/// The worker processes of `parent` (its children, from /proc).
+std::vector<pid_t> Children(pid_t parent) {
+  std::ifstream in("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
+                   "/children");
+  std::vector<pid_t> children;
+  pid_t pid;
+  while (in >> pid) children.push_back(pid);
+  return children;
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+void RequireEveryCaseOnce(const fs::path& directory, int cases) {
+  const nlohmann::json rows = ReadJson(directory / "results.json")["rows"];
+  REQUIRE(static_cast<int>(rows.size()) == cases);
+  for (int i = 0; i < cases; ++i) {
+    CHECK(rows[i]["index"] == i);
+    CHECK(rows[i]["verdict"]["verified"] == true);
+  }
+  std::map<int, int> once;
+  for (int i = 0; i < cases; ++i) once[i] = 1;
+  CHECK(JournalCounts(directory) == once);
+}
+
+TEST_CASE("sweep process: --jobs 1 and --jobs 2 write the same results but for timings") {
+  const fs::path scratch = Scratch("jobs");
+  const ChildResult serial = RunChild(ProgramPath(), LqSweep(scratch / "serial", "1"));
+  INFO(serial.err);
+  REQUIRE(serial.exit_code == kExitSuccess);
+  const ChildResult parallel = RunChild(ProgramPath(), LqSweep(scratch / "parallel", "2"));
+  INFO(parallel.err);
+  REQUIRE(parallel.exit_code == kExitSuccess);
+  const nlohmann::json a = ReadJson(scratch / "serial" / "results.json");
+  const nlohmann::json b = ReadJson(scratch / "parallel" / "results.json");
+  REQUIRE(a["rows"].size() == 16);
+  CHECK(WithoutTiming(a) == WithoutTiming(b));
+  CHECK(a != b);  // the timings are there and differ
+  // The CSV too, once the timing columns are dropped.
+  const auto csv_without_timing = [](const fs::path& path) {
+    std::ifstream in(path);
+    std::vector<std::vector<std::string>> table;
+    std::string line;
+    std::vector<bool> timing;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::string cell;
+      bool quoted = false;
+      for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        if (c == ',' && !quoted) {
+          cells.push_back(cell);
+          cell.clear();
+        } else {
+          cell += c;
+        }
+      }
+      cells.push_back(cell);
+      if (timing.empty()) {
+        for (const std::string& name : cells) timing.push_back(name.rfind("time_s.", 0) == 0);
+      }
+      std::vector<std::string> kept;
+      for (size_t i = 0; i < cells.size(); ++i) {
+        if (!timing[i]) kept.push_back(cells[i]);
+      }
+      table.push_back(kept);
+    }
+    return table;
+  };
+  CHECK(csv_without_timing(scratch / "serial" / "results.csv") ==
+        csv_without_timing(scratch / "parallel" / "results.csv"));
+}
+
+TEST_CASE("sweep process: a killed worker loses only its case, which runs again") {
+  const fs::path out = Scratch("kill_worker") / "out";
+  const pid_t sweep = Start(LqSweep(out, "2"));
+  WaitForJournal(out, 2);
+  const std::vector<pid_t> workers = Children(sweep);
+  REQUIRE(!workers.empty());
+  kill(workers.front(), SIGKILL);
+  CHECK(Wait(sweep) == kExitSuccess);
+  RequireEveryCaseOnce(out, 16);
+}
+
+TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") {
+  const fs::path out = Scratch("kill_sweep") / "out";
+  const pid_t sweep = Start(LqSweep(out, "2"));
+  WaitForJournal(out, 4);
+  kill(sweep, SIGKILL);  // the workers die with it
+  Wait(sweep);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const nlohmann::json before = JournalCounts(out).size();
+  CHECK(before.get<size_t>() < 16);
+  std::vector<std::string> resume = LqSweep(out, "2");
+  resume.push_back("--resume");
+  const ChildResult resumed = RunChild(ProgramPath(), resume);
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == kExitSuccess);
+  RequireEveryCaseOnce(out, 16);
+}
+
+TEST_CASE("sweep process: SIGINT stops after the running cases and keeps them") {
+  const fs::path out = Scratch("interrupt") / "out";
+  const pid_t sweep = Start(LqSweep(out, "2"));
+  WaitForJournal(out, 2);
+  kill(sweep, SIGINT);
+  CHECK(Wait(sweep) == cli::kExitInterrupted);
+  const size_t kept = ReadJson(out / "results.json")["rows"].size();
+  CHECK(kept >= 2);
+  CHECK(kept < 16);
+  std::vector<std::string> resume = LqSweep(out, "1");
+  resume.push_back("--resume");
+  const ChildResult resumed = RunChild(ProgramPath(), resume);
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == kExitSuccess);
+  RequireEveryCaseOnce(out, 16);
+}
+
+}  // namespace
+}  // namespace ocplab::test
