@@ -188,8 +188,9 @@ int ExitCodeOfRow(const bench::SweepRow& row) {
   return row.value("status", "") == "converged" ? kExitUnverified : kExitSolverFailure;
 }
 
-/// DIR/plot.gp drawing each derived value against the first swept parameter, when its
-/// values are numbers; returns whether gnuplot drew them.
+/// DIR/plot.gp drawing the objective and each derived value against the first swept
+/// parameter (objective.png, derived_NAME.png), when its values are numbers; returns
+/// whether gnuplot drew them.
 bool Plot(const std::string& directory, const std::map<int, bench::SweepRow>& rows) {
   if (rows.empty()) return false;
   const bench::SweepRow& first = rows.begin()->second;
@@ -204,11 +205,13 @@ bool Plot(const std::string& directory, const std::map<int, bench::SweepRow>& ro
   std::ostringstream script;
   script << "set datafile separator ','\nset datafile columnheaders\n"
          << "set terminal pngcairo size 800,500\nset grid\nset xlabel '" << x << "'\n";
-  for (const auto& [name, value] : first["derived"].items()) {
+  std::vector<std::string> columns = {"objective"};
+  for (const auto& [name, value] : first["derived"].items()) columns.push_back("derived." + name);
+  for (const std::string& column : columns) {
     std::string file;
-    for (char c : name) file += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    script << "set output 'derived_" << file << ".png'\nset ylabel '" << file << "'\n"
-           << "plot 'results.csv' using '" << x << "':'derived." << name
+    for (char c : column) file += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    script << "set output '" << file << ".png'\nset ylabel '" << file << "'\n"
+           << "plot 'results.csv' using '" << x << "':'" << column
            << "' with linespoints notitle\n";
   }
   std::ofstream((fs::path(directory) / "plot.gp").string()) << script.str();
@@ -258,7 +261,7 @@ CommandSpec SweepCommandSpec() {
        {"--jobs", "N", "worker processes, " + kJobsRange.Text(), false, "the number of cores"},
        {"--resume", "", "continue the sweep journaled in --out, skipping finished cases", false,
         ""},
-       {"--plot", "", "draw each derived value against the first parameter (gnuplot)", false, ""},
+       {"--plot", "", "draw the objective and each derived value against the first parameter (gnuplot)", false, ""},
        {"--json", "", "print results.json on stdout instead of the summary", false, ""},
        {"--quiet", "", "no progress lines on stderr", false, ""},
        {"--worker", "ID", "internal: serve cases for a parallel sweep", false, ""}});

@@ -56,7 +56,7 @@ std::vector<std::string> With(std::vector<std::string> words, const std::vector<
 
 TEST_CASE("sweep: a grid's rows are the solves in case order, J = x0^2 tanh(1) / 2") {
   const fs::path dir = Scratch("grid");
-  const CliRun run = Cli(With(kLqSweep, {"--out", dir.string(), "--json"}));
+  const CliRun run = Cli(With(kLqSweep, {"--out", dir.string(), "--json", "--plot"}));
   INFO(run.err);
   REQUIRE(run.code == kExitSuccess);
   const nlohmann::json results = nlohmann::json::parse(run.out);
@@ -78,6 +78,7 @@ TEST_CASE("sweep: a grid's rows are the solves in case order, J = x0^2 tanh(1) /
   while (std::getline(csv, line)) CHECK(line.rfind(std::to_string(lines++) + ",", 0) == 0);
   CHECK(lines == 3);
   CHECK(JournalCounts(dir) == std::map<int, int>{{0, 1}, {1, 1}, {2, 1}});
+  if (fs::exists("/usr/bin/gnuplot")) CHECK(fs::exists(dir / "objective.png"));
 }
 
 TEST_CASE("sweep: a cases file gives one row per line, in the file's order") {
