@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <csignal>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "ocplab/app/solve_command.h"
 #include "ocplab/benchmarks/case_pool.h"
 #include "ocplab/benchmarks/gnuplot.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "ocplab/benchmarks/sweep.h"
 #include "ocplab/benchmarks/sweep_journal.h"
 #include "ocplab/core/error.h"
@@ -231,6 +233,34 @@ bench::SweepRow LostRow(const std::vector<std::string>& assignments, const std::
           {"verdict", {{"verified", false}, {"reason", reason}, {"tolerance", nullptr}}}};
 }
 
+/// Prepares DIR and its sweep.json (the record of the sweep, which --resume must match);
+/// throws InvalidInput when DIR is not writable, holds another sweep, or (without --resume)
+/// holds a journal already.
+void OpenSweepDirectory(const ParsedArguments& arguments, const std::string& directory,
+                        const nlohmann::json& manifest) {
+  PrepareOutputDirectory("--out", directory);
+  const fs::path manifest_path = fs::path(directory) / "sweep.json";
+  if (arguments.Has("--resume")) {
+    std::ifstream in(manifest_path);
+    const nlohmann::json previous = nlohmann::json::parse(in, nullptr, false);
+    if (!in.is_open() || previous != manifest) {
+      throw InvalidInput("--resume", directory,
+                         in.is_open() ? "the directory of the same sweep (its sweep.json records "
+                                        "other cases or options)"
+                                      : "a directory holding a sweep (there is no sweep.json)");
+    }
+    return;
+  }
+  if (fs::exists(manifest_path) || bench::HasJournal(directory)) {
+    throw InvalidInput("--out", directory,
+                       "a directory without a sweep journal (or --resume to continue it)");
+  }
+  std::ofstream file(manifest_path);
+  file << manifest.dump(2) << "\n";
+  file.flush();
+  if (!file) throw OutputError("cannot write " + manifest_path.string());
+}
+
 }  // namespace
 
 CommandSpec SweepCommandSpec() {
@@ -258,7 +288,10 @@ CommandSpec SweepCommandSpec() {
        {"--set", "NAME=VALUE", "problem parameter of every case (see `ocplab list`)", true, ""},
        {"--out", "DIR", "the sweep's directory (required): journal, results.csv, results.json",
         false, ""},
-       {"--jobs", "N", "worker processes, " + kJobsRange.Text(), false, "the number of cores"},
+       {"--jobs", "N",
+        "worker processes, " + kJobsRange.Text() + "; under `mpirun -n N` the ranks share the "
+        "cases instead (" + std::string(bench::MpiBuilt() ? "this build has MPI" : "this build has no MPI") + ")",
+        false, "the number of cores; 1 per MPI rank"},
        {"--resume", "", "continue the sweep journaled in --out, skipping finished cases", false,
         ""},
        {"--plot", "", "draw the objective and each derived value against the first parameter (gnuplot)", false, ""},
@@ -304,29 +337,25 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   }
 
   bench::CheckSweepFits(registry, request);
-  PrepareOutputDirectory("--out", directory);
-  const fs::path manifest_path = fs::path(directory) / "sweep.json";
-  const nlohmann::json manifest = {{"problem", request.problem},
-                                   {"cases", cases},
-                                   {"arguments", ManifestWords(arguments)}};
-  if (arguments.Has("--resume")) {
-    std::ifstream in(manifest_path);
-    const nlohmann::json previous = nlohmann::json::parse(in, nullptr, false);
-    if (!in.is_open() || previous != manifest) {
-      throw InvalidInput("--resume", directory,
-                         in.is_open() ? "the directory of the same sweep (its sweep.json records "
-                                        "other cases or options)"
-                                      : "a directory holding a sweep (there is no sweep.json)");
+  const bench::MpiWorld world = bench::JoinMpiWorld();
+  if (world.size > 1 && jobs > 1 && arguments.Has("--jobs")) {
+    throw InvalidInput("--jobs", std::to_string(jobs), "1 under mpirun (the ranks are the workers)");
+  }
+  // Rank 0 prepares the directory; every rank refuses what it refuses.
+  std::exception_ptr failure;
+  if (world.rank == 0) {
+    try {
+      OpenSweepDirectory(arguments, directory,
+                         {{"problem", request.problem},
+                          {"cases", cases},
+                          {"arguments", ManifestWords(arguments)}});
+    } catch (...) {
+      failure = std::current_exception();
     }
-  } else {
-    if (fs::exists(manifest_path) || bench::HasJournal(directory)) {
-      throw InvalidInput("--out", directory,
-                         "a directory without a sweep journal (or --resume to continue it)");
-    }
-    std::ofstream file(manifest_path);
-    file << manifest.dump(2) << "\n";
-    file.flush();
-    if (!file) throw OutputError("cannot write " + manifest_path.string());
+  }
+  if (!bench::AllRanksOk(world, !failure)) {
+    if (failure) std::rethrow_exception(failure);
+    return kExitBadInput;
   }
 
   // The cases still to run: not journaled, or journaled as lost.
@@ -344,11 +373,13 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   const int total = static_cast<int>(cases.size());
   int done = total - static_cast<int>(todo.size());
   const int done_before = done;
-  const Progress progress(context.quiet ? nullptr : &err);
+  const Progress progress(context.quiet || world.rank != 0 ? nullptr : &err);
   const auto start = std::chrono::steady_clock::now();
   progress.Line("sweep " + request.problem + ": " + std::to_string(total) + " cases, " +
-                std::to_string(done) + " already done, " + std::to_string(jobs) +
-                (jobs == 1 ? " process" : " worker processes"));
+                std::to_string(done) + " already done, " +
+                (world.size > 1 ? std::to_string(world.size) + " MPI ranks (rank 0 counts its own)"
+                 : jobs == 1    ? std::string("1 process")
+                                : std::to_string(jobs) + " worker processes"));
   const auto report = [&](int row_code) {
     ++done;
     if (row_code != kExitSuccess) ++failures;
@@ -361,8 +392,16 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   };
 
   const InterruptGuard guard(context.owns_process);
-  if (jobs == 1) {
-    bench::JournalWriter journal(directory, "0");
+  if (world.size > 1) {  // this rank's share: every size-th case still to run
+    std::vector<int> share;
+    for (size_t k = static_cast<size_t>(world.rank); k < todo.size(); k += world.size) {
+      share.push_back(todo[k]);
+    }
+    todo = std::move(share);
+  }
+  if (jobs == 1 || world.size > 1) {
+    bench::JournalWriter journal(
+        directory, world.size > 1 ? "rank" + std::to_string(world.rank) : std::string("0"));
     for (const int index : todo) {
       if (interrupted.load()) break;
       const bench::SweepRow row = bench::SweepCase(registry, request, cases[index]);
@@ -389,6 +428,8 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
         });
   }
 
+  bench::Barrier(world);
+  if (world.rank != 0) return kExitSuccess;  // rank 0 merges and reports
   const std::map<int, bench::SweepRow> rows = bench::ReadJournal(directory);
   bench::WriteSweepResults(directory, request.problem, total, rows);
   int code = kExitSuccess;

@@ -1,5 +1,6 @@
-// `ocplab sweep --jobs N` as a user runs it (the program as a child process, its workers
-// copies of it): merged results independent of the number of workers, a killed worker
+// `ocplab sweep --jobs N` and `mpirun -n 2 ocplab sweep` as a user runs them (the program as
+// a child process, its workers copies of it): merged results independent of the number of
+// workers and ranks, a killed worker
 // losing only its case (retried), a killed sweep resumed with every case exactly once, and
 // SIGINT keeping the finished cases.
 #include <fcntl.h>
@@ -17,6 +18,7 @@
 
 #include "ocplab/app/exit_codes.h"
 #include "ocplab/app/sweep_command.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "tests/support/child_process.h"
 
 namespace ocplab::test {
@@ -179,6 +181,30 @@ TEST_CASE("sweep process: --jobs 1 and --jobs 2 write the same results but for t
   };
   CHECK(csv_without_timing(scratch / "serial" / "results.csv") ==
         csv_without_timing(scratch / "parallel" / "results.csv"));
+}
+
+TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but for timings") {
+  if (!bench::MpiBuilt() || !fs::exists("/usr/bin/mpirun")) {
+    WARN("skipped: this build has no MPI or /usr/bin/mpirun is missing");
+    return;
+  }
+  const fs::path scratch = Scratch("mpi");
+  const ChildResult serial = RunChild(ProgramPath(), LqSweep(scratch / "serial", "1"));
+  REQUIRE(serial.exit_code == kExitSuccess);
+  std::vector<std::string> words = {"--allow-run-as-root", "--oversubscribe", "-n", "2",
+                                    ProgramPath()};
+  std::vector<std::string> sweep = LqSweep(scratch / "mpi", "1");
+  sweep.erase(sweep.end() - 3, sweep.end() - 1);  // no --jobs: one process per rank
+  words.insert(words.end(), sweep.begin(), sweep.end());
+  ChildLimits limits;
+  limits.memory_bytes = 0.0;  // mpirun's daemon reserves address space freely
+  const ChildResult mpi = RunChild("/usr/bin/mpirun", words, limits);
+  INFO(mpi.err);
+  REQUIRE(mpi.exit_code == kExitSuccess);
+  CHECK(fs::exists(scratch / "mpi" / "journal-rank0.jsonl"));
+  CHECK(fs::exists(scratch / "mpi" / "journal-rank1.jsonl"));
+  CHECK(WithoutTiming(ReadJson(scratch / "serial" / "results.json")) ==
+        WithoutTiming(ReadJson(scratch / "mpi" / "results.json")));
 }
 
 TEST_CASE("sweep process: a killed worker loses only its case, which runs again") {
