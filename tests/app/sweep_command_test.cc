@@ -11,6 +11,7 @@
 
 #include "ocplab/app/exit_codes.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/sweep_files.h"
 
 namespace ocplab::test {
 namespace {
@@ -22,26 +23,6 @@ fs::path Scratch(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-/// Every journal line's case index, over all shards.
-std::map<int, int> JournalCounts(const fs::path& directory) {
-  std::map<int, int> counts;
-  for (const auto& entry : fs::directory_iterator(directory)) {
-    if (entry.path().filename().string().rfind("journal-", 0) != 0) continue;
-    std::ifstream in(entry.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto record = nlohmann::json::parse(line, nullptr, false);
-      if (record.is_object()) ++counts[record["index"].get<int>()];
-    }
-  }
-  return counts;
 }
 
 const std::vector<std::string> kLqSweep = {"sweep", "lq-scalar", "--grid", "x0=1:3:1",

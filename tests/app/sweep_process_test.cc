@@ -20,6 +20,7 @@
 #include "ocplab/app/sweep_command.h"
 #include "ocplab/benchmarks/mpi_world.h"
 #include "tests/support/child_process.h"
+#include "tests/support/sweep_files.h"
 
 namespace ocplab::test {
 namespace {
@@ -50,25 +51,6 @@ nlohmann::json WithoutTiming(const nlohmann::json& value) {
   return value;
 }
 
-nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-/// Journal lines per case index, over all shards.
-std::map<int, int> JournalCounts(const fs::path& directory) {
-  std::map<int, int> counts;
-  for (const auto& entry : fs::directory_iterator(directory)) {
-    if (entry.path().filename().string().rfind("journal-", 0) != 0) continue;
-    std::ifstream in(entry.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto record = nlohmann::json::parse(line, nullptr, false);
-      if (record.is_object()) ++counts[record["index"].get<int>()];
-    }
-  }
-  return counts;
-}
 
 /// 16 cases of about 20 ms each.
 std::vector<std::string> LqSweep(const fs::path& out, const std::string& jobs) {
@@ -133,6 +115,16 @@ void RequireEveryCaseOnce(const fs::path& directory, int cases) {
   std::map<int, int> once;
   for (int i = 0; i < cases; ++i) once[i] = 1;
   CHECK(JournalCounts(directory) == once);
+}
+
+/// `--resume` with `jobs` workers completes the 16 cases, each exactly once.
+void ResumeToTheEnd(const fs::path& out, const std::string& jobs) {
+  std::vector<std::string> resume = LqSweep(out, jobs);
+  resume.push_back("--resume");
+  const ChildResult resumed = RunChild(ProgramPath(), resume);
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == kExitSuccess);
+  RequireEveryCaseOnce(out, 16);
 }
 
 TEST_CASE("sweep process: --jobs 1 and --jobs 2 write the same results but for timings") {
@@ -227,12 +219,7 @@ TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") 
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const nlohmann::json before = JournalCounts(out).size();
   CHECK(before.get<size_t>() < 16);
-  std::vector<std::string> resume = LqSweep(out, "2");
-  resume.push_back("--resume");
-  const ChildResult resumed = RunChild(ProgramPath(), resume);
-  INFO(resumed.err);
-  REQUIRE(resumed.exit_code == kExitSuccess);
-  RequireEveryCaseOnce(out, 16);
+  ResumeToTheEnd(out, "2");
 }
 
 TEST_CASE("sweep process: SIGINT stops after the running cases and keeps them") {
@@ -244,12 +231,7 @@ TEST_CASE("sweep process: SIGINT stops after the running cases and keeps them") 
   const size_t kept = ReadJson(out / "results.json")["rows"].size();
   CHECK(kept >= 2);
   CHECK(kept < 16);
-  std::vector<std::string> resume = LqSweep(out, "1");
-  resume.push_back("--resume");
-  const ChildResult resumed = RunChild(ProgramPath(), resume);
-  INFO(resumed.err);
-  REQUIRE(resumed.exit_code == kExitSuccess);
-  RequireEveryCaseOnce(out, 16);
+  ResumeToTheEnd(out, "1");
 }
 
 }  // namespace
