@@ -6,6 +6,11 @@ include(Catch)
 if(NOT OCPLAB_BUILD_PAPERS)
   message(FATAL_ERROR "OCPLAB_BUILD_TESTS needs OCPLAB_BUILD_PAPERS (the tests cover the papers)")
 endif()
+# Cases tagged [long] (whole reproductions and long solves, each minutes under the
+# sanitizers, whose code the shorter cases run too) are left to the Release suite there.
+if(OCPLAB_SANITIZE)
+  set(sanitizer_spec TEST_SPEC "~[long]")
+endif()
 set(test_folders core transcriptions solvers problems solve benchmarks papers app)
 foreach(folder ${test_folders})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
@@ -13,7 +18,7 @@ foreach(folder ${test_folders})
   target_include_directories(${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${folder}_tests PRIVATE ocplab::cli ocplab::papers Catch2::Catch2WithMain)
   ocplab_compile_options(${folder}_tests)
-  catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: ")
+  catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: " ${sanitizer_spec})
 endforeach()
 
 # The README's quoted numbers are checked against the code (tests/papers/readme_numbers_test.cc).
@@ -32,9 +37,9 @@ target_compile_definitions(cli_fuzz PRIVATE OCPLAB_PROGRAM_PATH="$<TARGET_FILE:o
 ocplab_compile_options(cli_fuzz)
 add_dependencies(cli_fuzz ocplab)
 # Under the sanitizers every case is an instrumented child process about four times slower:
-# 100 cases there keep CI short, the 300 of the Release suite cover the generator's classes.
+# 50 cases there keep CI short, the 300 of the Release suite cover the generator's classes.
 if(OCPLAB_SANITIZE)
-  set(fuzz_cases 100)
+  set(fuzz_cases 50)
 else()
   set(fuzz_cases 300)
 endif()

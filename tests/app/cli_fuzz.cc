@@ -336,7 +336,7 @@ int main(int argc, char** argv) {
     const auto before = Entries(root);
     ocplab::test::ChildLimits limits;
     limits.directory = work.string();
-    limits.seconds = c.expect == Expect::kRuns ? 30.0 : 5.0;
+    limits.seconds = (c.expect == Expect::kRuns ? 30.0 : 5.0) * ocplab::test::kChildTimeScale;
     if (c.stdout_full) limits.stdout_path = "/dev/full";
     const ocplab::test::ChildResult run = ocplab::test::RunChild(program, c.arguments, limits);
     ++exits[run.exit_code];

@@ -211,7 +211,7 @@ TEST_CASE("cli: multiple-shooting options in the transcription name") {
   RequireOneLineError(Cli({"solve", "lq-scalar", "--warm-start", "ipopt"}), {"--warm-start"});
 }
 
-TEST_CASE("cli: reproduce prints progress lines on stderr with the elapsed time, --quiet none") {
+TEST_CASE("cli: reproduce prints progress lines on stderr with the elapsed time, --quiet none", "[long]") {
   const Run run = Cli({"reproduce", "formation-keeping", "--json"});
   REQUIRE(run.code == ocplab::kExitSuccess);
   CHECK(nlohmann::json::parse(run.out).at("paper") == "formation-keeping");

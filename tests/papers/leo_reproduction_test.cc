@@ -18,7 +18,7 @@ namespace {
 // Half a day at 450 km, solar max: about 8 revolutions, so that the three solves are quick.
 const LeoCase kShortCycle{450.0, "max", 0.52, "cycle"};
 
-TEST_CASE("leo reproduction: lgr, lgl and hermite-simpson agree on the fuel of a cycle") {
+TEST_CASE("leo reproduction: lgr, lgl and hermite-simpson agree on the fuel of a cycle", "[long]") {
   const LeoReproductionOptions options;
   const LeoCaseResult lgr = SolveLeoCase(kShortCycle, "leo-altitude", options.method, options);
   const LeoCaseResult lgl = SolveLeoCase(kShortCycle, "leo-altitude", {"lgl", 8, 1.0, "climb-coast"}, options);

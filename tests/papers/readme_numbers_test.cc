@@ -103,7 +103,7 @@ TEST_CASE("README: the GEO node rule's N/S cost over the year") {
   CheckPrinted(year.ns_dv_m_s, Quoted("\\| node rule \\| ([0-9.]+) \\(paper 52\\.71"));
 }
 
-TEST_CASE("README: the minimum-time attitude recovery, verified") {
+TEST_CASE("README: the minimum-time attitude recovery, verified", "[long]") {
   SolveOptions options;
   options.nodes = 100;
   options.refinement = MeshRefinementOptions{};

@@ -11,7 +11,7 @@
 namespace ocplab::papers {
 namespace {
 
-TEST_CASE("thruster-attitude reproduction: rows, fields and agreement of the exact allocators") {
+TEST_CASE("thruster-attitude reproduction: rows, fields and agreement of the exact allocators", "[long]") {
   // A 400 s run (200 control periods) keeps the test short; the transient is still inside.
   ThrusterAttitudeOptions short_run;
   short_run.duration_s = 400.0;

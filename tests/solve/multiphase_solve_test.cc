@@ -208,7 +208,7 @@ TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
   CHECK(result.verdict().verified);
 }
 
-TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified") {
+TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified", "[long]") {
   // Benson (2005) / GPOPS-II: m(tf) = 7529.71 kg.  Measured: LGR 2 x 8 per phase 7529.7123 kg
   // (3.0e-7, state error 5.4e-8, 292 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
   // (6.5e-7, state error 6.8e-7, 145 iterations); the longest test of the folder (18 s on

@@ -23,10 +23,14 @@ inline std::string ProgramPath() { return OCPLAB_PROGRAM_PATH; }
 
 /// The children's address-space limit: none under AddressSanitizer, whose shadow memory
 /// reserves terabytes of address space.
+/// The factor on the children's wall-time limits: an instrumented program starts and runs
+/// several times slower (a refusal of leo-altitude took 5.2 s under load).
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr double kChildMemoryLimit = 0.0;
+inline constexpr double kChildTimeScale = 4.0;
 #else
 inline constexpr double kChildMemoryLimit = 3e9;
+inline constexpr double kChildTimeScale = 1.0;
 #endif
 
 struct ChildLimits {
