@@ -211,10 +211,9 @@ LeoVerification LeoVerificationOf(const SolveResult& outcome, int mass_index) {
   return v;
 }
 
-/// Solves `c` with `method` (from `coarser` when not null: a coarser solution of the case).
+/// Solves `c` with `method` from the model's own guess.
 LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoMethod& method,
-                        const LeoReproductionOptions& leo_options,
-                        const Trajectory* coarser = nullptr) {
+                        const LeoReproductionOptions& leo_options) {
   const problems::LeoAltitude model = ModelOf(c);
   std::vector<std::string> assignments = Assignments(c);
   assignments.push_back("guess=" + method.guess);
@@ -224,7 +223,6 @@ LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoM
   options.solver_options.specific = leo_options.solver_options;
   options.solver_options.progress = leo_options.solver_progress;
   options.verdict.tolerance = leo_options.verification_tolerance;
-  if (coarser) options.guess = GuessFrom(*coarser);
   const bool full = problem == "leo-altitude";
   const bool pseudospectral = options.transcription->minimum_degree() > 0;
   int intervals = full ? 4 : 20;
@@ -281,7 +279,10 @@ LeoCaseResult SolveLeoCase(const LeoCase& c, const std::string& problem, LeoMeth
   const bool refinable = problem == "leo-altitude" && c.strategy == "cycle";
   while (refinable && result.refinements < kMaxRefinements && !result.verification.verified) {
     method.per_revolution *= kRefinementFactor;
-    LeoCaseResult finer = SolveOnce(c, problem, method, options, &result.trajectory);
+    // From the model's guess, not the coarser solution: started there, three 10-day
+    // cycles (450 km min, 500 km mean and min) converged to points that re-propagate to
+    // 1.9e-6 to 8.7e-6; from the guess they verify (450 km min: 6.4e-9, 115 iterations).
+    LeoCaseResult finer = SolveOnce(c, problem, method, options);
     finer.refinements = result.refinements + 1;
     finer.seconds += result.seconds;
     result = std::move(finer);
