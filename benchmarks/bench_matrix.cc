@@ -374,7 +374,11 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
   const std::string most = std::to_string(transcriptions::kMaxMeshIntervals);
   for (int n : nodes) {
     if (n < 1 || n > transcriptions::kMaxMeshIntervals) {
-      throw InvalidInput("--nodes", std::to_string(n), "integers in [1, " + most + "]");
+      // The command line's form: the whole list and what each entry may be.
+      std::string list;
+      for (int m : nodes) list += (list.empty() ? "" : ",") + std::to_string(m);
+      throw InvalidInput("--nodes", list,
+                         "comma-separated integers, each in [1, " + most + "]");
     }
   }
   if (segments < 1 || segments > transcriptions::kMaxMeshIntervals) {

@@ -55,3 +55,6 @@ def test_sweep_and_reproduce_refuse_bad_input(cli_error):
     with pytest.raises(ValueError) as raised:
         ocplab.bench(["lq-scalar"], solvers=["snopt"], repeats=1)
     assert str(raised.value) == cli_error("bench", "lq-scalar", "--solvers", "snopt")
+    with pytest.raises(ValueError) as raised:
+        ocplab.bench(["lq-scalar"], nodes=[5, 0], repeats=1)
+    assert str(raised.value) == cli_error("bench", "lq-scalar", "--nodes", "5,0")
