@@ -12,16 +12,14 @@
 #include "ocplab/app/cli.h"
 #include "ocplab/transcriptions/registry.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/scratch_directory.h"
 
 namespace ocplab::test {
 namespace {
 
 /// A fresh empty directory for a test's files.
 std::filesystem::path Scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ocplab_cli_bad_input_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return ocplab::test::ScratchDirectory("cli_bad_input_" + name);
 }
 
 /// 'text', as the error message quotes a value.

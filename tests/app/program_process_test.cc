@@ -8,6 +8,7 @@
 
 #include "ocplab/app/exit_codes.h"
 #include "tests/support/child_process.h"
+#include "tests/support/scratch_directory.h"
 
 namespace ocplab::test {
 namespace {
@@ -15,10 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ocplab_program_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return ocplab::test::ScratchDirectory("program_" + name);
 }
 
 /// Every path under `root`.

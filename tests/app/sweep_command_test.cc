@@ -11,6 +11,7 @@
 
 #include "ocplab/app/exit_codes.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/scratch_directory.h"
 #include "tests/support/sweep_files.h"
 
 namespace ocplab::test {
@@ -19,10 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ocplab_sweep_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return ocplab::test::ScratchDirectory("sweep_" + name);
 }
 
 const std::vector<std::string> kLqSweep = {"sweep", "lq-scalar", "--grid", "x0=1:3:1",

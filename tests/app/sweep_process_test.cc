@@ -21,6 +21,7 @@
 #include "ocplab/app/sweep_command.h"
 #include "ocplab/benchmarks/mpi_world.h"
 #include "tests/support/child_process.h"
+#include "tests/support/scratch_directory.h"
 #include "tests/support/sweep_files.h"
 
 namespace ocplab::test {
@@ -29,10 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ocplab_sweep_process_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return ocplab::test::ScratchDirectory("sweep_process_" + name);
 }
 
 /// The results without their timing fields (time_s, mesh total_s), which vary run to run.

@@ -15,6 +15,7 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/problems/validation/validation_problems.h"
+#include "tests/support/scratch_directory.h"
 
 namespace ocplab::bench {
 namespace {
@@ -39,9 +40,7 @@ int CountOccurrences(const std::string& text, const std::string& word) {
 }
 
 TEST_CASE("bench: a 2 x 2 x 2 matrix writes results.csv, results.json and report.md") {
-  const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / "ocplab_bench_test_matrix";
-  std::filesystem::remove_all(directory);
+  const std::filesystem::path directory = ocplab::test::ScratchDirectory("bench_test_matrix");
   BenchRequest request;
   request.problems = {"lq-scalar", "bryson-denham"};
   request.transcriptions = {"trapezoidal", "multiple-shooting:control=linear"};

@@ -2,6 +2,7 @@
 // fields, NaN as null, the relative difference, the summary counts by kind and cause and
 // the CSV/Markdown tables with the case keys as columns.
 #include "ocplab/benchmarks/paper_reproduction.h"
+#include "tests/support/scratch_directory.h"
 
 #include <cmath>
 #include <filesystem>
@@ -92,8 +93,7 @@ TEST_CASE("reproduction: the summary counts results only, and causes, not notes,
 }
 
 TEST_CASE("reproduction: CSV and Markdown tables with the union of the case keys") {
-  const auto dir = std::filesystem::temp_directory_path() / "ocplab_paper_reproduction_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = ocplab::test::ScratchDirectory("paper_reproduction_test");
   WriteRowTables(TwoRows(), dir.string(), "tables");
   const std::string csv = Read(dir / "tables.csv");
   CHECK(csv.rfind("table,altitude_km,solar,alpha,quantity,paper,ours,rel_diff,"

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "ocplab/core/error.h"
+#include "tests/support/scratch_directory.h"
 
 namespace ocplab::papers {
 namespace {
@@ -15,9 +16,7 @@ TEST_CASE("thruster-attitude reproduction: rows, fields and agreement of the exa
   // A 400 s run (200 control periods) keeps the test short; the transient is still inside.
   ThrusterAttitudeOptions short_run;
   short_run.duration_s = 400.0;
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / "ocplab_thruster_attitude_test").string();
-  std::filesystem::remove_all(dir);
+  const std::string dir = ocplab::test::ScratchDirectory("thruster_attitude_test").string();
   const bench::PaperReproduction r = ReproduceThrusterAttitudeWith(short_run, bench::PaperRunOptions{dir, nullptr});
   const nlohmann::json json = ToJson(r);
   REQUIRE(json["paper"] == "thruster-attitude");

@@ -14,6 +14,7 @@
 #include "ocplab/solvers/registry.h"
 #include "tests/solvers/hock_schittkowski_71.h"
 #include "tests/solvers/small_nlps.h"
+#include "tests/support/scratch_directory.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -176,9 +177,7 @@ TEST_CASE("ipopt_solver: ./ipopt.opt in the working directory is ignored") {
     std::filesystem::path previous = std::filesystem::current_path();
     ~RestoreDirectory() { std::filesystem::current_path(previous); }
   } restore;
-  const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / "ocplab_ipopt_opt_test";
-  std::filesystem::create_directories(directory);
+  const std::filesystem::path directory = ocplab::test::ScratchDirectory("ipopt_opt_test");
   std::filesystem::current_path(directory);
   std::ofstream("ipopt.opt") << "max_iter 1\n";
 
