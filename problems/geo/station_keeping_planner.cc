@@ -159,6 +159,8 @@ Eigen::Vector2d NsTarget(const StationKeepingOptions& o, const GeoElements& x, d
       ++result.mft_failures;
       return tbct;
     }
+    case NsStrategy::kMftWindow:  // planned by PlanNorthSouthWindow; this is its fallback
+      return tbct;
   }
   return tbct;
 }
