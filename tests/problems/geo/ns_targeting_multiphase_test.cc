@@ -117,9 +117,8 @@ TEST_CASE("ns_targeting: the windowed burn in two parts lines up with the right 
   CHECK(burns[0].time_days >= 0.0);
   CHECK(burns[0].time_days <= 0.5);
   // After the burn the drift stays in the circle.
-  for (const Eigen::VectorXd& y : {result.phases().back().trajectory.nodes.states}) {
-    for (int j = 0; j < y.rows(); ++j) CHECK(y.row(j).squaredNorm() <= 1.0 + 1e-8);
-  }
+  const Eigen::MatrixXd& states = result.phases().back().trajectory.nodes.states;
+  for (int j = 0; j < states.rows(); ++j) CHECK(states.row(j).squaredNorm() <= 1.0 + 1e-8);
   INFO(result.verdict().reason);
   CHECK(result.verdict().verified);
 }
