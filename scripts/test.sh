@@ -9,8 +9,8 @@ options=(-DCMAKE_BUILD_TYPE=Release -DOCPLAB_BUILD_TESTS=ON)
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-sanitize
   # -O1 (the AddressSanitizer documentation's advice for reasonable speed) without debug
-  # information: build and suite in 15 min on 2 cores against about 28 min with
-  # RelWithDebInfo; reports name the functions, not the lines.
+  # information: about half the time of RelWithDebInfo; reports name the functions, not the
+  # lines. Cases tagged [long] run in the Release suite only (tests/CMakeLists.txt).
   options=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1" -DOCPLAB_BUILD_TESTS=ON
            -DOCPLAB_SANITIZE=ON)
 fi
