@@ -17,11 +17,20 @@ endforeach()
 function(ocplab_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(OCPLAB_SANITIZE)
-    # With the sanitizers' instrumentation at -O1, GCC 12's -Wmaybe-uninitialized reports
-    # variables inside libstdc++'s std::regex that are initialised (not in the Release build).
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+    # AddressSanitizer, and UBSan's arithmetic, conversion and control-flow checks; a finding
+    # of either ends the program, so that a test fails on it.  UBSan's checks on every memory
+    # access (null, alignment, object-size, pointer-overflow, vptr, nonnull attributes) are
+    # left out: on this template-heavy code they make objects about eight times larger and
+    # double the compile time (core/finite_difference.cc: 99 s against 56 s, measured side
+    # by side), and a null, out-of-object or freed access is what AddressSanitizer reports.
+    # With the instrumentation at -O1, GCC 12's -Wmaybe-uninitialized reports variables
+    # inside libstdc++'s std::regex that are initialised (not in the Release build).
+    set(sanitizers -fsanitize=address,undefined
+                   -fno-sanitize=null,alignment,object-size,pointer-overflow,vptr,nonnull-attribute,returns-nonnull-attribute
+                   -fno-sanitize-recover=all)
+    target_compile_options(${target} PRIVATE ${sanitizers} -fno-omit-frame-pointer
                                              -Wno-maybe-uninitialized)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    target_link_options(${target} PRIVATE ${sanitizers})
   endif()
 endfunction()
 

@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake ninja-build pkg-config
   libeigen3-dev coinor-libipopt-dev libceres-dev libmetis-dev libnlopt-cxx-dev libboost-dev
   catch2 nlohmann-json3-dev gnuplot-nox
   # Optional at build time (the build says what it leaves out without them): OpenMPI for

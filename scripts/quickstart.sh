@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-dependencies.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DOCPLAB_BUILD_TESTS=OFF > /dev/null
+generator=()
+[ -f build/CMakeCache.txt ] || generator=(-G Ninja)  # as scripts/test.sh
+cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DOCPLAB_BUILD_TESTS=OFF > /dev/null
 cmake --build build -j2 --target ocplab
 build/app/ocplab reproduce all --out report/

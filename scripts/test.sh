@@ -14,6 +14,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   options=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1" -DOCPLAB_BUILD_TESTS=ON
            -DOCPLAB_SANITIZE=ON)
 fi
+# Ninja keeps both cores busy across the libraries' boundaries (Make waits for each library
+# before compiling its dependents); a build directory configured earlier keeps its generator.
+[ -f "$build_dir/CMakeCache.txt" ] || options+=(-G Ninja)
 cmake -S . -B "$build_dir" "${options[@]}" > /dev/null
 cmake --build "$build_dir" -j2
 ctest --test-dir "$build_dir" --output-on-failure -j2

@@ -46,8 +46,11 @@ endif()
 add_test(NAME "app: command-line fuzz, ${fuzz_cases} cases"
          COMMAND cli_fuzz --cases ${fuzz_cases} --seed 1)
 
-# The include rules between the folders.
-add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)
+# The include rules between the folders (a check of the sources, run once: in the Release
+# suite).
+if(NOT OCPLAB_SANITIZE)
+  add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)
+endif()
 
 # Models with a mistake must not compile, and the compiler's message must name the member
 # (core/model_checks.h): each file is an object library outside `all`, built by its test.
