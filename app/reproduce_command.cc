@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ocplab/app/exit_codes.h"
+#include "ocplab/app/jobs_option.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/core/error.h"
 #include "ocplab/solve/output_directory.h"
@@ -21,7 +22,16 @@ CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
           {{"paper", names + "or all"}},
           {{"--json", "", "print one JSON object instead of the tables", false, ""},
            {"--out", "DIR", "write the tables (CSV, Markdown) and figures in DIR/PAPER", false, ""},
-           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+           {"--quiet", "", "no progress lines on stderr", false, ""},
+           {"--jobs", "N",
+            "worker processes for the solves of leo-altitude, " + kJobsRange.Text() +
+                " (the other papers' few solves run in this process); 1: every solve in "
+                "this process",
+            false, "the number of cores"},
+           {"--run", "DIR", "internal: the files of a parallel reproduction (with --worker)",
+            false, ""},
+           {"--worker", "ID", "internal: serve the solves of a parallel reproduction", false,
+            ""}}};
 }
 
 int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
@@ -39,6 +49,15 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
         "paper", paper,
         papers.empty() ? "none: this program reproduces no paper" : "one of: " + allowed);
   }
+  if (const auto worker = arguments.Value("--worker")) {
+    const std::optional<std::string> run = arguments.Value("--run");
+    if (!run) throw InvalidInput("--run", "", "the directory of the run the worker serves");
+    if (selected.size() != 1 || !selected.front()->serve) {
+      throw InvalidInput("paper", paper, "a paper whose solves run in worker processes");
+    }
+    return selected.front()->serve(*run, *worker);
+  }
+  const int jobs = JobsOption(arguments, context, CoreCount());
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
   if (out_directory) {
@@ -56,10 +75,16 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
     bench::PaperRunOptions options;
     options.progress = progress.stream();
     options.solver_progress = progress.SolverCallback();
+    options.workers.jobs = jobs;
+    options.workers.arguments = [name = entry->name](const std::string& run_directory) {
+      return std::vector<std::string>{"reproduce", name, "--run", run_directory, "--quiet"};
+    };
     if (out_directory) {
       options.out_directory = (std::filesystem::path(*out_directory) / entry->name).string();
     }
-    progress.Line(entry->name + ": start");
+    progress.Line(entry->name + ": start" +
+                  (entry->serve && jobs > 1 ? ", " + std::to_string(jobs) + " worker processes"
+                                            : std::string()));
     const bench::PaperReproduction reproduction = entry->reproduce(options);
     char done[64];
     std::snprintf(done, sizeof done, ": done in %.1f s", reproduction.seconds);

@@ -12,9 +12,9 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "ocplab/app/exit_codes.h"
+#include "ocplab/app/jobs_option.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/app/solve_command.h"
@@ -32,7 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const IntegerRange kJobsRange{1, 1024};
 constexpr long long kMaxAxisValues = 1000000;
 
 /// The options a worker does not take (the parent's own) and the internal one.
@@ -310,14 +309,7 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   if (const auto cases = arguments.Value("--cases")) request.cases = ReadCasesFile(*cases);
   request.assignments = arguments.Values("--set");
   request.options = ReadSolveOptions(arguments);
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = IntegerOption(arguments, "--jobs",
-                                 context.owns_process ? static_cast<int>(cores) : 1, kJobsRange);
-  if (jobs > 1 && !context.owns_process) {
-    throw InvalidInput("--jobs", std::to_string(jobs),
-                       "1 when the command line runs inside another program (workers are "
-                       "copies of the `ocplab` program)");
-  }
+  const int jobs = JobsOption(arguments, context, CoreCount());
   const std::string directory = arguments.Value("--out").value_or("");
   if (directory.empty()) {
     throw InvalidInput("--out", "", "a directory for the sweep's journal and results (required)");

@@ -98,6 +98,15 @@ int UnverifiedRows(const PaperReproduction& reproduction);
 void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,
                     const std::string& stem);
 
+/// Worker processes for a reproduction's independent solves (benchmarks/case_pool.h).
+struct PaperWorkers {
+  int jobs = 1;  ///< Workers at once; 1: every solve in this process, one after another.
+  std::string program = "/proc/self/exe";  ///< The worker program.
+  /// The program's arguments (before the "--worker ID" the pool appends) that make it serve
+  /// the solves of the run whose files are in the given directory (PaperEntry::serve).
+  std::function<std::vector<std::string>(const std::string& run_directory)> arguments;
+};
+
 /// How a reproduction is run.
 struct PaperRunOptions {
   /// Empty: compute only. Otherwise write the tables (WriteRowTables) and figures here.
@@ -105,12 +114,18 @@ struct PaperRunOptions {
   std::ostream* progress = nullptr;  ///< One line per solved case, when not null.
   /// Set: passed to every solve (SolverOptions::progress) for progress during long solves.
   std::function<void(const solvers::SolverProgress&)> solver_progress = {};
+  /// The papers with many long solves run them in these workers; the others in process.
+  PaperWorkers workers = {};
 };
 
 /// A reproduced paper: its command-line name and the function that reproduces it.
 struct PaperEntry {
   std::string name;
   std::function<PaperReproduction(const PaperRunOptions&)> reproduce;
+  /// Set for a paper that uses PaperRunOptions::workers: the worker's side, serving the
+  /// solves of the run whose files are in `run_directory` as worker `worker`; returns an
+  /// exit code.
+  std::function<int(const std::string& run_directory, const std::string& worker)> serve = {};
 };
 
 }  // namespace ocplab::bench

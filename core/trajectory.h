@@ -25,6 +25,10 @@ class PiecewisePolynomial {
   int num_pieces() const { return static_cast<int>(pieces_.size()); }
   /// Number of samples (polynomial degree + 1) of piece k.
   int piece_samples(int k) const { return static_cast<int>(pieces_[k].times.size()); }
+  /// The sample times of piece k.
+  const std::vector<double>& piece_times(int k) const { return pieces_[k].times; }
+  /// The sample values of piece k (one row per sample).
+  const Eigen::MatrixXd& piece_values(int k) const { return pieces_[k].values; }
   double start() const;
   double end() const;
   /// The piece boundaries t_0 < t_1 < ... < t_K.

@@ -14,6 +14,7 @@
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
+#include "ocplab/papers/leo_case_pool.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/leo/leo_altitude.h"
 #include "ocplab/solve/solve.h"
@@ -294,7 +295,15 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
                                      std::ostream* progress) {
   const auto start = std::chrono::steady_clock::now();
   LeoReproduction reproduction;
-  const std::vector<PaperValue> paper = PaperValues();
+  std::set<CaseKey> wanted;
+  if (options.only_cases) {
+    for (const LeoCase& c : *options.only_cases) wanted.insert(KeyOf(c));
+  }
+  const auto solved_here = [&](const LeoCase& c) {
+    return !options.only_cases || wanted.count(KeyOf(c)) > 0;
+  };
+  std::vector<PaperValue> paper = PaperValues();
+  std::erase_if(paper, [&](const PaperValue& p) { return !solved_here(p.leo_case); });
   std::map<CaseKey, size_t> index;
   std::vector<LeoCase> cases;
   for (const auto& p : paper) {
@@ -305,51 +314,85 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
     for (double h : {400.0, 425.0, 450.0, 475.0, 500.0}) {
       for (const char* strategy : {"t-equals-drag", "cycle"}) {
         const LeoCase c{h, solar, TenDayPeriod(h), strategy};
-        if (!options.figure_cases) continue;
+        if (!options.figure_cases || !solved_here(c)) continue;
         if (index.emplace(KeyOf(c), cases.size()).second) cases.push_back(c);
       }
     }
   }
-  const auto elapsed = [start] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  const auto begin = [&](const LeoCase& c, const std::string& transcription) {
-    if (!progress) return;
-    *progress << "  [" << std::fixed << std::setprecision(1) << elapsed() << std::defaultfloat
-              << " s] start " << CaseText(c) << " (" << transcription << ")\n"
-              << std::flush;
-  };
-  const auto report = [&](const LeoCaseResult& r) {
-    if (!progress) return;
-    *progress << "  [" << std::fixed << std::setprecision(1) << elapsed() << std::defaultfloat
-              << " s] done  " << std::setw(34) << std::left << CaseText(r.leo_case) << std::right
-              << " " << r.transcription << ", " << r.status << ", " << r.iterations << " it, "
-              << r.variables << " vars, " << std::setprecision(3) << r.seconds
-              << " s, radius error " << r.verification.radius_relative_error
-              << (r.verification.verified ? ", verified" : ", UNVERIFIED");
-    if (r.refinements > 0) *progress << " (mesh refined " << r.refinements << "x)";
-    *progress << "\n" << std::flush;
-  };
+  // The solves: each case (a cycle followed by its averaged model), then the cross-check's.
+  enum class Role { kCase, kAveraged, kCrossCheck };
+  std::vector<LeoTask> tasks;
+  std::vector<Role> roles;
   for (const auto& c : cases) {
-    begin(c, options.method.transcription);
-    reproduction.cases.push_back(SolveLeoCase(c, "leo-altitude", options.method, options));
-    report(reproduction.cases.back());
+    tasks.push_back({c, "leo-altitude", options.method});
+    roles.push_back(Role::kCase);
     if (options.averaged_comparison && c.strategy == "cycle") {
-      reproduction.averaged.push_back(
-          SolveLeoCase(c, "leo-altitude-averaged", options.method, options));
+      tasks.push_back({c, "leo-altitude-averaged", options.method});
+      roles.push_back(Role::kAveraged);
     }
   }
   // Cross-check: the same case by other transcriptions must give the same fuel.
-  if (!options.cross_check_methods.empty()) {
-    const LeoCase& c = options.cross_check_case;
-    const auto solved = index.find(KeyOf(c));
-    reproduction.cross_check.push_back(solved != index.end()
-                                           ? reproduction.cases[solved->second]
-                                           : SolveLeoCase(c, "leo-altitude", options.method, options));
-    for (const LeoMethod& method : options.cross_check_methods) {
-      begin(c, method.transcription);
-      reproduction.cross_check.push_back(SolveLeoCase(c, "leo-altitude", method, options));
-      report(reproduction.cross_check.back());
+  const LeoCase& cross = options.cross_check_case;
+  const bool cross_check = !options.cross_check_methods.empty();
+  const bool cross_solved = index.count(KeyOf(cross)) > 0;
+  if (cross_check && !cross_solved) {
+    tasks.push_back({cross, "leo-altitude", options.method});
+    roles.push_back(Role::kCrossCheck);
+  }
+  for (const LeoMethod& method : cross_check ? options.cross_check_methods
+                                             : std::vector<LeoMethod>{}) {
+    tasks.push_back({cross, "leo-altitude", method});
+    roles.push_back(Role::kCrossCheck);
+  }
+
+  const auto elapsed = [start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto text = [](const LeoTask& task) {
+    return CaseText(task.leo_case) +
+           (task.problem == "leo-altitude" ? std::string() : std::string(" averaged"));
+  };
+  const auto begin = [&](size_t i) {
+    if (!progress) return;
+    *progress << "  [" << std::fixed << std::setprecision(1) << elapsed() << std::defaultfloat
+              << " s] start " << text(tasks[i]) << " (" << tasks[i].method.transcription
+              << ")\n"
+              << std::flush;
+  };
+  std::vector<std::optional<LeoCaseResult>> results(tasks.size());
+  size_t finished = 0;
+  const auto report = [&](size_t i, LeoCaseResult r) {
+    ++finished;
+    if (progress) {
+      *progress << "  [" << std::fixed << std::setprecision(1) << elapsed() << std::defaultfloat
+                << " s] done " << finished << "/" << tasks.size() << " " << std::setw(34)
+                << std::left << text(tasks[i]) << std::right << " " << r.transcription << ", "
+                << r.status << ", " << r.iterations << " it, " << r.variables << " vars, "
+                << std::setprecision(3) << r.seconds << " s, radius error "
+                << r.verification.radius_relative_error
+                << (r.verification.verified ? ", verified" : ", UNVERIFIED");
+      if (r.refinements > 0) *progress << " (mesh refined " << r.refinements << "x)";
+      *progress << "\n" << std::flush;
+    }
+    results[i] = std::move(r);
+  };
+  if (options.runner) {
+    options.runner(tasks, options, begin, report);
+  } else {
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      begin(i);
+      report(i, SolveLeoCase(tasks[i].leo_case, tasks[i].problem, tasks[i].method, options));
+    }
+  }
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    OCPLAB_ASSERT(results[i].has_value());  // a runner reports every task
+    if (roles[i] == Role::kCase) reproduction.cases.push_back(std::move(*results[i]));
+    if (roles[i] == Role::kAveraged) reproduction.averaged.push_back(std::move(*results[i]));
+    if (roles[i] == Role::kCrossCheck) {
+      if (reproduction.cross_check.empty() && cross_solved) {
+        reproduction.cross_check.push_back(reproduction.cases[index.at(KeyOf(cross))]);
+      }
+      reproduction.cross_check.push_back(std::move(*results[i]));
     }
   }
   std::set<std::pair<CaseKey, std::string>> printed;  // case and quantity of earlier rows
@@ -585,6 +628,7 @@ bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options
   LeoReproductionOptions leo_options;
   leo_options.figure_cases = !options.out_directory.empty();
   leo_options.solver_progress = options.solver_progress;
+  if (options.workers.jobs > 1) leo_options.runner = LeoWorkerRunner(options.workers);
   const LeoReproduction reproduction = ReproduceLeoAltitude(leo_options, options.progress);
   if (!options.out_directory.empty()) WriteLeoReproduction(reproduction, options.out_directory);
   return ToPaperReproduction(reproduction);

@@ -10,6 +10,7 @@
 // and takes a small mesh.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -82,6 +83,23 @@ struct LeoCaseResult {
   double Value(const std::string& name) const;
 };
 
+/// One solve of a reproduction: SolveLeoCase's case, problem and method.
+struct LeoTask {
+  LeoCase leo_case;
+  std::string problem;  ///< "leo-altitude" or "leo-altitude-averaged".
+  LeoMethod method;
+};
+
+struct LeoReproductionOptions;
+
+/// Solves each of `tasks` as SolveLeoCase(task.leo_case, task.problem, task.method, options)
+/// does, in this process or in others, calling `started(i)` before task i is solved (where
+/// the runner sees it) and `done(i, result)` once per task as it finishes, in any order.
+using LeoCaseRunner = std::function<void(
+    const std::vector<LeoTask>& tasks, const LeoReproductionOptions& options,
+    const std::function<void(size_t)>& started,
+    const std::function<void(size_t, LeoCaseResult)>& done)>;
+
 /// One row of a table: the paper's value beside ours.
 struct LeoRow {
   std::string table;  ///< "4", "5", "6" or "7".
@@ -124,6 +142,11 @@ struct LeoReproductionOptions {
   bool averaged_comparison = true;
   /// Also solve the Fig. 13 cases the tables do not print (475 and 500 km at solar min).
   bool figure_cases = false;
+  /// Set: only these of the cases above are solved, and only their rows built (a short
+  /// run); unset: every case.
+  std::optional<std::vector<LeoCase>> only_cases;
+  /// How the tasks are solved; empty: SolveLeoCase in this process, one after another.
+  LeoCaseRunner runner;
 };
 
 /// Solves one case of `problem` ("leo-altitude" or "leo-altitude-averaged") with `method`
@@ -142,8 +165,9 @@ struct LeoReproduction {
   double seconds = 0.0;
 };
 
-/// Solves every case of Tables 4-7 (each once) and builds the rows; writes one progress
-/// line per case to `progress` if not null.
+/// Solves every case of Tables 4-7 (each once; each cycle case also by the orbit-averaged
+/// model; the cross-check) by options.runner when set, and builds the rows; writes one
+/// progress line per finished solve (done / total) to `progress` if not null.
 LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options = {},
                                      std::ostream* progress = nullptr);
 

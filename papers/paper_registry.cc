@@ -2,6 +2,7 @@
 
 #include "ocplab/papers/formation_reproduction.h"
 #include "ocplab/papers/geo_reproduction.h"
+#include "ocplab/papers/leo_case_pool.h"
 #include "ocplab/papers/leo_reproduction.h"
 #include "ocplab/papers/thruster_attitude_reproduction.h"
 
@@ -9,7 +10,7 @@ namespace ocplab::papers {
 
 std::vector<bench::PaperEntry> Papers() {
   return {
-      {"leo-altitude", ReproduceLeoPaper},
+      {"leo-altitude", ReproduceLeoPaper, ServeLeoTasks},
       {"formation-keeping", ReproduceFormationKeeping},
       {"geo-station-keeping", ReproduceGeoStationKeeping},
       {"thruster-attitude", ReproduceThrusterAttitude},

@@ -23,6 +23,7 @@
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_directory.h"
 #include "tests/support/sweep_files.h"
+#include "tests/support/without_timing.h"
 
 namespace ocplab::test {
 namespace {
@@ -32,24 +33,6 @@ namespace fs = std::filesystem;
 fs::path Scratch(const std::string& name) {
   return ocplab::test::ScratchDirectory("sweep_process_" + name);
 }
-
-/// The results without their timing fields (time_s, mesh total_s), which vary run to run.
-nlohmann::json WithoutTiming(const nlohmann::json& value) {
-  if (value.is_object()) {
-    nlohmann::json kept = nlohmann::json::object();
-    for (const auto& [key, item] : value.items()) {
-      if (key != "time_s" && key != "total_s") kept[key] = WithoutTiming(item);
-    }
-    return kept;
-  }
-  if (value.is_array()) {
-    nlohmann::json kept = nlohmann::json::array();
-    for (const auto& item : value) kept.push_back(WithoutTiming(item));
-    return kept;
-  }
-  return value;
-}
-
 
 /// 16 cases of about 20 ms each.
 std::vector<std::string> LqSweep(const fs::path& out, const std::string& jobs) {
