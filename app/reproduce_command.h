@@ -1,6 +1,8 @@
 // `ocplab reproduce PAPER|all`: the satellite papers rebuilt as problems of the framework,
 // each published table row printed beside ours with the relative difference; progress
-// lines per case on stderr.
+// lines per case on stderr.  `--jobs N` (default: the number of cores) runs the solves of
+// the papers that have many (PaperEntry::serve) in N worker processes of the program, each
+// started as `reproduce PAPER --run DIR --quiet --worker ID`.
 #pragma once
 
 #include <ostream>

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace ocplab::papers {
 namespace {
@@ -136,58 +138,62 @@ LeoTask LeoTaskFromJson(const json& value) {
                     RealOf(method.at("per_revolution")), method.at("guess").get<std::string>()}};
 }
 
+namespace {
+
+// The result's scalar members by name, the same table both ways.
+constexpr std::pair<const char*, std::string LeoCaseResult::*> kTexts[] = {
+    {"problem", &LeoCaseResult::problem},
+    {"transcription", &LeoCaseResult::transcription},
+    {"status", &LeoCaseResult::status}};
+constexpr std::pair<const char*, int LeoCaseResult::*> kIntegers[] = {
+    {"refinements", &LeoCaseResult::refinements}, {"iterations", &LeoCaseResult::iterations},
+    {"segments", &LeoCaseResult::segments},       {"nodes", &LeoCaseResult::nodes},
+    {"variables", &LeoCaseResult::variables},     {"constraints", &LeoCaseResult::constraints}};
+constexpr std::pair<const char*, double LeoCaseResult::*> kReals[] = {
+    {"seconds", &LeoCaseResult::seconds},
+    {"solver_seconds", &LeoCaseResult::solver_seconds},
+    {"evaluation_seconds", &LeoCaseResult::evaluation_seconds}};
+constexpr std::pair<const char*, double LeoVerification::*> kVerificationReals[] = {
+    {"radius_relative_error", &LeoVerification::radius_relative_error},
+    {"radius_error_m", &LeoVerification::radius_error_m},
+    {"fuel_relative_error", &LeoVerification::fuel_relative_error},
+    {"max_path_violation", &LeoVerification::max_path_violation},
+    {"max_state_error", &LeoVerification::max_state_error}};
+
+}  // namespace
+
 json LeoCaseResultToJson(const LeoCaseResult& r) {
+  json value = {{"case", CaseJson(r.leo_case)}};
+  for (const auto& [name, member] : kTexts) value[name] = r.*member;
+  for (const auto& [name, member] : kIntegers) value[name] = r.*member;
+  for (const auto& [name, member] : kReals) value[name] = Real(r.*member);
+  json verification = {{"verified", r.verification.verified},
+                       {"verdict", r.verification.verdict}};
+  for (const auto& [name, member] : kVerificationReals) {
+    verification[name] = Real(r.verification.*member);
+  }
+  value["verification"] = verification;
   json derived = json::array();
-  for (const DerivedValue& d : r.derived) derived.push_back({{"name", d.name}, {"value", Real(d.value)}});
-  const LeoVerification& v = r.verification;
-  return {{"case", CaseJson(r.leo_case)},
-          {"problem", r.problem},
-          {"transcription", r.transcription},
-          {"refinements", r.refinements},
-          {"status", r.status},
-          {"iterations", r.iterations},
-          {"segments", r.segments},
-          {"nodes", r.nodes},
-          {"variables", r.variables},
-          {"constraints", r.constraints},
-          {"seconds", Real(r.seconds)},
-          {"solver_seconds", Real(r.solver_seconds)},
-          {"evaluation_seconds", Real(r.evaluation_seconds)},
-          {"verification",
-           {{"radius_relative_error", Real(v.radius_relative_error)},
-            {"radius_error_m", Real(v.radius_error_m)},
-            {"fuel_relative_error", Real(v.fuel_relative_error)},
-            {"max_path_violation", Real(v.max_path_violation)},
-            {"max_state_error", Real(v.max_state_error)},
-            {"verified", v.verified},
-            {"verdict", v.verdict}}},
-          {"derived", derived},
-          {"trajectory", TrajectoryJson(r.trajectory)}};
+  for (const DerivedValue& d : r.derived) {
+    derived.push_back({{"name", d.name}, {"value", Real(d.value)}});
+  }
+  value["derived"] = derived;
+  value["trajectory"] = TrajectoryJson(r.trajectory);
+  return value;
 }
 
 LeoCaseResult LeoCaseResultFromJson(const json& value) {
   LeoCaseResult r;
   r.leo_case = CaseOf(value.at("case"));
-  r.problem = value.at("problem").get<std::string>();
-  r.transcription = value.at("transcription").get<std::string>();
-  r.refinements = value.at("refinements").get<int>();
-  r.status = value.at("status").get<std::string>();
-  r.iterations = value.at("iterations").get<int>();
-  r.segments = value.at("segments").get<int>();
-  r.nodes = value.at("nodes").get<int>();
-  r.variables = value.at("variables").get<int>();
-  r.constraints = value.at("constraints").get<int>();
-  r.seconds = RealOf(value.at("seconds"));
-  r.solver_seconds = RealOf(value.at("solver_seconds"));
-  r.evaluation_seconds = RealOf(value.at("evaluation_seconds"));
-  const json& v = value.at("verification");
-  r.verification.radius_relative_error = RealOf(v.at("radius_relative_error"));
-  r.verification.radius_error_m = RealOf(v.at("radius_error_m"));
-  r.verification.fuel_relative_error = RealOf(v.at("fuel_relative_error"));
-  r.verification.max_path_violation = RealOf(v.at("max_path_violation"));
-  r.verification.max_state_error = RealOf(v.at("max_state_error"));
-  r.verification.verified = v.at("verified").get<bool>();
-  r.verification.verdict = v.at("verdict").get<std::string>();
+  for (const auto& [name, member] : kTexts) r.*member = value.at(name).get<std::string>();
+  for (const auto& [name, member] : kIntegers) r.*member = value.at(name).get<int>();
+  for (const auto& [name, member] : kReals) r.*member = RealOf(value.at(name));
+  const json& verification = value.at("verification");
+  r.verification.verified = verification.at("verified").get<bool>();
+  r.verification.verdict = verification.at("verdict").get<std::string>();
+  for (const auto& [name, member] : kVerificationReals) {
+    r.verification.*member = RealOf(verification.at(name));
+  }
   for (const json& d : value.at("derived")) {
     r.derived.push_back({d.at("name").get<std::string>(), RealOf(d.at("value"))});
   }

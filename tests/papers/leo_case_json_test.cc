@@ -105,7 +105,7 @@ TEST_CASE("leo case json: a result read back is the same result, bit for bit") {
   }
 }
 
-TEST_CASE("leo case json: a task read back is the same task; another object is refused") {
+TEST_CASE("leo case json: a task read back is the same task, and another object is refused") {
   LeoTask task;
   task.leo_case = {500.0, "min", 10.45, "t-equals-drag"};
   task.problem = "leo-altitude-averaged";
