@@ -57,6 +57,9 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
     }
     return selected.front()->serve(*run, *worker);
   }
+  if (const auto run = arguments.Value("--run")) {
+    throw InvalidInput("--run", *run, "only with --worker (internal to parallel reproductions)");
+  }
   const int jobs = JobsOption(arguments, context, CoreCount());
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");

@@ -156,7 +156,7 @@ TEST_CASE("reproduce process: a solve whose worker is lost twice is worker_lost 
   CHECK(bench::UnverifiedRows(paper) == 2);
 }
 
-TEST_CASE("reproduce process: --jobs 0, -1 and x are refused before any work") {
+TEST_CASE("reproduce process: --jobs 0, -1, x and the internal options alone are refused before any work") {
   for (const std::string jobs : {"0", "-1", "x", ""}) {
     const ChildResult run =
         RunChild(ProgramPath(), {"reproduce", "all", "--jobs", jobs, "--quiet"});
@@ -167,6 +167,19 @@ TEST_CASE("reproduce process: --jobs 0, -1 and x are refused before any work") {
     CHECK(run.err.find('\n') == run.err.size() - 1);
     CHECK(run.seconds < 5.0 * kChildTimeScale);
   }
+  // The internal options: a worker needs its run directory, a run directory its worker.
+  const ChildResult no_run =
+      RunChild(ProgramPath(), {"reproduce", "leo-altitude", "--worker", "1", "--quiet"});
+  CHECK(no_run.exit_code == kExitBadInput);
+  CHECK(no_run.err.rfind("error: --run: invalid value ''", 0) == 0);
+  const ChildResult no_worker =
+      RunChild(ProgramPath(), {"reproduce", "leo-altitude", "--run", "/tmp", "--quiet"});
+  CHECK(no_worker.exit_code == kExitBadInput);
+  CHECK(no_worker.err.rfind("error: --run: invalid value '/tmp' (allowed: only with --worker", 0) == 0);
+  const ChildResult no_serve = RunChild(
+      ProgramPath(), {"reproduce", "formation-keeping", "--run", "/tmp", "--worker", "1"});
+  CHECK(no_serve.exit_code == kExitBadInput);
+  CHECK(no_serve.err.find("a paper whose solves run in worker processes") != std::string::npos);
 }
 
 }  // namespace
