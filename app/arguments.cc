@@ -130,4 +130,21 @@ std::string CommandHelp(const CommandSpec& command) {
   return text.str();
 }
 
+std::vector<std::string> CommandWords(const CommandSpec& command, const ParsedArguments& arguments,
+                                      const std::set<std::string>& left_out) {
+  std::vector<std::string> words = arguments.positionals();
+  for (const OptionSpec& option : command.options) {
+    if (left_out.count(option.name) || !arguments.Has(option.name)) continue;
+    if (option.value_name.empty()) {
+      words.push_back(option.name);
+      continue;
+    }
+    for (const std::string& value : arguments.Values(option.name)) {
+      words.push_back(option.name);
+      words.push_back(value);
+    }
+  }
+  return words;
+}
+
 }  // namespace ocplab::cli

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ class ParsedArguments {
 /// Parses `words` (after the command name) for `command`; throws InvalidInput naming the
 /// first word that does not fit the grammar above.
 ParsedArguments ParseArguments(const CommandSpec& command, std::span<const std::string> words);
+
+/// The arguments as words again: the positionals, then the options in `command`'s order
+/// (each value of a repeatable one), without the options named in `left_out`.
+std::vector<std::string> CommandWords(const CommandSpec& command, const ParsedArguments& arguments,
+                                      const std::set<std::string>& left_out);
 
 /// The help text of `command` (usage line, arguments, options with their values and
 /// defaults), for `ocplab COMMAND --help`.

@@ -9,6 +9,7 @@
 
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
+#include "ocplab/app/jobs_option.h"
 #include "ocplab/app/multiphase_command.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/reproduce_command.h"
@@ -59,7 +60,13 @@ CommandSpec BenchCommandSpec() {
            {"--out", "DIR", "write results.csv, results.json, report.md and the plots in DIR",
             false, ""},
            {"--json", "", "print the results JSON instead of the report", false, ""},
-           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+           {"--quiet", "", "no progress lines on stderr", false, ""},
+           {"--jobs", "N",
+            "worker processes running cells at once, " + kJobsRange.Text() +
+                " (above 1 the timings include the contention for the cores and mislead)",
+            false, "1"},
+           {"--run", "DIR", "internal: the files of a parallel matrix (with --worker)", false, ""},
+           {"--worker", "ID", "internal: serve the cells of a parallel matrix", false, ""}}};
 }
 
 void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
@@ -129,6 +136,24 @@ int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& argume
     throw InvalidInput("--out", "", "a directory path (it is empty)");
   }
   request.json = arguments.Has("--json");
+  if (arguments.Has("--worker")) {
+    const std::optional<std::string> run = arguments.Value("--run");
+    if (!run) throw InvalidInput("--run", "", "the directory of the run the worker serves");
+    bench::ServeBenchCells(catalogue.problems, request, *run);
+    return kExitSuccess;
+  }
+  if (const auto run = arguments.Value("--run")) {
+    throw InvalidInput("--run", *run, "only with --worker (internal to parallel matrices)");
+  }
+  request.workers.jobs = JobsOption(arguments, context, 1);
+  const std::vector<std::string> words =
+      CommandWords(BenchCommandSpec(), arguments, {"--jobs", "--out", "--json", "--quiet"});
+  request.workers.arguments = [words](const std::string& run_directory) {
+    std::vector<std::string> arguments = {"bench"};
+    arguments.insert(arguments.end(), words.begin(), words.end());
+    arguments.insert(arguments.end(), {"--run", run_directory, "--quiet"});
+    return arguments;
+  };
   std::ostream null_stream(nullptr);
   return bench::RunBench(catalogue.problems, request, out, context.quiet ? null_stream : err);
 }

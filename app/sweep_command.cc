@@ -157,23 +157,10 @@ std::vector<std::vector<std::string>> ReadCasesFile(const std::string& path) {
   return cases;
 }
 
-/// The arguments as words again (positionals, then the options in the grammar's order),
-/// without the options in `left_out`.
+/// The arguments as words again, without the options in `left_out`.
 std::vector<std::string> Words(const ParsedArguments& arguments,
                                const std::set<std::string>& left_out) {
-  std::vector<std::string> words = arguments.positionals();
-  for (const OptionSpec& option : SweepCommandSpec().options) {
-    if (left_out.count(option.name) || !arguments.Has(option.name)) continue;
-    if (option.value_name.empty()) {
-      words.push_back(option.name);
-      continue;
-    }
-    for (const std::string& value : arguments.Values(option.name)) {
-      words.push_back(option.name);
-      words.push_back(value);
-    }
-  }
-  return words;
+  return CommandWords(SweepCommandSpec(), arguments, left_out);
 }
 
 /// The words that define the sweep's results (not where it is written or how it runs).

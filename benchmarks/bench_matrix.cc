@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -392,23 +393,162 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
   }
 }
 
-std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
-                                      const BenchRequest& request, std::ostream& progress) {
-  request.Validate(registry);
-  const int count = static_cast<int>(request.problems.size() * request.transcriptions.size() *
-                                     request.solvers.size() * request.nodes.size());
-  std::vector<BenchCell> cells;
+namespace {
+
+/// A cell's names: problem, transcription, solver, nodes.
+struct CellName {
+  std::string problem, transcription, solver;
+  int nodes;
+};
+
+/// The cells of the matrix, problems outermost, nodes innermost.
+std::vector<CellName> CellNames(const BenchRequest& request) {
+  std::vector<CellName> names;
   for (const auto& problem : request.problems) {
     for (const auto& transcription : request.transcriptions) {
       for (const auto& solver : request.solvers) {
-        for (int nodes : request.nodes) {
-          cells.push_back(RunCell(request, registry.Find(problem), transcription, solver, nodes,
-                                  static_cast<int>(cells.size()) + 1, count, progress));
-        }
+        for (int nodes : request.nodes) names.push_back({problem, transcription, solver, nodes});
       }
     }
   }
+  return names;
+}
+
+std::string CellPath(const std::string& directory, int index) {
+  return (std::filesystem::path(directory) / ("cell-" + std::to_string(index) + ".json")).string();
+}
+
+double RealOf(const nlohmann::json& value) {
+  return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// Every field of a cell (its runs as they are; NaN medians as null).
+nlohmann::json CellJson(const BenchCell& cell) {
+  return {{"problem", cell.problem},
+          {"transcription", cell.transcription},
+          {"solver", cell.solver},
+          {"nodes", cell.nodes},
+          {"refused", cell.refused},
+          {"reason", cell.reason},
+          {"succeeded", cell.succeeded},
+          {"minimises_objective", cell.minimises_objective},
+          {"runs", cell.runs},
+          {"medians",
+           {Number(cell.median_total), Number(cell.median_setup), Number(cell.median_evaluation),
+            Number(cell.median_solver), Number(cell.median_verification)}}};
+}
+
+BenchCell CellOf(const nlohmann::json& value) {
+  BenchCell cell;
+  cell.problem = value.at("problem").get<std::string>();
+  cell.transcription = value.at("transcription").get<std::string>();
+  cell.solver = value.at("solver").get<std::string>();
+  cell.nodes = value.at("nodes").get<int>();
+  cell.refused = value.at("refused").get<bool>();
+  cell.reason = value.at("reason").get<std::string>();
+  cell.succeeded = value.at("succeeded").get<bool>();
+  cell.minimises_objective = value.at("minimises_objective").get<bool>();
+  for (const nlohmann::json& run : value.at("runs")) cell.runs.push_back(run);
+  const nlohmann::json& medians = value.at("medians");
+  cell.median_total = RealOf(medians.at(0));
+  cell.median_setup = RealOf(medians.at(1));
+  cell.median_evaluation = RealOf(medians.at(2));
+  cell.median_solver = RealOf(medians.at(3));
+  cell.median_verification = RealOf(medians.at(4));
+  return cell;
+}
+
+/// The cell of a worker lost twice (or whose cell file cannot be read): failed, one bare
+/// run `worker_lost` with the reason.
+BenchCell LostCell(const CellName& name, const std::string& reason) {
+  BenchCell cell;
+  cell.problem = name.problem;
+  cell.transcription = name.transcription;
+  cell.solver = name.solver;
+  cell.nodes = name.nodes;
+  cell.reason = reason;
+  cell.median_total = cell.median_setup = cell.median_evaluation = cell.median_solver =
+      cell.median_verification = std::numeric_limits<double>::quiet_NaN();
+  nlohmann::json run = BareRun(cell, "worker_lost");
+  run["cell"] = Cell(cell);
+  run["refused"] = false;
+  run["reason"] = reason;
+  cell.runs.push_back(run);
+  return cell;
+}
+
+BenchCell ReadCell(const std::string& directory, int index, const CellName& name) {
+  std::ifstream in(CellPath(directory, index));
+  const nlohmann::json value = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  try {
+    if (in.is_open() && !value.is_discarded()) return CellOf(value);
+  } catch (const std::exception&) {
+  }
+  return LostCell(name, "the worker's cell could not be read");
+}
+
+}  // namespace
+
+std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
+                                      const BenchRequest& request, std::ostream& progress) {
+  request.Validate(registry);
+  const std::vector<CellName> names = CellNames(request);
+  const int count = static_cast<int>(names.size());
+  std::vector<BenchCell> cells;
+  if (request.workers.jobs <= 1) {
+    for (const CellName& name : names) {
+      cells.push_back(RunCell(request, registry.Find(name.problem), name.transcription,
+                              name.solver, name.nodes, static_cast<int>(cells.size()) + 1, count,
+                              progress));
+    }
+    return cells;
+  }
+  progress << "bench: " << count << " cells on " << request.workers.jobs
+           << " worker processes at once: the timings include the contention for the cores "
+              "and mislead (--jobs 1 for timings)\n"
+           << std::flush;
+  const RunDirectory run("ocplab-bench");
+  CasePoolOptions pool;
+  pool.program = request.workers.program;
+  pool.arguments = request.workers.arguments(run.path());
+  pool.jobs = request.workers.jobs;
+  std::vector<int> indices;
+  for (int i = 0; i < count; ++i) indices.push_back(i);
+  std::vector<std::optional<BenchCell>> results(names.size());
+  int finished = 0;
+  const auto report = [&](int index, BenchCell cell) {
+    progress << "bench [" << ++finished << "/" << count << "] " << Cell(cell) << ": "
+             << (cell.refused     ? "refused (" + cell.reason + ")"
+                 : cell.succeeded ? "succeeded"
+                                  : "failed (" + cell.reason + ")")
+             << "\n"
+             << std::flush;
+    results[index] = std::move(cell);
+  };
+  RunCasePool(
+      pool, indices,
+      [&](int index, int) { report(index, ReadCell(run.path(), index, names[index])); },
+      [&](int index, const std::string& reason) { report(index, LostCell(names[index], reason)); });
+  for (auto& cell : results) {
+    OCPLAB_ASSERT(cell.has_value());  // the pool reports every cell
+    cells.push_back(std::move(*cell));
+  }
   return cells;
+}
+
+void ServeBenchCells(const ProblemRegistry& registry, const BenchRequest& request,
+                     const std::string& run_directory) {
+  request.Validate(registry);
+  const std::vector<CellName> names = CellNames(request);
+  const int count = static_cast<int>(names.size());
+  std::ostream silent(nullptr);
+  ServeCases([&](int index) {
+    if (index < 0 || index >= count) return 2;
+    const CellName& name = names[index];
+    const BenchCell cell = RunCell(request, registry.Find(name.problem), name.transcription,
+                                   name.solver, name.nodes, index + 1, count, silent);
+    return WriteWholeFile(CellPath(run_directory, index), CellJson(cell).dump()) ? 0 : 4;
+  });
 }
 
 PerformanceProfile ComputePerformanceProfile(const BenchRequest& request,
@@ -455,6 +595,11 @@ void WriteBenchReport(const ProblemRegistry& registry, const BenchRequest& reque
       << "Median of " << request.repeats << " timed run" << (request.repeats > 1 ? "s" : "")
       << " per cell after one untimed warm-up; times in seconds (setup includes building the "
       << "NLP).\n\n"
+      << (request.workers.jobs > 1
+              ? "The cells ran on " + std::to_string(request.workers.jobs) +
+                    " worker processes at once: their timings include the contention for the "
+                    "cores and mislead (`--jobs 1` for timings).\n\n"
+              : std::string())
       << "- machine: " << MachineText() << "\n"
       << "- compiler: "
 #if defined(__clang__)

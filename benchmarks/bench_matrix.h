@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "ocplab/benchmarks/case_pool.h"
 #include "ocplab/core/problem_registry.h"
 #include "ocplab/solvers/solver.h"
 
@@ -39,6 +40,9 @@ struct BenchRequest {
   /// Non-empty: write results.csv, results.json, report.md and the plots here.
   std::string out_directory;
   bool json = false;  ///< Print results.json's content instead of report.md's.
+  /// More than 1 job: the cells run in worker processes at once (benchmarks/case_pool.h),
+  /// whose timings include the contention for the cores (report.md says so).
+  WorkerProcesses workers;
 
   /// Throws InvalidInput for an unknown name, a parameter a problem does not have, nodes
   /// outside [1, 100000], repeats outside [1, 1000], an unknown warm start or invalid solver
@@ -63,9 +67,15 @@ struct BenchCell {
 };
 
 /// Runs the validated matrix, problems outermost, nodes innermost; one progress line per run
-/// on `progress`.
+/// on `progress` (per cell, on request.workers.jobs > 1 workers).
 std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
                                       const BenchRequest& request, std::ostream& progress);
+
+/// The worker's side of a matrix run on request.workers: runs the cells whose indices (in
+/// RunBenchMatrix's order) arrive on descriptor 3 and writes each to
+/// RUN_DIRECTORY/cell-<index>.json before it answers.
+void ServeBenchCells(const ProblemRegistry& registry, const BenchRequest& request,
+                     const std::string& run_directory);
 
 /// Dolan-More profile: rho[s][i] = rho_s(taus[i]) for the request's solvers in order, at the
 /// breakpoints taus (1 first); instances counts the instances that entered it.

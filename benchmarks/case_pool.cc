@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <map>
 
 #include "ocplab/core/error.h"
@@ -161,6 +162,34 @@ void RunCasePool(const CasePoolOptions& options, const std::vector<int>& indices
     }
     std::erase_if(workers, [](const Worker& worker) { return worker.pid < 0; });
   }
+}
+
+RunDirectory::RunDirectory(const std::string& prefix) {
+  std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (!mkdtemp(pattern.data())) {
+    throw OutputError("cannot create a directory " + pattern + ": " + std::strerror(errno));
+  }
+  path_ = pattern;
+}
+
+RunDirectory::~RunDirectory() {
+  std::error_code error;
+  std::filesystem::remove_all(path_, error);
+}
+
+bool WriteWholeFile(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".partial";
+  const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    written += static_cast<size_t>(n);
+  }
+  const bool closed = close(fd) == 0;
+  return written == text.size() && closed && rename(temporary.c_str(), path.c_str()) == 0;
 }
 
 void ServeCases(const std::function<int(int)>& run) {

@@ -26,6 +26,34 @@ struct CasePoolOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
+/// Worker processes for a command's independent cases: how many, and how the program is
+/// started to serve the cases of a run whose files are in a given directory.
+struct WorkerProcesses {
+  int jobs = 1;  ///< Workers at once; 1: every case in this process, one after another.
+  std::string program = "/proc/self/exe";  ///< The worker program.
+  /// The program's arguments (before the "--worker ID" the pool appends) that make it serve
+  /// the cases of the run whose files are in the given directory.
+  std::function<std::vector<std::string>(const std::string& run_directory)> arguments;
+};
+
+/// A fresh directory under the system's temporary directory (PREFIX-XXXXXX) for the files of
+/// one run, removed with everything in it at the end; throws OutputError.
+class RunDirectory {
+ public:
+  explicit RunDirectory(const std::string& prefix);
+  ~RunDirectory();
+  RunDirectory(const RunDirectory&) = delete;
+  RunDirectory& operator=(const RunDirectory&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// Writes `text` to `path` whole (a temporary file beside it, renamed over it), so that a
+/// reader never sees part of it; false when it fails.
+bool WriteWholeFile(const std::string& path, const std::string& text);
+
 /// Runs `indices` on the workers; `done(index, code)` when a worker reported the case
 /// finished with the code its `run` returned,
 /// `lost(index, reason)` when it was lost twice.  Returns when every case is done or lost,

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ocplab/benchmarks/case_pool.h"
 #include "ocplab/solvers/solver.h"
 
 namespace ocplab::bench {
@@ -98,15 +99,6 @@ int UnverifiedRows(const PaperReproduction& reproduction);
 void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,
                     const std::string& stem);
 
-/// Worker processes for a reproduction's independent solves (benchmarks/case_pool.h).
-struct PaperWorkers {
-  int jobs = 1;  ///< Workers at once; 1: every solve in this process, one after another.
-  std::string program = "/proc/self/exe";  ///< The worker program.
-  /// The program's arguments (before the "--worker ID" the pool appends) that make it serve
-  /// the solves of the run whose files are in the given directory (PaperEntry::serve).
-  std::function<std::vector<std::string>(const std::string& run_directory)> arguments;
-};
-
 /// How a reproduction is run.
 struct PaperRunOptions {
   /// Empty: compute only. Otherwise write the tables (WriteRowTables) and figures here.
@@ -115,7 +107,7 @@ struct PaperRunOptions {
   /// Set: passed to every solve (SolverOptions::progress) for progress during long solves.
   std::function<void(const solvers::SolverProgress&)> solver_progress = {};
   /// The papers with many long solves run them in these workers; the others in process.
-  PaperWorkers workers = {};
+  WorkerProcesses workers = {};
 };
 
 /// A reproduced paper: its command-line name and the function that reproduces it.

@@ -1,11 +1,5 @@
 #include "ocplab/papers/leo_case_pool.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -20,46 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-/// A fresh directory under the temporary directory, removed with everything in it.
-class RunDirectory {
- public:
-  RunDirectory() {
-    std::string pattern = (fs::temp_directory_path() / "ocplab-leo-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) {
-      throw OutputError("cannot create a directory " + pattern + ": " + std::strerror(errno));
-    }
-    path_ = pattern;
-  }
-  ~RunDirectory() {
-    std::error_code error;
-    fs::remove_all(path_, error);
-  }
-  RunDirectory(const RunDirectory&) = delete;
-  RunDirectory& operator=(const RunDirectory&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 fs::path ResultPath(const std::string& directory, int index) {
   return fs::path(directory) / ("result-" + std::to_string(index) + ".json");
-}
-
-/// Writes `text` to `path` whole (a temporary file renamed over it); false when it fails.
-bool WriteWhole(const fs::path& path, const std::string& text) {
-  const std::string temporary = path.string() + ".partial";
-  const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return false;
-  size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = write(fd, text.data() + written, text.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    written += static_cast<size_t>(n);
-  }
-  const bool closed = close(fd) == 0;
-  return written == text.size() && closed && rename(temporary.c_str(), path.c_str()) == 0;
 }
 
 /// The result of a task no worker finished.
@@ -90,11 +46,11 @@ LeoCaseResult ReadResult(const std::string& directory, int index, const LeoTask&
 
 }  // namespace
 
-LeoCaseRunner LeoWorkerRunner(const bench::PaperWorkers& workers) {
+LeoCaseRunner LeoWorkerRunner(const bench::WorkerProcesses& workers) {
   return [workers](const std::vector<LeoTask>& tasks, const LeoReproductionOptions& options,
                    const std::function<void(size_t)>&,
                    const std::function<void(size_t, LeoCaseResult)>& done) {
-    const RunDirectory run;
+    const bench::RunDirectory run("ocplab-leo");
     json list = json::array();
     for (const LeoTask& task : tasks) list.push_back(LeoTaskToJson(task));
     json solver_options = json::array();
@@ -103,7 +59,7 @@ LeoCaseRunner LeoWorkerRunner(const bench::PaperWorkers& workers) {
                        {"solver", options.solver},
                        {"solver_options", solver_options},
                        {"verification_tolerance", options.verification_tolerance}};
-    if (!WriteWhole(fs::path(run.path()) / "tasks.json", file.dump())) {
+    if (!bench::WriteWholeFile((fs::path(run.path()) / "tasks.json").string(), file.dump())) {
       throw OutputError("cannot write " + (fs::path(run.path()) / "tasks.json").string());
     }
     bench::CasePoolOptions pool;
@@ -140,7 +96,8 @@ int ServeLeoTasks(const std::string& run_directory, const std::string& /*worker*
     if (index < 0 || index >= static_cast<int>(tasks.size())) return 2;
     const LeoTask& task = tasks[index];
     const LeoCaseResult result = SolveLeoCase(task.leo_case, task.problem, task.method, options);
-    return WriteWhole(ResultPath(run_directory, index), LeoCaseResultToJson(result).dump()) ? 0 : 4;
+    return bench::WriteWholeFile(ResultPath(run_directory, index).string(),
+                                LeoCaseResultToJson(result).dump()) ? 0 : 4;
   });
   return 0;
 }

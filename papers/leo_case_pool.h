@@ -18,7 +18,7 @@ namespace ocplab::papers {
 
 /// A LeoReproductionOptions::runner over `workers` (workers.jobs processes at once); its run
 /// files live in a fresh directory under the system's temporary directory, removed at the end.
-LeoCaseRunner LeoWorkerRunner(const bench::PaperWorkers& workers);
+LeoCaseRunner LeoWorkerRunner(const bench::WorkerProcesses& workers);
 
 /// The worker's side (PaperEntry::serve): solves the tasks of RUN_DIRECTORY/tasks.json whose
 /// indices arrive on descriptor 3 (bench::ServeCases); returns 0.  Throws OutputError when

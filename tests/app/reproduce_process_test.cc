@@ -29,8 +29,8 @@ using papers::LeoCase;
 using papers::LeoReproductionOptions;
 
 /// The workers `reproduce leo-altitude --jobs N` starts (app/reproduce_command.cc).
-bench::PaperWorkers ProgramWorkers(int jobs) {
-  bench::PaperWorkers workers;
+bench::WorkerProcesses ProgramWorkers(int jobs) {
+  bench::WorkerProcesses workers;
   workers.jobs = jobs;
   workers.program = ProgramPath();
   workers.arguments = [](const std::string& run_directory) {
@@ -136,7 +136,7 @@ TEST_CASE("reproduce process: a solve whose worker is lost twice is worker_lost 
   LeoReproductionOptions options;
   options.only_cases = std::vector<LeoCase>{{400.0, "max", 10.23, "t-equals-drag"}};
   options.cross_check_methods.clear();
-  bench::PaperWorkers workers = ProgramWorkers(2);
+  bench::WorkerProcesses workers = ProgramWorkers(2);
   // Workers of a run directory that does not exist end before solving anything.
   workers.arguments = [](const std::string&) {
     return std::vector<std::string>{"reproduce", "leo-altitude", "--run",
