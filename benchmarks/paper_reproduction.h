@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ocplab/benchmarks/case_pool.h"
 #include "ocplab/solvers/solver.h"
 
 namespace ocplab::bench {
@@ -105,12 +106,18 @@ struct PaperRunOptions {
   std::ostream* progress = nullptr;  ///< One line per solved case, when not null.
   /// Set: passed to every solve (SolverOptions::progress) for progress during long solves.
   std::function<void(const solvers::SolverProgress&)> solver_progress = {};
+  /// The papers with many long solves run them in these workers; the others in process.
+  WorkerProcesses workers = {};
 };
 
 /// A reproduced paper: its command-line name and the function that reproduces it.
 struct PaperEntry {
   std::string name;
   std::function<PaperReproduction(const PaperRunOptions&)> reproduce;
+  /// Set for a paper that uses PaperRunOptions::workers: the worker's side, serving the
+  /// solves of the run whose files are in `run_directory` as worker `worker`; returns an
+  /// exit code.
+  std::function<int(const std::string& run_directory, const std::string& worker)> serve = {};
 };
 
 }  // namespace ocplab::bench
