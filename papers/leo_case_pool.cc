@@ -1,5 +1,6 @@
 #include "ocplab/papers/leo_case_pool.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -66,8 +67,18 @@ LeoCaseRunner LeoWorkerRunner(const bench::WorkerProcesses& workers) {
     pool.program = workers.program;
     pool.arguments = workers.arguments(run.path());
     pool.jobs = workers.jobs;
+    // Longest first (the full model's cycles by length; the T = Drag baselines and the
+    // averaged model take small meshes), so that no long solve starts last and leaves the
+    // other workers idle; the results are read back by index whatever the order.
+    const auto cost = [&](int i) {
+      const LeoTask& task = tasks[i];
+      const bool cycle = task.problem == "leo-altitude" && task.leo_case.strategy == "cycle";
+      return cycle ? task.leo_case.period_days : 0.0;
+    };
     std::vector<int> indices;
     for (size_t i = 0; i < tasks.size(); ++i) indices.push_back(static_cast<int>(i));
+    std::stable_sort(indices.begin(), indices.end(),
+                     [&](int a, int b) { return cost(a) > cost(b); });
     bench::RunCasePool(
         pool, indices,
         [&](int index, int) { done(index, ReadResult(run.path(), index, tasks[index])); },
