@@ -75,6 +75,11 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
     json["reference"] = nullptr;
   }
   json["iterations"] = result.iterations;
+  nlohmann::json solver_options = nlohmann::json::object();
+  for (const auto& option : outcome.solver_options().specific) {
+    solver_options[option.name] = option.value;  // a later entry wins, as in the solver
+  }
+  json["solver_options"] = solver_options;
   if (outcome.warm_start_result()) {
     const solvers::SolverResult& warm = *outcome.warm_start_result();
     json["warm_start"] = {{"solver", "ceres"},

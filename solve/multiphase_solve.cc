@@ -6,6 +6,7 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/solve/solve.h"
+#include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solve/trajectory_guess.h"
 #include "ocplab/solvers/ceres_solver.h"
 
@@ -149,8 +150,14 @@ class MultiPhaseSolveRun {
 
     result_.warm_start_.reset();
     result_.times_.warm_start = 0.0;
-    // The solver and the warm start share what is left of the deadline.
+    // The family defaults first, then the user's options (a later entry wins); the solver
+    // and the warm start share what is left of the deadline.
     solvers::SolverOptions solver_options = options.solve.solver_options;
+    solver_options.specific = DefaultSolverOptions(phases, *options.solve.solver);
+    solver_options.specific.insert(solver_options.specific.end(),
+                                   options.solve.solver_options.specific.begin(),
+                                   options.solve.solver_options.specific.end());
+    result_.solver_options_ = solver_options;
     if (options.solve.deadline) {
       const double remaining = std::chrono::duration<double>(
                                    *options.solve.deadline - std::chrono::steady_clock::now())
@@ -158,7 +165,9 @@ class MultiPhaseSolveRun {
       solver_options.max_seconds = std::min(solver_options.max_seconds, remaining);
     }
     if (options.solve.feasibility_warm_start && solver_options.max_seconds > 0.0) {
-      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, solver_options);
+      solvers::SolverOptions feasibility = solver_options;
+      feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
+      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, feasibility);
       result_.nlp_->SetInitialPoint(result_.warm_start_->x);
       result_.times_.warm_start = result_.warm_start_->times.total;
       solver_options.max_seconds -= result_.times_.warm_start;

@@ -94,6 +94,9 @@ class MultiPhaseSolveResult {
   const MultiPhaseProblem& problem() const { return *problem_; }
   const MultiPhaseSolveOptions& options() const { return options_; }
   const solvers::SolverResult& solver_result() const { return solver_result_; }
+  /// The solver options of the final solve: options().solve.solver_options with the family
+  /// defaults (solve/solver_defaults.h) before the user's options.
+  const solvers::SolverOptions& solver_options() const { return solver_options_; }
   solvers::SolverStatus status() const { return solver_result_.status; }
   /// The objective in the problem's units (the NLP's times the objective scale).
   double objective() const { return solver_result_.objective * problem_->objective_scale; }
@@ -124,6 +127,7 @@ class MultiPhaseSolveResult {
   MultiPhaseSolveOptions options_;
   std::unique_ptr<transcriptions::MultiPhaseProgram> nlp_;
   solvers::SolverResult solver_result_;
+  solvers::SolverOptions solver_options_;
   std::optional<solvers::SolverResult> warm_start_;
   std::vector<PhaseSolution> phases_;
   std::vector<double> globals_;

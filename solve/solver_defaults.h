@@ -11,7 +11,11 @@
 //    Hermite-Simpson 160: 31 iterations against 70 with Ipopt's automatic choice, the others
 //    equal; Bryson-Denham Hermite-Simpson 1000: half the MUMPS time).  One pseudospectral
 //    interval, a dense matrix: 7, Ipopt's automatic choice (METIS here): LEO LGL 1 x 80 in 25
-//    iterations and 0.035 s each, against 500+ iterations and 0.15 s each with AMD.
+//    iterations and 0.035 s each, against 500+ iterations and 0.15 s each with AMD.  A
+//    multi-phase NLP is a chain of its phases' blocks: dense (7) when every phase is one
+//    pseudospectral interval, else 0 (the four-phase launch, Hermite-Simpson 100 per phase:
+//    258 iterations, against 74 to 1429 with the automatic choice before SCOTCH was pinned to
+//    one thread, solvers/mumps_mutex.h).
 //  * mumps_mem_percent = 100 (Ipopt's default 1000): MUMPS allocates its working space for
 //    every factorisation; ten times the estimate made a 10-day LEO cycle (13,403 variables)
 //    cost 4.5 s of CPU against 2.5 s, in page faults, for the same 44 iterations.  MUMPS
@@ -22,6 +26,7 @@
 
 #include "ocplab/solvers/solver.h"
 #include "ocplab/transcriptions/mesh.h"
+#include "ocplab/transcriptions/multiphase_program.h"
 #include "ocplab/transcriptions/transcription.h"
 
 namespace ocplab {
@@ -31,5 +36,9 @@ namespace ocplab {
 std::vector<solvers::SolverOption> DefaultSolverOptions(
     const transcriptions::Transcription& transcription, const transcriptions::Mesh& mesh,
     const solvers::Solver& solver);
+
+/// The family defaults for `solver` on the multi-phase NLP of `phases` (one entry per phase).
+std::vector<solvers::SolverOption> DefaultSolverOptions(
+    const std::vector<transcriptions::PhaseTranscription>& phases, const solvers::Solver& solver);
 
 }  // namespace ocplab

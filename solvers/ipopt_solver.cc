@@ -3,11 +3,13 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -366,9 +368,19 @@ class TnlpAdapter final : public Ipopt::TNLP {
 
 }  // namespace
 
-std::mutex& MumpsMutex() {
+std::unique_lock<std::mutex> LockMumps() {
   static std::mutex mutex;
-  return mutex;
+  std::unique_lock lock(mutex);
+  static const bool scotch_single_threaded = [] {
+    return setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0) == 0;
+  }();
+  OCPLAB_ASSERT(scotch_single_threaded);
+  // SCOTCH_randomReset of the SCOTCH that MUMPS loaded (none: MUMPS was built without it).
+  using RandomReset = void (*)();
+  static const auto scotch_random_reset =
+      reinterpret_cast<RandomReset>(dlsym(RTLD_DEFAULT, "SCOTCH_randomReset"));
+  if (scotch_random_reset) scotch_random_reset();
+  return lock;
 }
 
 SolverStatus MapIpoptStatus(int application_return_status) {
@@ -395,7 +407,7 @@ void IpoptSolver::DoValidateSpecific(const std::vector<SolverOption>& specific) 
 
 SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
                                   NlpEvaluator& evaluator) const {
-  const std::lock_guard lock(MumpsMutex());  // MUMPS keeps global state: one at a time
+  const auto lock = LockMumps();  // MUMPS keeps global state: one at a time
   const Clock::time_point start = Clock::now();
   CheckDimensions(nlp);
 

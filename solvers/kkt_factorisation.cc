@@ -109,7 +109,7 @@ KktFactorisation TimeKktFactorisation(const Nlp& nlp, const Eigen::VectorXd& x,
   for (int r = 0; r < m; ++r) k.Add(constraint_offset + r, constraint_offset + r, 0.0);
   result.matrix_nonzeros = static_cast<int>(k.values.size());
 
-  const std::lock_guard lock(MumpsMutex());
+  const auto lock = LockMumps();
   DMUMPS_STRUC_C mumps{};
   mumps.job = -1;  // initialise
   mumps.par = 1;
