@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "ocplab/core/error.h"
@@ -128,6 +129,15 @@ transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
     }
   }
   return refined;
+}
+
+std::string KeptSolveNote(int kept, int last, bool verified, double verification_error) {
+  if (kept == last) return "";
+  char error[32];
+  std::snprintf(error, sizeof error, "%.3g", verification_error);
+  return "; kept the solution of mesh " + std::to_string(kept) +
+         (verified ? ", the last verified one"
+                   : ", the least verification error (" + std::string(error) + ")");
 }
 
 }  // namespace ocplab

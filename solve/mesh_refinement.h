@@ -70,4 +70,9 @@ struct MeshIteration {
   double seconds = 0.0;  ///< Transcription, solve and estimate.
 };
 
+/// The end of the refinement note when the loop keeps the solve of mesh `kept` rather than
+/// the last (`last`): "; kept the solution of mesh K, the last verified one" (`verified`) or
+/// "..., the least verification error (E)"; empty when kept == last.
+std::string KeptSolveNote(int kept, int last, bool verified, double verification_error);
+
 }  // namespace ocplab

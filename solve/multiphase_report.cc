@@ -74,7 +74,7 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
   } else {
     json["reference"] = nullptr;
   }
-  json["iterations"] = result.iterations;
+  json["iterations"] = outcome.total_iterations();
   nlohmann::json solver_options = nlohmann::json::object();
   for (const auto& option : outcome.solver_options().specific) {
     solver_options[option.name] = option.value;  // a later entry wins, as in the solver
@@ -190,13 +190,17 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
 
   if (!outcome.mesh_history().empty()) {
     const MultiPhaseMeshIteration& last = outcome.mesh_history().back();
+    const MultiPhaseMeshIteration& kept = outcome.mesh_history()[outcome.kept_iteration()];
     const double tolerance = options.refinement->tolerance;
-    const double worst = *std::max_element(last.estimated_errors.begin(), last.estimated_errors.end());
+    const double worst = *std::max_element(kept.estimated_errors.begin(), kept.estimated_errors.end());
     json["mesh"] = {{"iterations", last.iteration},
-                    {"intervals", last.intervals},
-                    {"estimated_error", last.estimated_errors},
+                    {"kept_iteration", kept.iteration},
+                    {"intervals", kept.intervals},
+                    {"estimated_error", kept.estimated_errors},
                     {"tolerance", tolerance},
                     {"converged", worst < tolerance},
+                    {"solver_iterations", kept.solver_iterations},
+                    {"note", outcome.refinement_note()},
                     {"total_s", outcome.times().refinement}};
     nlohmann::json history = nlohmann::json::array();
     for (const MultiPhaseMeshIteration& step : outcome.mesh_history()) {
@@ -206,6 +210,8 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
                          {"objective", Number(step.objective)},
                          {"status", step.status},
                          {"solver_iterations", step.solver_iterations},
+                         {"verification_error", Number(step.verification_error)},
+                         {"verified", step.verified},
                          {"time_s", step.seconds}});
     }
     json["mesh_history"] = history;
@@ -274,11 +280,14 @@ void PrintSummary(const MultiPhaseSolveResult& outcome, std::ostream& out) {
       << ", verification " << outcome.times().verification << ")\n";
   if (!outcome.mesh_history().empty()) {
     const MultiPhaseMeshIteration& last = outcome.mesh_history().back();
-    out << "  mesh        " << last.iteration << " refinements, intervals";
-    for (size_t k = 0; k < last.intervals.size(); ++k) {
-      out << " " << last.intervals[k] << " (error " << last.estimated_errors[k] << ")";
+    const MultiPhaseMeshIteration& kept = outcome.mesh_history()[outcome.kept_iteration()];
+    out << "  mesh        " << last.iteration << " refinements, kept mesh " << kept.iteration
+        << ": intervals";
+    for (size_t k = 0; k < kept.intervals.size(); ++k) {
+      out << " " << kept.intervals[k] << " (error " << kept.estimated_errors[k] << ")";
     }
-    out << ", " << outcome.times().refinement << " s in all\n";
+    out << ", " << outcome.times().refinement << " s in all; " << outcome.refinement_note()
+        << "\n";
   }
   for (const auto& d : outcome.derived()) {
     out << "  " << d.name << " = " << std::setprecision(10) << d.value << "\n";

@@ -75,89 +75,137 @@ std::vector<double> MultiPhaseSolveResult::Jump(int j) const {
   return std::vector<double>(first, first + record.jump.components.size());
 }
 
-/// The loop of SolveMultiPhase, filling a MultiPhaseSolveResult.
+/// The loop of SolveMultiPhase, filling MultiPhaseSolveResults (whose members it may set).
 class MultiPhaseSolveRun {
  public:
   MultiPhaseSolveRun(std::shared_ptr<const MultiPhaseProblem> problem,
-                     const MultiPhaseSolveOptions& options) {
-    result_.problem_ = std::move(problem);
-    result_.options_ = options;
-  }
+                     const MultiPhaseSolveOptions& options)
+      : problem_(std::move(problem)), options_(options) {}
 
   MultiPhaseSolveResult Run() && {
-    const MultiPhaseSolveOptions& options = result_.options_;
-    const MultiPhaseProblem& problem = *result_.problem_;
+    const MultiPhaseProblem& problem = *problem_;
     std::vector<transcriptions::PhaseTranscription> phases;
-    for (int k = 0; k < problem.num_phases(); ++k) phases.push_back(options.Phase(k));
+    for (int k = 0; k < problem.num_phases(); ++k) phases.push_back(options_.Phase(k));
     const auto loop_start = std::chrono::steady_clock::now();
+    // The kept solve, as in Solve: the latest verified one, else the converged one with the
+    // least verification error, else (nothing converged) the last.
+    std::optional<MultiPhaseSolveResult> verified, closest, failed;
+    std::vector<InitialGuess> previous;  // the last solve's, which starts the next one
+    std::vector<double> previous_globals;
+    std::vector<MultiPhaseMeshIteration> history;
+    int total_iterations = 0;
+    std::string note;
     for (int iteration = 0;; ++iteration) {
       const auto start = std::chrono::steady_clock::now();
-      SolveOn(phases, iteration > 0);
-      if (!options.solve.refinement) break;
-      const MeshRefinementOptions& refinement = *options.solve.refinement;
+      MultiPhaseSolveResult attempt = SolveOn(phases, previous, previous_globals);
+      total_iterations += attempt.solver_result_.iterations;
+      if (!options_.solve.refinement) {
+        attempt.total_iterations_ = total_iterations;
+        return attempt;
+      }
+      const MeshRefinementOptions& refinement = *options_.solve.refinement;
+      attempt.kept_iteration_ = iteration;
       MultiPhaseMeshIteration step;
       step.iteration = iteration;
-      bool converged = true;
+      bool below_tolerance = true;
       for (int k = 0; k < problem.num_phases(); ++k) {
-        PhaseSolution& phase = result_.phases_[k];
+        PhaseSolution& phase = attempt.phases_[k];
         phase.interval_errors =
             EstimateIntervalErrors(problem.phase(k), phase.trajectory, phases[k].mesh);
         const double error =
             *std::max_element(phase.interval_errors.begin(), phase.interval_errors.end());
         step.intervals.push_back(phases[k].mesh.intervals());
         step.estimated_errors.push_back(error);
-        converged = converged && error < refinement.tolerance;
+        below_tolerance = below_tolerance && error < refinement.tolerance;
       }
-      step.objective = result_.objective();
-      step.status = std::string(solvers::ToString(result_.solver_result_.status));
-      step.solver_iterations = result_.solver_result_.iterations;
+      step.objective = attempt.objective();
+      step.status = std::string(solvers::ToString(attempt.solver_result_.status));
+      step.solver_iterations = attempt.solver_result_.iterations;
+      step.verification_error = attempt.verification_.max_relative_state_error;
+      step.verified = attempt.verdict_.verified;
       step.seconds = SecondsSince(start);
-      result_.mesh_history_.push_back(step);
-      const bool past_deadline =
-          options.solve.deadline && std::chrono::steady_clock::now() > *options.solve.deadline;
-      if (!solvers::IsSuccess(result_.solver_result_.status) || converged || past_deadline ||
-          iteration >= refinement.max_iterations) {
+      history.push_back(step);
+      const bool converged = attempt.verdict_.converged;
+      previous.clear();
+      for (const PhaseSolution& phase : attempt.phases_) previous.push_back(GuessFrom(phase.trajectory));
+      previous_globals = attempt.globals_;
+      std::vector<std::vector<double>> interval_errors;
+      for (const PhaseSolution& phase : attempt.phases_) interval_errors.push_back(phase.interval_errors);
+      if (attempt.verdict_.verified) {
+        verified = std::move(attempt);
+      } else if (converged && (!closest || step.verification_error <
+                                               closest->verification_.max_relative_state_error)) {
+        closest = std::move(attempt);
+      } else if (!converged) {
+        failed = std::move(attempt);
+      }  // else a converged, unverified solve no closer than `closest`: not kept
+      if (!converged) {
+        note = "mesh " + std::to_string(iteration) + " did not converge (" + step.status + ")";
         break;
       }
-      bool too_large = false;
+      if (below_tolerance) {
+        note = "the estimated error of every phase is below the mesh tolerance";
+        break;
+      }
+      if (iteration >= refinement.max_iterations) {
+        note = "the most mesh iterations (" + std::to_string(refinement.max_iterations) +
+               ") are done";
+        break;
+      }
+      if (options_.solve.deadline && std::chrono::steady_clock::now() > *options_.solve.deadline) {
+        note = "the time limit ended the refinement";
+        break;
+      }
       std::vector<transcriptions::PhaseTranscription> next = phases;
+      bool too_large = false;
       for (int k = 0; k < problem.num_phases(); ++k) {
         if (step.estimated_errors[k] < refinement.tolerance) continue;
-        next[k].mesh = RefineMesh(phases[k].mesh, result_.phases_[k].interval_errors,
+        next[k].mesh = RefineMesh(phases[k].mesh, interval_errors[k],
                                   phases[k].transcription->order(), refinement);
         too_large = too_large || next[k].mesh.intervals() > refinement.max_intervals;
       }
-      if (too_large) break;
+      if (too_large) {
+        note = "the next mesh would exceed " + std::to_string(refinement.max_intervals) +
+               " intervals in a phase";
+        break;
+      }
       phases = std::move(next);
     }
-    result_.times_.refinement = options.solve.refinement ? SecondsSince(loop_start) : 0.0;
-    return std::move(result_);
+    MultiPhaseSolveResult result = std::move(verified ? *verified : closest ? *closest : *failed);
+    const MultiPhaseMeshIteration& kept = history[result.kept_iteration_];
+    note += KeptSolveNote(kept.iteration, history.back().iteration, kept.verified,
+                          kept.verification_error);
+    result.mesh_history_ = std::move(history);
+    result.total_iterations_ = total_iterations;
+    result.refinement_note_ = note;
+    result.times_.refinement = SecondsSince(loop_start);
+    return result;
   }
 
  private:
-  /// Transcribes every phase (started from the previous solution when `warm`), solves,
-  /// recovers, verifies.
-  void SolveOn(const std::vector<transcriptions::PhaseTranscription>& phases, bool warm) {
-    const MultiPhaseSolveOptions& options = result_.options_;
-    const MultiPhaseProblem& problem = *result_.problem_;
+  /// Transcribes every phase (started from `previous` and `previous_globals` when `previous`
+  /// is not empty), solves, recovers, verifies and judges.
+  MultiPhaseSolveResult SolveOn(const std::vector<transcriptions::PhaseTranscription>& phases,
+                                const std::vector<InitialGuess>& previous,
+                                const std::vector<double>& previous_globals) {
+    const MultiPhaseProblem& problem = *problem_;
+    MultiPhaseSolveResult result;
+    result.problem_ = problem_;
+    result.options_ = options_;
+    const MultiPhaseSolveOptions& options = result.options_;
     const auto start = std::chrono::steady_clock::now();
-    std::vector<InitialGuess> guesses;
-    for (const PhaseSolution& phase : result_.phases_) guesses.push_back(GuessFrom(phase.trajectory));
-    result_.nlp_.reset();
-    result_.nlp_ = std::make_unique<transcriptions::MultiPhaseProgram>(problem, phases);
-    if (warm) result_.nlp_->StartFrom(guesses, result_.globals_);
-    result_.times_.transcription = SecondsSince(start);
+    result.nlp_ = std::make_unique<transcriptions::MultiPhaseProgram>(problem, phases);
+    if (!previous.empty()) result.nlp_->StartFrom(previous, previous_globals);
+    result.times_.transcription = SecondsSince(start);
 
-    result_.warm_start_.reset();
-    result_.times_.warm_start = 0.0;
     // The family defaults first, then the user's options (a later entry wins); the solver
     // and the warm start share what is left of the deadline.
     solvers::SolverOptions solver_options = options.solve.solver_options;
-    solver_options.specific = DefaultSolverOptions(phases, *options.solve.solver);
+    solver_options.specific = DefaultMultiPhaseSolverOptions(*options.solve.solver);
     solver_options.specific.insert(solver_options.specific.end(),
                                    options.solve.solver_options.specific.begin(),
                                    options.solve.solver_options.specific.end());
-    result_.solver_options_ = solver_options;
+    result.solver_options_ = solver_options;
     if (options.solve.deadline) {
       const double remaining = std::chrono::duration<double>(
                                    *options.solve.deadline - std::chrono::steady_clock::now())
@@ -167,26 +215,24 @@ class MultiPhaseSolveRun {
     if (options.solve.feasibility_warm_start && solver_options.max_seconds > 0.0) {
       solvers::SolverOptions feasibility = solver_options;
       feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
-      result_.warm_start_ = solvers::CeresSolver().Solve(*result_.nlp_, feasibility);
-      result_.nlp_->SetInitialPoint(result_.warm_start_->x);
-      result_.times_.warm_start = result_.warm_start_->times.total;
-      solver_options.max_seconds -= result_.times_.warm_start;
+      result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, feasibility);
+      result.nlp_->SetInitialPoint(result.warm_start_->x);
+      result.times_.warm_start = result.warm_start_->times.total;
+      solver_options.max_seconds -= result.times_.warm_start;
     }
     if (solver_options.max_seconds > 0.0) {
-      result_.solver_result_ = options.solve.solver->Solve(*result_.nlp_, solver_options);
+      result.solver_result_ = options.solve.solver->Solve(*result.nlp_, solver_options);
     } else {
-      result_.solver_result_ = {};
-      result_.solver_result_.status = solvers::SolverStatus::kTimeLimit;
-      result_.solver_result_.message = "the time limit passed before the solver finished";
-      result_.solver_result_.x = result_.nlp_->initial_point();
+      result.solver_result_.status = solvers::SolverStatus::kTimeLimit;
+      result.solver_result_.message = "the time limit passed before the solver finished";
+      result.solver_result_.x = result.nlp_->initial_point();
     }
 
     const auto verify_start = std::chrono::steady_clock::now();
-    const solvers::SolverResult& solved = result_.solver_result_;
+    const solvers::SolverResult& solved = result.solver_result_;
     const std::vector<Trajectory> trajectories =
-        result_.nlp_->Recover(AsSpan(solved.x), AsSpan(solved.constraint_multipliers));
-    result_.globals_ = result_.nlp_->Globals(AsSpan(solved.x));
-    result_.phases_.clear();
+        result.nlp_->Recover(AsSpan(solved.x), AsSpan(solved.constraint_multipliers));
+    result.globals_ = result.nlp_->Globals(AsSpan(solved.x));
     for (int k = 0; k < problem.num_phases(); ++k) {
       PhaseSolution phase;
       phase.name = problem.phase_name(k);
@@ -194,21 +240,22 @@ class MultiPhaseSolveRun {
       phase.mesh = phases[k].mesh;
       phase.trajectory = trajectories[k];
       phase.derived = problem.phase(k).Derived(trajectories[k]);
-      phase.variables = result_.nlp_->phase(k).num_variables();
-      phase.constraints = result_.nlp_->phase(k).num_constraints();
-      result_.phases_.push_back(std::move(phase));
+      phase.variables = result.nlp_->phase(k).num_variables();
+      phase.constraints = result.nlp_->phase(k).num_constraints();
+      result.phases_.push_back(std::move(phase));
     }
     VerificationOptions verification = options.solve.verification;
     if (options.solve.deadline) verification.deadline = options.solve.deadline;
-    result_.verification_ = VerifyMultiPhase(problem, trajectories, result_.globals_, verification);
-    result_.derived_.clear();
-    if (problem.derived) result_.derived_ = problem.derived(trajectories, result_.globals_);
-    result_.verdict_ = JudgeMultiPhase(problem, result_.solver_result_.status,
-                                       result_.verification_, options.solve.verdict);
-    result_.times_.verification = SecondsSince(verify_start);
+    result.verification_ = VerifyMultiPhase(problem, trajectories, result.globals_, verification);
+    if (problem.derived) result.derived_ = problem.derived(trajectories, result.globals_);
+    result.verdict_ = JudgeMultiPhase(problem, result.solver_result_.status,
+                                      result.verification_, options.solve.verdict);
+    result.times_.verification = SecondsSince(verify_start);
+    return result;
   }
 
-  MultiPhaseSolveResult result_;
+  std::shared_ptr<const MultiPhaseProblem> problem_;
+  MultiPhaseSolveOptions options_;
 };
 
 Verdict JudgeMultiPhase(const MultiPhaseProblem& problem, solvers::SolverStatus status,

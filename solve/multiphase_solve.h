@@ -4,7 +4,9 @@
 // the phases recovered (with costates), verified phase by phase and as a chain through the
 // linkages with the jumps applied (solve/multiphase_verification.h), and, with mesh
 // refinement, every phase whose estimated error exceeds the tolerance refined on its own
-// (solve/mesh_refinement.h) and the whole re-solved from the previous solution.
+// (solve/mesh_refinement.h) and the whole re-solved from the previous solution; the result is
+// the solve Solve would keep (the latest verified one, else the converged one with the least
+// verification error, else the last).
 //
 //   ocplab::MultiPhaseSolveOptions options;               // Hermite-Simpson, 100 intervals, Ipopt
 //   options.solve.nodes = 20;
@@ -78,6 +80,8 @@ struct MultiPhaseMeshIteration {
   double objective = 0.0;
   std::string status;
   int solver_iterations = 0;
+  double verification_error = 0.0;  ///< MultiPhaseVerification::max_relative_state_error.
+  bool verified = false;            ///< Verdict::verified.
   double seconds = 0.0;
 };
 
@@ -118,7 +122,15 @@ class MultiPhaseSolveResult {
   const std::vector<DerivedValue>& derived() const { return derived_; }
   const std::optional<solvers::SolverResult>& warm_start_result() const { return warm_start_; }
   const MultiPhaseSolveTimes& times() const { return times_; }
+  /// Every solve of the refinement loop (empty without refinement).
   const std::vector<MultiPhaseMeshIteration>& mesh_history() const { return mesh_history_; }
+  /// With refinement, the solve this result is (as in Solve: the latest verified one, else
+  /// the converged one with the least verification error, else the last); 0 without.
+  int kept_iteration() const { return kept_iteration_; }
+  /// Solver iterations summed over every solve of the refinement loop.
+  int total_iterations() const { return total_iterations_; }
+  /// Why the refinement stopped, and which solve it kept when not the last (empty without).
+  const std::string& refinement_note() const { return refinement_note_; }
 
  private:
   friend class MultiPhaseSolveRun;
@@ -136,6 +148,9 @@ class MultiPhaseSolveResult {
   std::vector<DerivedValue> derived_;
   MultiPhaseSolveTimes times_;
   std::vector<MultiPhaseMeshIteration> mesh_history_;
+  int kept_iteration_ = 0;
+  int total_iterations_ = 0;
+  std::string refinement_note_;
 };
 
 /// The verdict over all phases of `verification` for a solve that ended with `status`.

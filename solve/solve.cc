@@ -189,13 +189,9 @@ class SolveRun {
       mesh = std::move(next);
     }
     SolveResult result = std::move(verified ? *verified : closest ? *closest : *failed);
-    if (result.kept_iteration_ != history.back().iteration) {
-      const MeshIteration& kept = history[result.kept_iteration_];
-      note += "; kept the solution of mesh " + std::to_string(kept.iteration) +
-              (kept.verified ? ", the last verified one"
-                             : ", the least verification error (" +
-                                   Brief(kept.verification_error) + ")");
-    }
+    const MeshIteration& kept = history[result.kept_iteration_];
+    note += KeptSolveNote(kept.iteration, history.back().iteration, kept.verified,
+                          kept.verification_error);
     result.mesh_history_ = std::move(history);
     result.total_iterations_ = total_iterations;
     result.refinement_note_ = note;

@@ -10,12 +10,13 @@
 //    pseudospectral methods on several intervals): 0, approximate minimum degree (LEO
 //    Hermite-Simpson 160: 31 iterations against 70 with Ipopt's automatic choice, the others
 //    equal; Bryson-Denham Hermite-Simpson 1000: half the MUMPS time).  One pseudospectral
-//    interval, a dense matrix: 7, Ipopt's automatic choice (METIS here): LEO LGL 1 x 80 in 25
+//    interval, a dense matrix: 7, Ipopt's automatic choice: LEO LGL 1 x 80 in 25
 //    iterations and 0.035 s each, against 500+ iterations and 0.15 s each with AMD.  A
-//    multi-phase NLP is a chain of its phases' blocks: dense (7) when every phase is one
-//    pseudospectral interval, else 0 (the four-phase launch, Hermite-Simpson 100 per phase:
-//    258 iterations, against 74 to 1429 with the automatic choice before SCOTCH was pinned to
-//    one thread, solvers/mumps_mutex.h).
+//    multi-phase NLP: 7 as well.  On the four-phase launch AMD took the LGR 8 x 2 mesh per
+//    phase to another local optimum (7480.01 kg in 371 iterations, unverified, against
+//    7529.7123 kg verified in 226 with 7) and Hermite-Simpson 100 per phase to 7529.7123 kg
+//    in 258 iterations (324 with 7, both verified; 7 takes SCOTCH there, which repeats since
+//    solvers/mumps_mutex.h).
 //  * mumps_mem_percent = 100 (Ipopt's default 1000): MUMPS allocates its working space for
 //    every factorisation; ten times the estimate made a 10-day LEO cycle (13,403 variables)
 //    cost 4.5 s of CPU against 2.5 s, in page faults, for the same 44 iterations.  MUMPS
@@ -26,7 +27,6 @@
 
 #include "ocplab/solvers/solver.h"
 #include "ocplab/transcriptions/mesh.h"
-#include "ocplab/transcriptions/multiphase_program.h"
 #include "ocplab/transcriptions/transcription.h"
 
 namespace ocplab {
@@ -37,8 +37,7 @@ std::vector<solvers::SolverOption> DefaultSolverOptions(
     const transcriptions::Transcription& transcription, const transcriptions::Mesh& mesh,
     const solvers::Solver& solver);
 
-/// The family defaults for `solver` on the multi-phase NLP of `phases` (one entry per phase).
-std::vector<solvers::SolverOption> DefaultSolverOptions(
-    const std::vector<transcriptions::PhaseTranscription>& phases, const solvers::Solver& solver);
+/// The family defaults for `solver` on a multi-phase NLP (transcriptions/multiphase_program.h).
+std::vector<solvers::SolverOption> DefaultMultiPhaseSolverOptions(const solvers::Solver& solver);
 
 }  // namespace ocplab

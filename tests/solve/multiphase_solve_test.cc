@@ -14,6 +14,7 @@
 #include "ocplab/core/error.h"
 #include "ocplab/core/integral_constraints.h"
 #include "ocplab/problems/validation/bryson_denham.h"
+#include "ocplab/problems/validation/goddard.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solvers/registry.h"
@@ -182,6 +183,31 @@ TEST_CASE("multiphase_solve: mesh refinement refines each phase on its own") {
   for (double e : last.estimated_errors) CHECK(e < 1e-6);
   CHECK(RelativeError(result) < RelativeError(SolveMultiPhase(Validation("bryson-denham-3-phase"),
                                                               Options("trapezoidal", 6))));
+}
+
+TEST_CASE("multiphase_solve: a refinement step that fails does not replace the solve before it") {
+  // Goddard as one phase on 20 Hermite-Simpson intervals converges in 21 iterations
+  // (unverified, its thrust switches: 1.1e-3); the refined mesh needs more than 25 (measured:
+  // the iteration limit).  The result is the first mesh's
+  // solve, as in Solve (tests/solve/mesh_refinement_test.cc), and the note says why.
+  MultiPhaseProblem one;
+  one.AddPhase("goddard", problems::Goddard(ParameterValues(problems::Goddard::Parameters())));
+  MultiPhaseSolveOptions options = Options("hermite-simpson", 20);
+  options.solve.refinement = MeshRefinementOptions{.tolerance = 1e-7};
+  options.solve.solver_options.max_iterations = 25;
+  const MultiPhaseSolveResult result =
+      SolveMultiPhase(std::make_shared<MultiPhaseProblem>(std::move(one)), options);
+  REQUIRE(result.mesh_history().size() == 2);
+  CHECK(result.mesh_history()[0].status == "converged");
+  CHECK(result.mesh_history()[1].status == "iteration_limit");
+  CHECK(result.kept_iteration() == 0);
+  CHECK(result.status() == solvers::SolverStatus::kConverged);
+  CHECK(result.phases()[0].mesh.intervals() == 20);
+  CHECK(-result.objective() == Approx(1.01283).epsilon(1e-4));  // COPS 3.0, problem 10
+  CHECK(result.total_iterations() == result.mesh_history()[0].solver_iterations +
+                                         result.mesh_history()[1].solver_iterations);
+  CHECK(result.refinement_note().find("mesh 1 did not converge (iteration_limit); kept the "
+                                      "solution of mesh 0") != std::string::npos);
 }
 
 TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
