@@ -17,6 +17,27 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// Throws InvalidInput (CheckSizeFits) when the phases' NLP blocks together would not fit:
+/// the sum of their estimates (the linkage, event and jump rows, a few per junction, left out).
+void CheckPhasesFit(const MultiPhaseProblem& problem, const SolveOptions& options,
+                    const std::vector<transcriptions::PhaseTranscription>& phases) {
+  transcriptions::NlpSizeEstimate sum;
+  int intervals = 0;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const transcriptions::NlpSizeEstimate phase =
+        phases[k].transcription->EstimateSize(problem.phase(k).dimensions(), phases[k].mesh);
+    sum.variables += phase.variables;
+    sum.constraints += phase.constraints;
+    sum.jacobian_nonzeros += phase.jacobian_nonzeros;
+    sum.hessian_nonzeros += phase.hessian_nonzeros;
+    sum.factor_bytes += phase.factor_bytes;
+    intervals += phases[k].mesh.intervals();
+  }
+  CheckSizeFits(sum, options,
+                std::to_string(problem.num_phases()) + " phases, " + std::to_string(intervals) +
+                    " intervals in all");
+}
+
 }  // namespace
 
 transcriptions::PhaseTranscription MultiPhaseSolveOptions::Phase(int k) const {
@@ -58,15 +79,14 @@ void MultiPhaseSolveOptions::Validate(const MultiPhaseProblem& problem) const {
                          "integers >= 0 (0: the common value)");
     }
   }
+  std::vector<transcriptions::PhaseTranscription> first;
   for (int k = 0; k < count; ++k) {
-    const transcriptions::PhaseTranscription phase = Phase(k);
-    phase.mesh.Validate(phase.transcription->minimum_degree(),
-                        phase.transcription->maximum_degree());
-    SolveOptions own = solve;
-    own.transcription = phase.transcription;
-    CheckMeshFits(problem.phase(k), own, phase.mesh);  // each phase's NLP block
+    first.push_back(Phase(k));
+    first.back().mesh.Validate(first.back().transcription->minimum_degree(),
+                               first.back().transcription->maximum_degree());
   }
   solve.verdict.Validate();
+  CheckPhasesFit(problem, solve, first);
 }
 
 std::vector<double> MultiPhaseSolveResult::Jump(int j) const {
@@ -193,6 +213,7 @@ class MultiPhaseSolveRun {
     result.problem_ = problem_;
     result.options_ = options_;
     const MultiPhaseSolveOptions& options = result.options_;
+    CheckPhasesFit(problem, options_.solve, phases);
     const auto start = std::chrono::steady_clock::now();
     result.nlp_ = std::make_unique<transcriptions::MultiPhaseProgram>(problem, phases);
     if (!previous.empty()) result.nlp_->StartFrom(previous, previous_globals);

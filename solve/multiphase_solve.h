@@ -57,7 +57,8 @@ struct MultiPhaseSolveOptions {
   transcriptions::PhaseTranscription Phase(int k) const;
   /// Throws InvalidInput naming the first field that cannot be used: SolveOptions::Validate,
   /// `phases` with neither 0 nor problem.num_phases() entries, a mesh a phase's method
-  /// rejects, verdict options out of range.
+  /// rejects, verdict options out of range, then (field "mesh") an NLP whose phases together
+  /// would not fit in memory (CheckSizeFits on the sum of their estimates).
   void Validate(const MultiPhaseProblem& problem) const;
 };
 

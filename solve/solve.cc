@@ -86,24 +86,27 @@ void SolveOptions::Validate() const {
   }
 }
 
-void CheckMeshFits(const Problem& problem, const SolveOptions& options,
-                   const transcriptions::Mesh& mesh) {
-  const transcriptions::NlpSizeEstimate size =
-      options.transcription->EstimateSize(problem.dimensions(), mesh);
+void CheckSizeFits(const transcriptions::NlpSizeEstimate& size, const SolveOptions& options,
+                   const std::string& mesh) {
   const double limit =
       options.memory_limit_bytes > 0.0 ? options.memory_limit_bytes : AvailableMemoryBytes();
   if (size.memory_bytes() > limit) {
-    std::string value = options.transcription->specification() + ", " +
-                        std::to_string(mesh.intervals()) + " intervals";
-    if (!mesh.degrees.empty()) {
-      value += " of up to " +
-               std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
-               " nodes";
-    }
-    throw InvalidInput("mesh", value,
+    throw InvalidInput("mesh", mesh,
                        "an NLP that fits in " + Brief(limit / 1e9) +
                            " GB of memory; this one would have " + size.Describe());
   }
+}
+
+void CheckMeshFits(const Problem& problem, const SolveOptions& options,
+                   const transcriptions::Mesh& mesh) {
+  std::string value = options.transcription->specification() + ", " +
+                      std::to_string(mesh.intervals()) + " intervals";
+  if (!mesh.degrees.empty()) {
+    value += " of up to " +
+             std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
+             " nodes";
+  }
+  CheckSizeFits(options.transcription->EstimateSize(problem.dimensions(), mesh), options, value);
 }
 
 void CheckNlpFits(const Problem& problem, const SolveOptions& options) {

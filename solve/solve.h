@@ -20,6 +20,7 @@
 #include "ocplab/solve/solve_options.h"
 #include "ocplab/solve/solve_result.h"
 #include "ocplab/solve/trajectory_guess.h"
+#include "ocplab/transcriptions/nlp_size.h"
 
 namespace ocplab {
 
@@ -38,9 +39,15 @@ SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& op
 /// anything is allocated; Solve checks every mesh of its loop the same way.
 void CheckNlpFits(const Problem& problem, const SolveOptions& options);
 
-/// The same check for `mesh` with options.transcription (a multi-phase solve checks each phase's).
+/// The same check for `mesh` with options.transcription.
 void CheckMeshFits(const Problem& problem, const SolveOptions& options,
                    const transcriptions::Mesh& mesh);
+
+/// Throws InvalidInput (field "mesh", value `mesh`, with the estimate) when an NLP of `size`
+/// would not fit in options.memory_limit_bytes (0: the machine's memory); a multi-phase solve
+/// checks the sum of its phases' estimates.
+void CheckSizeFits(const transcriptions::NlpSizeEstimate& size, const SolveOptions& options,
+                   const std::string& mesh);
 
 /// The problem of model M (automatic differentiation, core/autodiff_problem.h) under `name`,
 /// with `values` reported as its parameters.

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -316,6 +317,35 @@ TEST_CASE("multiphase_solve: bad options are refused before any work") {
   }
   options = Options("lgl", 2);
   CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // LGL needs 3 nodes
+  {
+    // A memory limit that each phase's block fits but the three together do not: the sum is
+    // what the solver would hold, and it is refused before anything is built.
+    options = Options("hermite-simpson", 1000);
+    double largest = 0.0, sum = 0.0;
+    for (int k = 0; k < problem->num_phases(); ++k) {
+      const double bytes = options.solve.transcription
+                               ->EstimateSize(problem->phase(k).dimensions(),
+                                              options.solve.transcription->DefaultMesh(1000, 1))
+                               .memory_bytes();
+      largest = std::max(largest, bytes);
+      sum += bytes;
+    }
+    REQUIRE(sum > 1.5 * largest);
+    options.solve.memory_limit_bytes = 1.5 * largest;
+    try {
+      SolveMultiPhase(problem, options);
+      FAIL("three phases that together exceed the memory limit were accepted");
+    } catch (const InvalidInput& e) {
+      const std::string message = e.what();
+      INFO(message);
+      CHECK(message.find("mesh") != std::string::npos);
+      CHECK(message.find("3 phases, 3000 intervals in all") != std::string::npos);
+      CHECK(message.find("an NLP that fits in") != std::string::npos);
+      CHECK(message.find('\n') == std::string::npos);
+    }
+    options.solve.memory_limit_bytes = 1.01 * sum;
+    CHECK_NOTHROW(options.Validate(*problem));
+  }
   options = Options("hermite-simpson", 4, 2);
   CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // --segments 2, local
   options = Options("hermite-simpson", 4);
