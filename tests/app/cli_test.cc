@@ -107,7 +107,7 @@ TEST_CASE("cli: a solver that stops early is a status with exit code 1, not a cr
 }
 
 // Every reference problem but the four-phase launch, whose 400 Hermite-Simpson intervals at
-// --nodes 100 do not converge within minutes (tests/solve solve it on 20 per phase).
+// --nodes 100 take about a minute (324 iterations; tests/solve solve it on 20 per phase).
 const char* const kValidated =
     "bryson-denham,brachistochrone,lq-scalar,orbit-raising,goddard,bryson-denham-3-phase,"
     "two-impulse-transfer";

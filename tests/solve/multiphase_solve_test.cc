@@ -237,8 +237,8 @@ TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
 
 TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified", "[long]") {
   // Benson (2005) / GPOPS-II: m(tf) = 7529.71 kg.  Measured: LGR 2 x 8 per phase 7529.7123 kg
-  // (3.0e-7, state error 5.4e-8, 292 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
-  // (6.5e-7, state error 6.8e-7, 145 iterations); the longest test of the folder (18 s on
+  // (3.0e-7, state error 5.4e-8, 226 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
+  // (6.5e-7, state error 6.8e-7, 153 iterations); the longest test of the folder (18 s on
   // the shared machine under load), kept because the launch is the multi-phase problem with
   // stage separations, checked with two transcriptions.
   const auto problem = Validation("launch-ascent");
