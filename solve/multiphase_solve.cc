@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solve/trajectory_guess.h"
@@ -107,9 +108,7 @@ class MultiPhaseSolveRun {
     std::vector<transcriptions::PhaseTranscription> phases;
     for (int k = 0; k < problem.num_phases(); ++k) phases.push_back(options_.Phase(k));
     const auto loop_start = std::chrono::steady_clock::now();
-    // The kept solve, as in Solve: the latest verified one, else the converged one with the
-    // least verification error, else (nothing converged) the last.
-    std::optional<MultiPhaseSolveResult> verified, closest, failed;
+    KeptSolve<MultiPhaseSolveResult> kept_solve;  // solve/kept_solve.h
     std::vector<InitialGuess> previous;  // the last solve's, which starts the next one
     std::vector<double> previous_globals;
     std::vector<MultiPhaseMeshIteration> history;
@@ -151,31 +150,12 @@ class MultiPhaseSolveRun {
       previous_globals = attempt.globals_;
       std::vector<std::vector<double>> interval_errors;
       for (const PhaseSolution& phase : attempt.phases_) interval_errors.push_back(phase.interval_errors);
-      if (attempt.verdict_.verified) {
-        verified = std::move(attempt);
-      } else if (converged && (!closest || step.verification_error <
-                                               closest->verification_.max_relative_state_error)) {
-        closest = std::move(attempt);
-      } else if (!converged) {
-        failed = std::move(attempt);
-      }  // else a converged, unverified solve no closer than `closest`: not kept
-      if (!converged) {
-        note = "mesh " + std::to_string(iteration) + " did not converge (" + step.status + ")";
-        break;
-      }
-      if (below_tolerance) {
-        note = "the estimated error of every phase is below the mesh tolerance";
-        break;
-      }
-      if (iteration >= refinement.max_iterations) {
-        note = "the most mesh iterations (" + std::to_string(refinement.max_iterations) +
-               ") are done";
-        break;
-      }
-      if (options_.solve.deadline && std::chrono::steady_clock::now() > *options_.solve.deadline) {
-        note = "the time limit ended the refinement";
-        break;
-      }
+      kept_solve.Offer(std::move(attempt), step.verified, converged, step.verification_error);
+      const bool past_deadline =
+          options_.solve.deadline && std::chrono::steady_clock::now() > *options_.solve.deadline;
+      note = RefinementStop(iteration, converged, step.status, below_tolerance, past_deadline,
+                            refinement);
+      if (!note.empty()) break;
       std::vector<transcriptions::PhaseTranscription> next = phases;
       bool too_large = false;
       for (int k = 0; k < problem.num_phases(); ++k) {
@@ -191,7 +171,7 @@ class MultiPhaseSolveRun {
       }
       phases = std::move(next);
     }
-    MultiPhaseSolveResult result = std::move(verified ? *verified : closest ? *closest : *failed);
+    MultiPhaseSolveResult result = std::move(kept_solve).Take();
     const MultiPhaseMeshIteration& kept = history[result.kept_iteration_];
     note += KeptSolveNote(kept.iteration, history.back().iteration, kept.verified,
                           kept.verification_error);

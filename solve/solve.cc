@@ -12,6 +12,7 @@
 #include <string>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solve/trajectory_guess.h"
 #include "ocplab/solvers/ceres_solver.h"
@@ -123,9 +124,7 @@ class SolveRun {
   SolveResult Run() && {
     transcriptions::Mesh mesh = options_.InitialMesh();
     const auto loop_start = std::chrono::steady_clock::now();
-    // The kept solve: the latest verified one, else the converged one with the least
-    // verification error, else (nothing converged) the last.
-    std::optional<SolveResult> verified, closest, failed;
+    KeptSolve<SolveResult> kept_solve;  // solve/kept_solve.h
     std::optional<Trajectory> previous;  // the last solve's, which starts the next one
     std::vector<MeshIteration> history;
     int total_iterations = 0;
@@ -157,31 +156,11 @@ class SolveRun {
       const bool converged = attempt.verdict_.converged;
       previous = attempt.trajectory_;
       const std::vector<double> interval_errors = attempt.interval_errors_;
-      if (attempt.verdict_.verified) {
-        verified = std::move(attempt);
-      } else if (converged && (!closest || step.verification_error <
-                                               closest->verification_.max_relative_state_error)) {
-        closest = std::move(attempt);
-      } else if (!converged) {
-        failed = std::move(attempt);
-      }  // else a converged, unverified solve no closer than `closest`: not kept
-      if (!converged) {
-        note = "mesh " + std::to_string(iteration) + " did not converge (" + step.status + ")";
-        break;
-      }
-      if (step.estimated_error < refinement.tolerance) {
-        note = "the estimated error is below the mesh tolerance";
-        break;
-      }
-      if (iteration >= refinement.max_iterations) {
-        note = "the most mesh iterations (" + std::to_string(refinement.max_iterations) +
-               ") are done";
-        break;
-      }
-      if (PastDeadline()) {
-        note = "the time limit ended the refinement";
-        break;
-      }
+      kept_solve.Offer(std::move(attempt), step.verified, converged, step.verification_error);
+      note = RefinementStop(iteration, converged, step.status,
+                            step.estimated_error < refinement.tolerance, PastDeadline(),
+                            refinement);
+      if (!note.empty()) break;
       transcriptions::Mesh next = RefineMesh(mesh, interval_errors,
                                              options_.transcription->order(), refinement);
       if (next.intervals() > refinement.max_intervals) {
@@ -191,7 +170,7 @@ class SolveRun {
       }
       mesh = std::move(next);
     }
-    SolveResult result = std::move(verified ? *verified : closest ? *closest : *failed);
+    SolveResult result = std::move(kept_solve).Take();
     const MeshIteration& kept = history[result.kept_iteration_];
     note += KeptSolveNote(kept.iteration, history.back().iteration, kept.verified,
                           kept.verification_error);
