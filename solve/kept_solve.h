@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ocplab/solve/mesh_refinement.h"
 
@@ -31,8 +32,21 @@ class KeptSolve {
     }  // else a converged, unverified solve no closer than `closest_`: not kept
   }
 
-  /// The kept solve; Offer must have been called (the first offer is always kept).
-  Result Take() && { return std::move(verified_ ? *verified_ : closest_ ? *closest_ : *failed_); }
+  /// The kept solve (Offer must have been called; the first offer is always kept) with the
+  /// loop's record: every solve's `history` step, the solver iterations of them all, the
+  /// loop's `note` (why it stopped, then KeptSolveNote) and its seconds.
+  template <typename Step>
+  Result Take(std::vector<Step> history, int total_iterations, const std::string& note,
+              double seconds) && {
+    Result result = std::move(verified_ ? *verified_ : closest_ ? *closest_ : *failed_);
+    const Step& kept = history[result.kept_iteration_];
+    result.refinement_note_ = note + KeptSolveNote(kept.iteration, history.back().iteration,
+                                                   kept.verified, kept.verification_error);
+    result.mesh_history_ = std::move(history);
+    result.total_iterations_ = total_iterations;
+    result.times_.refinement = seconds;
+    return result;
+  }
 
  private:
   std::optional<Result> verified_, closest_, failed_;

@@ -171,15 +171,8 @@ class MultiPhaseSolveRun {
       }
       phases = std::move(next);
     }
-    MultiPhaseSolveResult result = std::move(kept_solve).Take();
-    const MultiPhaseMeshIteration& kept = history[result.kept_iteration_];
-    note += KeptSolveNote(kept.iteration, history.back().iteration, kept.verified,
-                          kept.verification_error);
-    result.mesh_history_ = std::move(history);
-    result.total_iterations_ = total_iterations;
-    result.refinement_note_ = note;
-    result.times_.refinement = SecondsSince(loop_start);
-    return result;
+    return std::move(kept_solve).Take(std::move(history), total_iterations, note,
+                                      SecondsSince(loop_start));
   }
 
  private:

@@ -38,6 +38,9 @@
 
 namespace ocplab {
 
+template <typename Result>
+class KeptSolve;  // solve/kept_solve.h
+
 /// One phase's method and mesh; unset fields take MultiPhaseSolveOptions::solve's.
 struct PhaseSolveOptions {
   std::shared_ptr<const transcriptions::Transcription> transcription;  ///< Null: the common one.
@@ -135,6 +138,8 @@ class MultiPhaseSolveResult {
 
  private:
   friend class MultiPhaseSolveRun;
+  template <typename Result>
+  friend class KeptSolve;
 
   std::shared_ptr<const MultiPhaseProblem> problem_;
   MultiPhaseSolveOptions options_;

@@ -170,15 +170,8 @@ class SolveRun {
       }
       mesh = std::move(next);
     }
-    SolveResult result = std::move(kept_solve).Take();
-    const MeshIteration& kept = history[result.kept_iteration_];
-    note += KeptSolveNote(kept.iteration, history.back().iteration, kept.verified,
-                          kept.verification_error);
-    result.mesh_history_ = std::move(history);
-    result.total_iterations_ = total_iterations;
-    result.refinement_note_ = note;
-    result.times_.refinement = SecondsSince(loop_start);
-    return result;
+    return std::move(kept_solve).Take(std::move(history), total_iterations, note,
+                                      SecondsSince(loop_start));
   }
 
  private:

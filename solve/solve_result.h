@@ -20,6 +20,9 @@
 
 namespace ocplab {
 
+template <typename Result>
+class KeptSolve;  // solve/kept_solve.h
+
 /// Seconds spent by phase over the final solve (with refinement, `refinement` is the whole
 /// loop).
 struct SolveTimes {
@@ -73,6 +76,8 @@ class SolveResult {
 
  private:
   friend class SolveRun;
+  template <typename Result>
+  friend class KeptSolve;
 
   std::shared_ptr<const Problem> problem_;
   SolveOptions options_;
