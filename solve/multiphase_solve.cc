@@ -8,8 +8,8 @@
 #include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solver_defaults.h"
+#include "ocplab/solve/warm_start.h"
 #include "ocplab/solve/trajectory_guess.h"
-#include "ocplab/solvers/ceres_solver.h"
 
 namespace ocplab {
 namespace {
@@ -207,12 +207,8 @@ class MultiPhaseSolveRun {
       solver_options.max_seconds = std::min(solver_options.max_seconds, remaining);
     }
     if (options.solve.feasibility_warm_start && solver_options.max_seconds > 0.0) {
-      solvers::SolverOptions feasibility = solver_options;
-      feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
-      result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, feasibility);
-      result.nlp_->SetInitialPoint(result.warm_start_->x);
+      result.warm_start_ = FeasibilityWarmStart(*result.nlp_, solver_options);
       result.times_.warm_start = result.warm_start_->times.total;
-      solver_options.max_seconds -= result.times_.warm_start;
     }
     if (solver_options.max_seconds > 0.0) {
       result.solver_result_ = options.solve.solver->Solve(*result.nlp_, solver_options);

@@ -14,8 +14,8 @@
 #include "ocplab/core/error.h"
 #include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solver_defaults.h"
+#include "ocplab/solve/warm_start.h"
 #include "ocplab/solve/trajectory_guess.h"
-#include "ocplab/solvers/ceres_solver.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
 
@@ -215,13 +215,8 @@ class SolveRun {
       result.solver_result_.x = result.nlp_->initial_point();
     } else {
       if (options_.feasibility_warm_start) {
-        // The feasible point (or Ceres' best point if it stopped early) starts the solver.
-        solvers::SolverOptions feasibility = solver_options;
-        feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
-        result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, feasibility);
-        result.nlp_->SetInitialPoint(result.warm_start_->x);
+        result.warm_start_ = FeasibilityWarmStart(*result.nlp_, solver_options);
         result.times_.warm_start = result.warm_start_->times.total;
-        solver_options.max_seconds -= result.times_.warm_start;
       }
       if (solver_options.max_seconds > 0.0) {
         result.solver_result_ = options_.solver->Solve(*result.nlp_, solver_options);
