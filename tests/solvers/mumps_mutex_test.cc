@@ -18,10 +18,10 @@ namespace {
 TEST_CASE("mumps_mutex: SCOTCH orders a large KKT matrix the same way every time") {
   // The four-phase launch at 100 Hermite-Simpson intervals per phase (8041 variables, 6430
   // constraints, a KKT matrix of 14,471 rows), the matrix whose ordering decided the launch's
-  // iteration count.  Without LockMumps' settings the factor of this same matrix took 513,009
-  // to 515,814 entries from call to call (SCOTCH's random state carried from one call to the
-  // next, and its threads); with SCOTCH_PTHREAD_NUMBER=2 in the environment it still varies
-  // (514,151 and 514,270).  With them it is 513,001 every time.
+  // iteration count.  On one thread but without the reset of SCOTCH's generator the factor of
+  // this same matrix took 513,001 to 515,814 entries from call to call; reset but with
+  // SCOTCH_PTHREAD_NUMBER=2 in the environment it still varied (514,151 and 514,270).  With
+  // both of LockMumps' settings it is 513,001 every time.
   const auto launch = problems::ValidationProblems().Find("launch-ascent").MakeMultiPhase({});
   const transcriptions::PhaseTranscription phase{
       transcriptions::MakeTranscription("hermite-simpson"),
