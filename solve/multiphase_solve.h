@@ -4,7 +4,9 @@
 // the phases recovered (with costates), verified phase by phase and as a chain through the
 // linkages with the jumps applied (solve/multiphase_verification.h), and, with mesh
 // refinement, every phase whose estimated error exceeds the tolerance refined on its own
-// (solve/mesh_refinement.h) and the whole re-solved from the previous solution.
+// (solve/mesh_refinement.h) and the whole re-solved from the previous solution; the result is
+// the solve Solve would keep (the latest verified one, else the converged one with the least
+// verification error, else the last).
 //
 //   ocplab::MultiPhaseSolveOptions options;               // Hermite-Simpson, 100 intervals, Ipopt
 //   options.solve.nodes = 20;
@@ -36,6 +38,9 @@
 
 namespace ocplab {
 
+template <typename Result>
+class KeptSolve;  // solve/kept_solve.h
+
 /// One phase's method and mesh; unset fields take MultiPhaseSolveOptions::solve's.
 struct PhaseSolveOptions {
   std::shared_ptr<const transcriptions::Transcription> transcription;  ///< Null: the common one.
@@ -55,7 +60,8 @@ struct MultiPhaseSolveOptions {
   transcriptions::PhaseTranscription Phase(int k) const;
   /// Throws InvalidInput naming the first field that cannot be used: SolveOptions::Validate,
   /// `phases` with neither 0 nor problem.num_phases() entries, a mesh a phase's method
-  /// rejects, verdict options out of range.
+  /// rejects, verdict options out of range, then (field "mesh") an NLP whose phases together
+  /// would not fit in memory (CheckSizeFits on the sum of their estimates).
   void Validate(const MultiPhaseProblem& problem) const;
 };
 
@@ -78,6 +84,8 @@ struct MultiPhaseMeshIteration {
   double objective = 0.0;
   std::string status;
   int solver_iterations = 0;
+  double verification_error = 0.0;  ///< MultiPhaseVerification::max_relative_state_error.
+  bool verified = false;            ///< Verdict::verified.
   double seconds = 0.0;
 };
 
@@ -94,6 +102,9 @@ class MultiPhaseSolveResult {
   const MultiPhaseProblem& problem() const { return *problem_; }
   const MultiPhaseSolveOptions& options() const { return options_; }
   const solvers::SolverResult& solver_result() const { return solver_result_; }
+  /// The solver options of the final solve: options().solve.solver_options with the family
+  /// defaults (solve/solver_defaults.h) before the user's options.
+  const solvers::SolverOptions& solver_options() const { return solver_options_; }
   solvers::SolverStatus status() const { return solver_result_.status; }
   /// The objective in the problem's units (the NLP's times the objective scale).
   double objective() const { return solver_result_.objective * problem_->objective_scale; }
@@ -115,15 +126,26 @@ class MultiPhaseSolveResult {
   const std::vector<DerivedValue>& derived() const { return derived_; }
   const std::optional<solvers::SolverResult>& warm_start_result() const { return warm_start_; }
   const MultiPhaseSolveTimes& times() const { return times_; }
+  /// Every solve of the refinement loop (empty without refinement).
   const std::vector<MultiPhaseMeshIteration>& mesh_history() const { return mesh_history_; }
+  /// With refinement, the solve this result is (as in Solve: the latest verified one, else
+  /// the converged one with the least verification error, else the last); 0 without.
+  int kept_iteration() const { return kept_iteration_; }
+  /// Solver iterations summed over every solve of the refinement loop.
+  int total_iterations() const { return total_iterations_; }
+  /// Why the refinement stopped, and which solve it kept when not the last (empty without).
+  const std::string& refinement_note() const { return refinement_note_; }
 
  private:
   friend class MultiPhaseSolveRun;
+  template <typename Result>
+  friend class KeptSolve;
 
   std::shared_ptr<const MultiPhaseProblem> problem_;
   MultiPhaseSolveOptions options_;
   std::unique_ptr<transcriptions::MultiPhaseProgram> nlp_;
   solvers::SolverResult solver_result_;
+  solvers::SolverOptions solver_options_;
   std::optional<solvers::SolverResult> warm_start_;
   std::vector<PhaseSolution> phases_;
   std::vector<double> globals_;
@@ -132,6 +154,9 @@ class MultiPhaseSolveResult {
   std::vector<DerivedValue> derived_;
   MultiPhaseSolveTimes times_;
   std::vector<MultiPhaseMeshIteration> mesh_history_;
+  int kept_iteration_ = 0;
+  int total_iterations_ = 0;
+  std::string refinement_note_;
 };
 
 /// The verdict over all phases of `verification` for a solve that ended with `status`.

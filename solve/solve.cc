@@ -12,9 +12,10 @@
 #include <string>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solver_defaults.h"
+#include "ocplab/solve/warm_start.h"
 #include "ocplab/solve/trajectory_guess.h"
-#include "ocplab/solvers/ceres_solver.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
 
@@ -86,24 +87,27 @@ void SolveOptions::Validate() const {
   }
 }
 
-void CheckMeshFits(const Problem& problem, const SolveOptions& options,
-                   const transcriptions::Mesh& mesh) {
-  const transcriptions::NlpSizeEstimate size =
-      options.transcription->EstimateSize(problem.dimensions(), mesh);
+void CheckSizeFits(const transcriptions::NlpSizeEstimate& size, const SolveOptions& options,
+                   const std::string& mesh) {
   const double limit =
       options.memory_limit_bytes > 0.0 ? options.memory_limit_bytes : AvailableMemoryBytes();
   if (size.memory_bytes() > limit) {
-    std::string value = options.transcription->specification() + ", " +
-                        std::to_string(mesh.intervals()) + " intervals";
-    if (!mesh.degrees.empty()) {
-      value += " of up to " +
-               std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
-               " nodes";
-    }
-    throw InvalidInput("mesh", value,
+    throw InvalidInput("mesh", mesh,
                        "an NLP that fits in " + Brief(limit / 1e9) +
                            " GB of memory; this one would have " + size.Describe());
   }
+}
+
+void CheckMeshFits(const Problem& problem, const SolveOptions& options,
+                   const transcriptions::Mesh& mesh) {
+  std::string value = options.transcription->specification() + ", " +
+                      std::to_string(mesh.intervals()) + " intervals";
+  if (!mesh.degrees.empty()) {
+    value += " of up to " +
+             std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
+             " nodes";
+  }
+  CheckSizeFits(options.transcription->EstimateSize(problem.dimensions(), mesh), options, value);
 }
 
 void CheckNlpFits(const Problem& problem, const SolveOptions& options) {
@@ -120,9 +124,7 @@ class SolveRun {
   SolveResult Run() && {
     transcriptions::Mesh mesh = options_.InitialMesh();
     const auto loop_start = std::chrono::steady_clock::now();
-    // The kept solve: the latest verified one, else the converged one with the least
-    // verification error, else (nothing converged) the last.
-    std::optional<SolveResult> verified, closest, failed;
+    KeptSolve<SolveResult> kept_solve;  // solve/kept_solve.h
     std::optional<Trajectory> previous;  // the last solve's, which starts the next one
     std::vector<MeshIteration> history;
     int total_iterations = 0;
@@ -154,31 +156,11 @@ class SolveRun {
       const bool converged = attempt.verdict_.converged;
       previous = attempt.trajectory_;
       const std::vector<double> interval_errors = attempt.interval_errors_;
-      if (attempt.verdict_.verified) {
-        verified = std::move(attempt);
-      } else if (converged && (!closest || step.verification_error <
-                                               closest->verification_.max_relative_state_error)) {
-        closest = std::move(attempt);
-      } else if (!converged) {
-        failed = std::move(attempt);
-      }  // else a converged, unverified solve no closer than `closest`: not kept
-      if (!converged) {
-        note = "mesh " + std::to_string(iteration) + " did not converge (" + step.status + ")";
-        break;
-      }
-      if (step.estimated_error < refinement.tolerance) {
-        note = "the estimated error is below the mesh tolerance";
-        break;
-      }
-      if (iteration >= refinement.max_iterations) {
-        note = "the most mesh iterations (" + std::to_string(refinement.max_iterations) +
-               ") are done";
-        break;
-      }
-      if (PastDeadline()) {
-        note = "the time limit ended the refinement";
-        break;
-      }
+      kept_solve.Offer(std::move(attempt), step.verified, converged, step.verification_error);
+      note = RefinementStop(iteration, converged, step.status,
+                            step.estimated_error < refinement.tolerance, PastDeadline(),
+                            refinement);
+      if (!note.empty()) break;
       transcriptions::Mesh next = RefineMesh(mesh, interval_errors,
                                              options_.transcription->order(), refinement);
       if (next.intervals() > refinement.max_intervals) {
@@ -188,19 +170,8 @@ class SolveRun {
       }
       mesh = std::move(next);
     }
-    SolveResult result = std::move(verified ? *verified : closest ? *closest : *failed);
-    if (result.kept_iteration_ != history.back().iteration) {
-      const MeshIteration& kept = history[result.kept_iteration_];
-      note += "; kept the solution of mesh " + std::to_string(kept.iteration) +
-              (kept.verified ? ", the last verified one"
-                             : ", the least verification error (" +
-                                   Brief(kept.verification_error) + ")");
-    }
-    result.mesh_history_ = std::move(history);
-    result.total_iterations_ = total_iterations;
-    result.refinement_note_ = note;
-    result.times_.refinement = SecondsSince(loop_start);
-    return result;
+    return std::move(kept_solve).Take(std::move(history), total_iterations, note,
+                                      SecondsSince(loop_start));
   }
 
  private:
@@ -244,13 +215,8 @@ class SolveRun {
       result.solver_result_.x = result.nlp_->initial_point();
     } else {
       if (options_.feasibility_warm_start) {
-        // The feasible point (or Ceres' best point if it stopped early) starts the solver.
-        solvers::SolverOptions feasibility = solver_options;
-        feasibility.specific.clear();  // the options of `solver`'s own are not Ceres'
-        result.warm_start_ = solvers::CeresSolver().Solve(*result.nlp_, feasibility);
-        result.nlp_->SetInitialPoint(result.warm_start_->x);
+        result.warm_start_ = FeasibilityWarmStart(*result.nlp_, solver_options);
         result.times_.warm_start = result.warm_start_->times.total;
-        solver_options.max_seconds -= result.times_.warm_start;
       }
       if (solver_options.max_seconds > 0.0) {
         result.solver_result_ = options_.solver->Solve(*result.nlp_, solver_options);

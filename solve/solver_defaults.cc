@@ -11,4 +11,9 @@ std::vector<solvers::SolverOption> DefaultSolverOptions(
   return {{"mumps_pivot_order", dense ? "7" : "0"}, {"mumps_mem_percent", "100"}};
 }
 
+std::vector<solvers::SolverOption> DefaultMultiPhaseSolverOptions(const solvers::Solver& solver) {
+  if (solver.name() != "ipopt") return {};
+  return {{"mumps_pivot_order", "7"}, {"mumps_mem_percent", "100"}};
+}
+
 }  // namespace ocplab

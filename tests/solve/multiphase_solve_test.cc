@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -14,6 +15,7 @@
 #include "ocplab/core/error.h"
 #include "ocplab/core/integral_constraints.h"
 #include "ocplab/problems/validation/bryson_denham.h"
+#include "ocplab/problems/validation/goddard.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solvers/registry.h"
@@ -184,6 +186,31 @@ TEST_CASE("multiphase_solve: mesh refinement refines each phase on its own") {
                                                               Options("trapezoidal", 6))));
 }
 
+TEST_CASE("multiphase_solve: a refinement step that fails does not replace the solve before it") {
+  // Goddard as one phase on 20 Hermite-Simpson intervals converges in 21 iterations
+  // (unverified, its thrust switches: 1.1e-3); the refined mesh needs more than 25 (measured:
+  // the iteration limit).  The result is the first mesh's
+  // solve, as in Solve (tests/solve/mesh_refinement_test.cc), and the note says why.
+  MultiPhaseProblem one;
+  one.AddPhase("goddard", problems::Goddard(ParameterValues(problems::Goddard::Parameters())));
+  MultiPhaseSolveOptions options = Options("hermite-simpson", 20);
+  options.solve.refinement = MeshRefinementOptions{.tolerance = 1e-7};
+  options.solve.solver_options.max_iterations = 25;
+  const MultiPhaseSolveResult result =
+      SolveMultiPhase(std::make_shared<MultiPhaseProblem>(std::move(one)), options);
+  REQUIRE(result.mesh_history().size() == 2);
+  CHECK(result.mesh_history()[0].status == "converged");
+  CHECK(result.mesh_history()[1].status == "iteration_limit");
+  CHECK(result.kept_iteration() == 0);
+  CHECK(result.status() == solvers::SolverStatus::kConverged);
+  CHECK(result.phases()[0].mesh.intervals() == 20);
+  CHECK(-result.objective() == Approx(1.01283).epsilon(1e-4));  // COPS 3.0, problem 10
+  CHECK(result.total_iterations() == result.mesh_history()[0].solver_iterations +
+                                         result.mesh_history()[1].solver_iterations);
+  CHECK(result.refinement_note().find("mesh 1 did not converge (iteration_limit); kept the "
+                                      "solution of mesh 0") != std::string::npos);
+}
+
 TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
   // Hohmann for r2 = 2 (the problem's header comment): dv1 + dv2 = 0.284457050, both impulses
   // tangential, the transfer half the ellipse's period, pi (3/2)^(3/2).  Measured with LGR 4 x
@@ -210,8 +237,8 @@ TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
 
 TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified", "[long]") {
   // Benson (2005) / GPOPS-II: m(tf) = 7529.71 kg.  Measured: LGR 2 x 8 per phase 7529.7123 kg
-  // (3.0e-7, state error 5.4e-8, 292 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
-  // (6.5e-7, state error 6.8e-7, 145 iterations); the longest test of the folder (18 s on
+  // (3.0e-7, state error 5.4e-8, 226 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
+  // (6.5e-7, state error 6.8e-7, 153 iterations); the longest test of the folder (18 s on
   // the shared machine under load), kept because the launch is the multi-phase problem with
   // stage separations, checked with two transcriptions.
   const auto problem = Validation("launch-ascent");
@@ -290,6 +317,35 @@ TEST_CASE("multiphase_solve: bad options are refused before any work") {
   }
   options = Options("lgl", 2);
   CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // LGL needs 3 nodes
+  {
+    // A memory limit that each phase's block fits but the three together do not: the sum is
+    // what the solver would hold, and it is refused before anything is built.
+    options = Options("hermite-simpson", 1000);
+    double largest = 0.0, sum = 0.0;
+    for (int k = 0; k < problem->num_phases(); ++k) {
+      const double bytes = options.solve.transcription
+                               ->EstimateSize(problem->phase(k).dimensions(),
+                                              options.solve.transcription->DefaultMesh(1000, 1))
+                               .memory_bytes();
+      largest = std::max(largest, bytes);
+      sum += bytes;
+    }
+    REQUIRE(sum > 1.5 * largest);
+    options.solve.memory_limit_bytes = 1.5 * largest;
+    try {
+      SolveMultiPhase(problem, options);
+      FAIL("three phases that together exceed the memory limit were accepted");
+    } catch (const InvalidInput& e) {
+      const std::string message = e.what();
+      INFO(message);
+      CHECK(message.find("mesh") != std::string::npos);
+      CHECK(message.find("3 phases, 3000 intervals in all") != std::string::npos);
+      CHECK(message.find("an NLP that fits in") != std::string::npos);
+      CHECK(message.find('\n') == std::string::npos);
+    }
+    options.solve.memory_limit_bytes = 1.01 * sum;
+    CHECK_NOTHROW(options.Validate(*problem));
+  }
   options = Options("hermite-simpson", 4, 2);
   CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // --segments 2, local
   options = Options("hermite-simpson", 4);
