@@ -65,11 +65,11 @@ struct StaticParameter {
 /// A jump of chosen state components at a linkage: x_b = x_a + E dv for the default linkage,
 /// or the argument dv of a linkage function.
 struct Jump {
-  std::string name;             ///< e.g. "dv1".
-  std::vector<int> components;  ///< Indices into the state of the phase that starts.
-  Bounds bounds;                ///< On dv; empty: free.
-  std::vector<double> guess;    ///< Empty: zero.
-  std::vector<double> scales;   ///< Empty: the state scales of the components.
+  std::string name{};             ///< e.g. "dv1".
+  std::vector<int> components{};  ///< Indices into the state of the phase that starts.
+  Bounds bounds{};                ///< On dv; empty: free.
+  std::vector<double> guess{};    ///< Empty: zero.
+  std::vector<double> scales{};   ///< Empty: the state scales of the components.
   JumpCost cost = JumpCost::kNone;
   double weight = 1.0;          ///< > 0 with a cost.
 };

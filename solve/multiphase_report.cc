@@ -2,26 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 
-#include "ocplab/core/error.h"
+#include "ocplab/solve/report_fields.h"
 #include "ocplab/solve/solve_report.h"
 
 namespace ocplab {
+
+using report::Number;
+
 namespace {
-
-/// JSON has no NaN or infinity: such numbers are written as null.
-nlohmann::json Number(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-nlohmann::json Derived(const std::vector<DerivedValue>& values) {
-  nlohmann::json derived = nlohmann::json::object();
-  for (const auto& d : values) derived[d.name] = Number(d.value);
-  return derived;
-}
 
 /// The phases' specifications, one if they agree, else joined by ','.
 std::string Transcriptions(const MultiPhaseSolveResult& outcome) {
@@ -38,12 +28,6 @@ double Norm(const std::vector<double>& v) {
   double squared = 0.0;
   for (double x : v) squared += x * x;
   return std::sqrt(squared);
-}
-
-/// The solver's total, with the transcription and warm start.
-double TotalSeconds(const MultiPhaseSolveResult& outcome) {
-  return outcome.times().transcription + outcome.times().warm_start +
-         outcome.solver_result().times.total;
 }
 
 }  // namespace
@@ -64,38 +48,13 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
   json["message"] = result.message;
   json["objective"] = Number(outcome.objective());
   json["objective_minimised"] = outcome.objective_minimised();
-  if (problem.reference && outcome.objective_minimised()) {
-    const double error = std::abs(outcome.objective() - problem.reference->objective);
-    json["reference"] = {{"objective", problem.reference->objective},
-                         {"source", problem.reference->source},
-                         {"absolute_error", Number(error)},
-                         {"relative_error",
-                          Number(error / std::max(1e-300, std::abs(problem.reference->objective)))}};
-  } else {
-    json["reference"] = nullptr;
-  }
+  json["reference"] =
+      report::ReferenceJson(problem.reference, outcome.objective(), outcome.objective_minimised());
   json["iterations"] = result.iterations;
-  if (outcome.warm_start_result()) {
-    const solvers::SolverResult& warm = *outcome.warm_start_result();
-    json["warm_start"] = {{"solver", "ceres"},
-                          {"status", std::string(solvers::ToString(warm.status))},
-                          {"iterations", warm.iterations},
-                          {"max_constraint_violation", Number(warm.max_constraint_violation)},
-                          {"time_s", warm.times.total}};
-  } else {
-    json["warm_start"] = nullptr;
-  }
-  json["time_s"] = {{"total", TotalSeconds(outcome)},
-                    {"setup", outcome.times().transcription + outcome.times().warm_start +
-                                  result.times.setup},
-                    {"evaluation", result.times.evaluation},
-                    {"solver", result.times.solver},
-                    {"verification", outcome.times().verification}};
-  const Nlp& nlp = outcome.nlp();
-  json["nlp"] = {{"variables", nlp.num_variables()},
-                 {"constraints", nlp.num_constraints()},
-                 {"jacobian_nonzeros", nlp.jacobian_pattern().nonzeros()},
-                 {"hessian_nonzeros", nlp.hessian_pattern().nonzeros()}};
+  json["warm_start"] = report::WarmStartJson(outcome.warm_start_result());
+  json["time_s"] = report::TimesJson(outcome.times().transcription, outcome.times().warm_start,
+                                     result.times, outcome.times().verification);
+  json["nlp"] = report::NlpJson(outcome.nlp());
   json["max_constraint_violation"] = Number(result.max_constraint_violation);
   const MultiPhaseVerification& v = outcome.verification();
   int samples = 0;
@@ -109,18 +68,9 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
       {"max_event_violation", Number(v.max_event_violation)},
       {"worst", v.worst},
       {"samples", samples}};
-  json["verdict"] = {{"verified", outcome.verdict().verified},
-                     {"reason", outcome.verdict().reason},
-                     {"tolerance", outcome.verdict().tolerance}};
-  nlohmann::json parameters = nlohmann::json::object();
-  const ParameterValues& values = problem.parameters();
-  for (int i = 0; i < static_cast<int>(values.specs().size()); ++i) {
-    const ParameterSpec& spec = values.specs()[i];
-    parameters[spec.name] = spec.is_choice() ? nlohmann::json(values.Text(i))
-                                             : nlohmann::json(values.Number(i));
-  }
-  json["parameters"] = parameters;
-  json["derived"] = Derived(outcome.derived());
+  json["verdict"] = report::VerdictJson(outcome.verdict());
+  json["parameters"] = report::ParametersJson(problem.parameters());
+  json["derived"] = report::DerivedJson(outcome.derived());
 
   nlohmann::json phases = nlohmann::json::array();
   for (size_t k = 0; k < outcome.phases().size(); ++k) {
@@ -143,7 +93,7 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
           {"max_interpolation_overshoot", Number(check.max_interpolation_overshoot)},
           {"max_boundary_violation", Number(check.max_boundary_violation)},
           {"samples", check.samples}}},
-        {"derived", Derived(phase.derived)}};
+        {"derived", report::DerivedJson(phase.derived)}};
     entry["estimated_error"] =
         phase.interval_errors.empty()
             ? nlohmann::json(nullptr)
@@ -219,17 +169,8 @@ void PrintSummary(const MultiPhaseSolveResult& outcome, std::ostream& out) {
       << " iterations" << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
   out << "  verdict     " << (outcome.verdict().verified ? "verified: " : "UNVERIFIED: ")
       << outcome.verdict().reason << "\n";
-  out << "  objective   " << outcome.objective();
-  if (!outcome.objective_minimised()) {
-    out << "   (not minimised: " << outcome.options().solve.solver->name()
-        << " seeks a feasible point only)";
-  } else if (problem.reference) {
-    const double error = std::abs(outcome.objective() - problem.reference->objective);
-    out << "   reference " << problem.reference->objective << "   relative error "
-        << std::setprecision(3) << error / std::abs(problem.reference->objective)
-        << std::setprecision(10) << "\n              (" << problem.reference->source << ")";
-  }
-  out << "\n";
+  report::PrintObjective(out, outcome.objective(), outcome.objective_minimised(),
+                         outcome.options().solve.solver->name(), problem.reference);
   for (size_t k = 0; k < outcome.phases().size(); ++k) {
     const PhaseSolution& phase = outcome.phases()[k];
     out << (k == 0 ? "  phases      " : "              ") << phase.name << ": "
@@ -263,10 +204,11 @@ void PrintSummary(const MultiPhaseSolveResult& outcome, std::ostream& out) {
   out << "  NLP         " << outcome.nlp().num_variables() << " variables, "
       << outcome.nlp().num_constraints() << " constraints, max violation "
       << result.max_constraint_violation << "\n";
-  out << "  time        " << TotalSeconds(outcome) << " s (setup "
-      << outcome.times().transcription + outcome.times().warm_start + result.times.setup
-      << ", evaluation " << result.times.evaluation << ", solver " << result.times.solver
-      << ", verification " << outcome.times().verification << ")\n";
+  const double before = outcome.times().transcription + outcome.times().warm_start;
+  out << "  time        " << before + result.times.total << " s (setup "
+      << before + result.times.setup << ", evaluation " << result.times.evaluation
+      << ", solver " << result.times.solver << ", verification "
+      << outcome.times().verification << ")\n";
   if (!outcome.mesh_history().empty()) {
     const MultiPhaseMeshIteration& last = outcome.mesh_history().back();
     out << "  mesh        " << last.iteration << " refinements, intervals";
@@ -281,11 +223,6 @@ void PrintSummary(const MultiPhaseSolveResult& outcome, std::ostream& out) {
 }
 
 void WriteOutputs(const MultiPhaseSolveResult& outcome, const std::string& directory) {
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) throw InvalidInput("--out", directory, "a directory that can be created");
-  std::ofstream csv(std::filesystem::path(directory) / "trajectory.csv");
-  if (!csv) throw InvalidInput("--out", directory, "a writable directory");
   // The union of the phases' columns, in order of first appearance.
   std::vector<std::string> states, controls;
   const auto add = [](std::vector<std::string>& names, const std::vector<std::string>& more) {
@@ -299,37 +236,35 @@ void WriteOutputs(const MultiPhaseSolveResult& outcome, const std::string& direc
     add(controls, outcome.problem().phase(k).setup().control_names);
     costates = costates || outcome.phases()[k].trajectory.nodes.costates.rows() > 0;
   }
-  csv << "phase,t";
-  for (const auto& name : states) csv << "," << name;
-  for (const auto& name : controls) csv << "," << name;
-  for (const auto& name : states) csv << (costates ? ",lambda_" + name : "");
-  csv << "\n" << std::setprecision(15);
-  for (int k = 0; k < outcome.problem().num_phases(); ++k) {
-    const PhaseSetup& setup = outcome.problem().phase(k).setup();
-    const NodeValues& nodes = outcome.phases()[k].trajectory.nodes;
-    const auto cell = [](const std::vector<std::string>& own, const std::string& name,
-                         const Eigen::MatrixXd& values, size_t row, std::ostream& to) {
-      const auto found = std::find(own.begin(), own.end(), name);
-      to << ",";
-      if (found != own.end() && values.rows() > static_cast<Eigen::Index>(row)) {
-        to << values(row, found - own.begin());
-      }
-    };
-    for (size_t j = 0; j < nodes.times.size(); ++j) {
-      csv << outcome.problem().phase_name(k) << "," << nodes.times[j];
-      for (const auto& name : states) cell(setup.state_names, name, nodes.states, j, csv);
-      for (const auto& name : controls) cell(setup.control_names, name, nodes.controls, j, csv);
-      for (const auto& name : states) {
-        if (costates) cell(setup.state_names, name, nodes.costates, j, csv);
-      }
-      csv << "\n";
+  // A phase's value of the column `name`, empty where the phase has no such column.
+  const auto cell = [](const std::vector<std::string>& own, const std::string& name,
+                       const Eigen::MatrixXd& values, size_t row, std::ostream& to) {
+    const auto found = std::find(own.begin(), own.end(), name);
+    to << ",";
+    if (found != own.end() && values.rows() > static_cast<Eigen::Index>(row)) {
+      to << values(row, found - own.begin());
     }
-  }
-  std::ofstream json(std::filesystem::path(directory) / "solution.json");
-  json << ToJson(outcome).dump(2) << "\n";
-  csv.flush();
-  json.flush();
-  if (!csv || !json) throw OutputError("--out " + directory + ": writing the files failed");
+  };
+  report::WriteSolutionFiles(directory, [&](std::ostream& csv) {
+    csv << "phase,t";
+    for (const auto& name : states) csv << "," << name;
+    for (const auto& name : controls) csv << "," << name;
+    for (const auto& name : states) csv << (costates ? ",lambda_" + name : "");
+    csv << "\n";
+    for (int k = 0; k < outcome.problem().num_phases(); ++k) {
+      const PhaseSetup& setup = outcome.problem().phase(k).setup();
+      const NodeValues& nodes = outcome.phases()[k].trajectory.nodes;
+      for (size_t j = 0; j < nodes.times.size(); ++j) {
+        csv << outcome.problem().phase_name(k) << "," << nodes.times[j];
+        for (const auto& name : states) cell(setup.state_names, name, nodes.states, j, csv);
+        for (const auto& name : controls) cell(setup.control_names, name, nodes.controls, j, csv);
+        for (const auto& name : states) {
+          if (costates) cell(setup.state_names, name, nodes.costates, j, csv);
+        }
+        csv << "\n";
+      }
+    }
+  }, ToJson(outcome));
 }
 
 }  // namespace ocplab

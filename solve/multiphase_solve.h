@@ -38,10 +38,10 @@ namespace ocplab {
 
 /// One phase's method and mesh; unset fields take MultiPhaseSolveOptions::solve's.
 struct PhaseSolveOptions {
-  std::shared_ptr<const transcriptions::Transcription> transcription;  ///< Null: the common one.
+  std::shared_ptr<const transcriptions::Transcription> transcription{};  ///< Null: the common one.
   int nodes = 0;     ///< 0: the common `nodes`.
   int segments = 0;  ///< 0: the common `segments`.
-  std::optional<transcriptions::Mesh> mesh;  ///< Set: this mesh.
+  std::optional<transcriptions::Mesh> mesh{};  ///< Set: this mesh.
 };
 
 struct MultiPhaseSolveOptions {

@@ -1,22 +1,12 @@
 #include "ocplab/solve/solve_report.h"
 
-#include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
-#include <stdexcept>
 
-#include "ocplab/core/error.h"
+#include "ocplab/solve/report_fields.h"
 
 namespace ocplab {
-namespace {
 
-/// JSON has no NaN or infinity: such numbers are written as null.
-nlohmann::json Number(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-}  // namespace
+using report::Number;
 
 nlohmann::json StateErrorsJson(const VerificationReport& report) {
   nlohmann::json state_errors = nlohmann::json::array();
@@ -45,49 +35,21 @@ nlohmann::json ToJson(const SolveResult& outcome) {
                         : "limited-memory";
   json["status"] = std::string(solvers::ToString(result.status));
   json["message"] = result.message;
-  json["verdict"] = {{"verified", outcome.verdict().verified},
-                     {"reason", outcome.verdict().reason},
-                     {"tolerance", outcome.verdict().tolerance}};
+  json["verdict"] = report::VerdictJson(outcome.verdict());
   json["objective"] = Number(result.objective);
   json["objective_minimised"] = outcome.objective_minimised();
-  if (setup.reference && outcome.objective_minimised()) {
-    const double error = std::abs(result.objective - setup.reference->objective);
-    json["reference"] = {{"objective", setup.reference->objective},
-                         {"source", setup.reference->source},
-                         {"absolute_error", Number(error)},
-                         {"relative_error",
-                          Number(error / std::max(1e-300, std::abs(setup.reference->objective)))}};
-  } else {
-    json["reference"] = nullptr;
-  }
+  json["reference"] =
+      report::ReferenceJson(setup.reference, result.objective, outcome.objective_minimised());
   nlohmann::json solver_options = nlohmann::json::object();
   for (const auto& option : outcome.solver_options().specific) {
     solver_options[option.name] = option.value;  // a later entry wins, as in the solver
   }
   json["solver_options"] = solver_options;
   json["iterations"] = outcome.total_iterations();
-  // A warm start's time counts in the total and the setup.
-  const double warm_seconds = outcome.times().warm_start;
-  if (outcome.warm_start_result()) {
-    const solvers::SolverResult& warm = *outcome.warm_start_result();
-    json["warm_start"] = {{"solver", "ceres"},
-                          {"status", std::string(solvers::ToString(warm.status))},
-                          {"iterations", warm.iterations},
-                          {"max_constraint_violation", Number(warm.max_constraint_violation)},
-                          {"time_s", warm.times.total}};
-  } else {
-    json["warm_start"] = nullptr;
-  }
-  json["time_s"] = {{"total", outcome.times().transcription + warm_seconds + result.times.total},
-                    {"setup", outcome.times().transcription + warm_seconds + result.times.setup},
-                    {"evaluation", result.times.evaluation},
-                    {"solver", result.times.solver},
-                    {"verification", outcome.times().verification}};
-  const Nlp& nlp = outcome.nlp();
-  json["nlp"] = {{"variables", nlp.num_variables()},
-                 {"constraints", nlp.num_constraints()},
-                 {"jacobian_nonzeros", nlp.jacobian_pattern().nonzeros()},
-                 {"hessian_nonzeros", nlp.hessian_pattern().nonzeros()}};
+  json["warm_start"] = report::WarmStartJson(outcome.warm_start_result());
+  json["time_s"] = report::TimesJson(outcome.times().transcription, outcome.times().warm_start,
+                                     result.times, outcome.times().verification);
+  json["nlp"] = report::NlpJson(outcome.nlp());
   json["max_constraint_violation_scaled"] = Number(result.max_constraint_violation);
   json["max_constraint_violation_problem_units"] = Number(outcome.max_violation_problem_units());
   const VerificationReport& v = outcome.verification();
@@ -108,17 +70,8 @@ nlohmann::json ToJson(const SolveResult& outcome) {
                           {"propagated_final_state", propagated},
                           {"complete", v.complete},
                           {"samples", v.samples}};
-  nlohmann::json parameters = nlohmann::json::object();
-  const ParameterValues& values = outcome.problem().parameters();
-  for (int i = 0; i < static_cast<int>(values.specs().size()); ++i) {
-    const ParameterSpec& spec = values.specs()[i];
-    parameters[spec.name] = spec.is_choice() ? nlohmann::json(values.Text(i))
-                                             : nlohmann::json(values.Number(i));
-  }
-  json["parameters"] = parameters;
-  nlohmann::json derived = nlohmann::json::object();
-  for (const auto& d : outcome.derived()) derived[d.name] = Number(d.value);
-  json["derived"] = derived;
+  json["parameters"] = report::ParametersJson(outcome.problem().parameters());
+  json["derived"] = report::DerivedJson(outcome.derived());
   // Only with refinement (--mesh-tol): the final mesh and every solve of the loop.
   if (!outcome.mesh_history().empty()) {
     const MeshIteration& last = outcome.mesh_history().back();
@@ -167,20 +120,8 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
   out << "  status      " << solvers::ToString(result.status) << " after "
       << outcome.total_iterations() << " iterations"
       << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
-  out << "  objective   " << result.objective;
-  if (!outcome.objective_minimised()) {
-    out << "   (not minimised: " << outcome.options().solver->name() << " seeks a feasible point only)";
-  } else if (setup.reference) {
-    const double error = std::abs(result.objective - setup.reference->objective);
-    out << "   reference " << setup.reference->objective << std::setprecision(3);
-    if (setup.reference->objective != 0.0) {
-      out << "   relative error " << error / std::abs(setup.reference->objective);
-    } else {
-      out << "   absolute error " << error;
-    }
-    out << std::setprecision(10) << "\n              (" << setup.reference->source << ")";
-  }
-  out << "\n";
+  report::PrintObjective(out, result.objective, outcome.objective_minimised(),
+                         outcome.options().solver->name(), setup.reference);
   out << std::setprecision(3);
   const VerificationReport& v = outcome.verification();
   out << "  verified    state error " << v.max_relative_state_error;
@@ -221,31 +162,25 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
 }
 
 void WriteOutputs(const SolveResult& outcome, const std::string& directory) {
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) throw InvalidInput("--out", directory, "a directory that can be created");
-  std::ofstream csv(std::filesystem::path(directory) / "trajectory.csv");
-  if (!csv) throw InvalidInput("--out", directory, "a writable directory");
   const PhaseSetup& setup = outcome.problem().setup();
-  csv << "t";
-  for (const auto& name : setup.state_names) csv << "," << name;
-  for (const auto& name : setup.control_names) csv << "," << name;
   const NodeValues& nodes = outcome.trajectory().nodes;
   const bool costates = nodes.costates.rows() > 0;
-  for (const auto& name : setup.state_names) csv << (costates ? ",lambda_" + name : "");
-  csv << "\n" << std::setprecision(15);
-  for (size_t j = 0; j < nodes.times.size(); ++j) {
-    csv << nodes.times[j];
-    for (int i = 0; i < nodes.states.cols(); ++i) csv << "," << nodes.states(j, i);
-    for (int i = 0; i < nodes.controls.cols(); ++i) csv << "," << nodes.controls(j, i);
-    for (int i = 0; costates && i < nodes.costates.cols(); ++i) csv << "," << nodes.costates(j, i);
+  report::WriteSolutionFiles(directory, [&](std::ostream& csv) {
+    csv << "t";
+    for (const auto& name : setup.state_names) csv << "," << name;
+    for (const auto& name : setup.control_names) csv << "," << name;
+    for (const auto& name : setup.state_names) csv << (costates ? ",lambda_" + name : "");
     csv << "\n";
-  }
-  std::ofstream json(std::filesystem::path(directory) / "solution.json");
-  json << ToJson(outcome).dump(2) << "\n";
-  csv.flush();
-  json.flush();
-  if (!csv || !json) throw OutputError("--out " + directory + ": writing the files failed");
+    for (size_t j = 0; j < nodes.times.size(); ++j) {
+      csv << nodes.times[j];
+      for (int i = 0; i < nodes.states.cols(); ++i) csv << "," << nodes.states(j, i);
+      for (int i = 0; i < nodes.controls.cols(); ++i) csv << "," << nodes.controls(j, i);
+      for (int i = 0; costates && i < nodes.costates.cols(); ++i) {
+        csv << "," << nodes.costates(j, i);
+      }
+      csv << "\n";
+    }
+  }, ToJson(outcome));
 }
 
 }  // namespace ocplab

@@ -1,0 +1,109 @@
+#include "ocplab/solve/report_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "ocplab/core/error.h"
+
+namespace ocplab::report {
+
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json ReferenceJson(const std::optional<Reference>& reference, double objective,
+                             bool minimised) {
+  if (!reference || !minimised) return nullptr;
+  const double error = std::abs(objective - reference->objective);
+  return {{"objective", reference->objective},
+          {"source", reference->source},
+          {"absolute_error", Number(error)},
+          {"relative_error", Number(error / std::max(1e-300, std::abs(reference->objective)))}};
+}
+
+nlohmann::json WarmStartJson(const std::optional<solvers::SolverResult>& warm_start) {
+  if (!warm_start) return nullptr;
+  return {{"solver", "ceres"},
+          {"status", std::string(solvers::ToString(warm_start->status))},
+          {"iterations", warm_start->iterations},
+          {"max_constraint_violation", Number(warm_start->max_constraint_violation)},
+          {"time_s", warm_start->times.total}};
+}
+
+nlohmann::json TimesJson(double transcription, double warm_start,
+                         const solvers::SolverTimes& solver, double verification) {
+  return {{"total", transcription + warm_start + solver.total},
+          {"setup", transcription + warm_start + solver.setup},
+          {"evaluation", solver.evaluation},
+          {"solver", solver.solver},
+          {"verification", verification}};
+}
+
+nlohmann::json NlpJson(const Nlp& nlp) {
+  return {{"variables", nlp.num_variables()},
+          {"constraints", nlp.num_constraints()},
+          {"jacobian_nonzeros", nlp.jacobian_pattern().nonzeros()},
+          {"hessian_nonzeros", nlp.hessian_pattern().nonzeros()}};
+}
+
+nlohmann::json VerdictJson(const Verdict& verdict) {
+  return {{"verified", verdict.verified},
+          {"reason", verdict.reason},
+          {"tolerance", verdict.tolerance}};
+}
+
+nlohmann::json ParametersJson(const ParameterValues& values) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (int i = 0; i < static_cast<int>(values.specs().size()); ++i) {
+    const ParameterSpec& spec = values.specs()[i];
+    parameters[spec.name] = spec.is_choice() ? nlohmann::json(values.Text(i))
+                                             : nlohmann::json(values.Number(i));
+  }
+  return parameters;
+}
+
+nlohmann::json DerivedJson(const std::vector<DerivedValue>& values) {
+  nlohmann::json derived = nlohmann::json::object();
+  for (const auto& d : values) derived[d.name] = Number(d.value);
+  return derived;
+}
+
+void PrintObjective(std::ostream& out, double objective, bool minimised,
+                    std::string_view solver, const std::optional<Reference>& reference) {
+  out << std::setprecision(10) << "  objective   " << objective;
+  if (!minimised) {
+    out << "   (not minimised: " << solver << " seeks a feasible point only)";
+  } else if (reference) {
+    const double error = std::abs(objective - reference->objective);
+    out << "   reference " << reference->objective << std::setprecision(3);
+    if (reference->objective != 0.0) {
+      out << "   relative error " << error / std::abs(reference->objective);
+    } else {
+      out << "   absolute error " << error;
+    }
+    out << std::setprecision(10) << "\n              (" << reference->source << ")";
+  }
+  out << "\n";
+}
+
+void WriteSolutionFiles(const std::string& directory,
+                        const std::function<void(std::ostream&)>& write_csv,
+                        const nlohmann::json& solution) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw InvalidInput("--out", directory, "a directory that can be created");
+  std::ofstream csv(std::filesystem::path(directory) / "trajectory.csv");
+  if (!csv) throw InvalidInput("--out", directory, "a writable directory");
+  csv << std::setprecision(15);
+  write_csv(csv);
+  std::ofstream json(std::filesystem::path(directory) / "solution.json");
+  json << solution.dump(2) << "\n";
+  csv.flush();
+  json.flush();
+  if (!csv || !json) throw OutputError("--out " + directory + ": writing the files failed");
+}
+
+}  // namespace ocplab::report

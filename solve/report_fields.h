@@ -1,0 +1,65 @@
+// The fields the reports of single- and multi-phase solves share (solve/solve_report.h,
+// solve/multiphase_report.h): numbers in JSON, the objective beside its reference, the warm
+// start, the split of the time, the NLP's size, the verdict, the parameters, the derived
+// values, and the two files of `--out`.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ocplab/core/nlp.h"
+#include "ocplab/core/parameters.h"
+#include "ocplab/core/phase_setup.h"
+#include "ocplab/core/problem.h"
+#include "ocplab/solve/verdict.h"
+#include "ocplab/solvers/solver.h"
+
+namespace ocplab::report {
+
+/// `value`, or null where it is NaN or infinite (JSON has neither).
+nlohmann::json Number(double value);
+
+/// {objective, source, absolute_error, relative_error} of `reference` against `objective`;
+/// null without a reference or when the solver did not minimise.
+nlohmann::json ReferenceJson(const std::optional<Reference>& reference, double objective,
+                             bool minimised);
+
+/// {solver, status, iterations, max_constraint_violation, time_s} of the feasibility solve,
+/// or null.
+nlohmann::json WarmStartJson(const std::optional<solvers::SolverResult>& warm_start);
+
+/// {total, setup, evaluation, solver, verification}: total and setup count the building of
+/// the NLP and the warm start.
+nlohmann::json TimesJson(double transcription, double warm_start,
+                         const solvers::SolverTimes& solver, double verification);
+
+/// {variables, constraints, jacobian_nonzeros, hessian_nonzeros}.
+nlohmann::json NlpJson(const Nlp& nlp);
+
+/// {verified, reason, tolerance}.
+nlohmann::json VerdictJson(const Verdict& verdict);
+
+/// {name: value} of every parameter, a choice by its text.
+nlohmann::json ParametersJson(const ParameterValues& values);
+
+/// {name: value} of the derived values.
+nlohmann::json DerivedJson(const std::vector<DerivedValue>& values);
+
+/// "  objective   J", then where `solver` did not minimise why, or with a reference the
+/// reference, the relative (absolute when it is 0) error and the source; ends the line.
+void PrintObjective(std::ostream& out, double objective, bool minimised,
+                    std::string_view solver, const std::optional<Reference>& reference);
+
+/// Creates DIRECTORY and writes DIRECTORY/trajectory.csv by `write_csv` and
+/// DIRECTORY/solution.json; throws InvalidInput (field "--out") when it cannot be created or
+/// written, OutputError when writing fails.
+void WriteSolutionFiles(const std::string& directory,
+                        const std::function<void(std::ostream&)>& write_csv,
+                        const nlohmann::json& solution);
+
+}  // namespace ocplab::report
