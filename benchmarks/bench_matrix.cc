@@ -377,7 +377,10 @@ void BenchRequest::Validate(const ProblemRegistry& registry) const {
     if (n < 1 || n > transcriptions::kMaxMeshIntervals) {
       // The command line's form: the whole list and what each entry may be.
       std::string list;
-      for (int m : nodes) list += (list.empty() ? "" : ",") + std::to_string(m);
+      for (int m : nodes) {
+        if (!list.empty()) list += ',';
+        list += std::to_string(m);
+      }
       throw InvalidInput("--nodes", list,
                          "comma-separated integers, each in [1, " + most + "]");
     }

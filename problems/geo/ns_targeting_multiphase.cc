@@ -133,9 +133,9 @@ void NsCycle::Validate() const {
   if (parts != 1 && parts != 2) throw InvalidInput("parts", std::to_string(parts), "1 or 2");
   const double spacing = parts == 2 ? kPi / right_ascension_rate_rad_day : 0.0;
   if (!(window_days > kShortestWait && window_days + spacing < times.back())) {
-    throw InvalidInput("window_days", FormatNumber(window_days),
-                       "(" + FormatNumber(kShortestWait) + ", " +
-                           FormatNumber(times.back() - spacing) + "): inside the horizon");
+    std::string allowed = "(";
+    allowed += FormatNumber(kShortestWait) + ", " + FormatNumber(times.back() - spacing);
+    throw InvalidInput("window_days", FormatNumber(window_days), allowed + "): inside the horizon");
   }
 }
 

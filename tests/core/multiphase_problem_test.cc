@@ -27,7 +27,10 @@ class Integrator {
   static constexpr Dimensions kDimensions{.states = Nx, .controls = 1};
   PhaseSetup Setup() const {
     PhaseSetup setup;
-    for (int i = 0; i < Nx; ++i) setup.state_names.push_back("x" + std::to_string(i));
+    for (int i = 0; i < Nx; ++i) {
+      setup.state_names.push_back("x");
+      setup.state_names.back() += std::to_string(i);
+    }
     setup.control_names = {"u"};
     setup.state = Bounds::Free(Nx);
     setup.control = Bounds::Free(1);
