@@ -11,6 +11,12 @@ void PiecewisePolynomial::AddPiece(std::vector<double> times, Eigen::MatrixXd va
   OCPLAB_ASSERT(!times.empty() && values.rows() == static_cast<int>(times.size()));
   OCPLAB_ASSERT(values.cols() == dimension_);
   OCPLAB_ASSERT(pieces_.empty() || times.front() >= pieces_.back().times.back());
+  if (times.size() > 1 && times.front() == times.back()) {
+    // A piece of zero length (a phase whose duration is free and ends at 0) is its one
+    // point: the collocation conditions D x = h f with h = 0 leave its nodes alike.
+    times = {times.front()};
+    values.conservativeResize(1, Eigen::NoChange);
+  }
   Eigen::VectorXd weights = BarycentricWeights(times);
   pieces_.push_back({std::move(times), std::move(weights), std::move(values)});
 }

@@ -119,5 +119,19 @@ TEST_CASE("Trajectory evaluates its state and control pieces") {
   CHECK(u[0] == Approx(3.0).epsilon(1e-15));
 }
 
+TEST_CASE("PiecewisePolynomial keeps a piece of zero length as its one point") {
+  // A phase whose free duration ends at 0 has all its nodes at one time.
+  PiecewisePolynomial poly(2);
+  Eigen::MatrixXd values(3, 2);
+  values << 1.0, -2.0, 1.0, -2.0, 1.0, -2.0;
+  poly.AddPiece({0.5, 0.5, 0.5}, values);
+  CHECK(poly.piece_samples(0) == 1);
+  for (const double t : {0.5, 0.0, 2.0}) {
+    const std::vector<double> v = At(poly, t);
+    CHECK(v[0] == 1.0);
+    CHECK(v[1] == -2.0);
+  }
+}
+
 }  // namespace
 }  // namespace ocplab

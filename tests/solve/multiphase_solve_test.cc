@@ -300,6 +300,20 @@ TEST_CASE("multiphase_solve: the verification replays the jumps between the phas
   CHECK(check.max_relative_state_error >= check.linkages[0].junction_error);
 }
 
+TEST_CASE("multiphase_solve: a phase that ends with zero length is a point, not an error") {
+  // Feasibility from the guess puts the first impulse at t1 = 0 (t1 is free in [0, pi]): the
+  // initial coast has no length.  On 5 intervals the transfer is too coarse to verify.
+  const auto problem = Validation("two-impulse-transfer");
+  const MultiPhaseSolveResult result =
+      SolveMultiPhase(problem, Options("hermite-simpson", 5, 1, "ceres-feasibility"));
+  const Trajectory& coast = result.phases()[0].trajectory;
+  CHECK(coast.t0 == 0.0);
+  CHECK(coast.tf == 0.0);
+  CHECK(result.status() == solvers::SolverStatus::kConverged);
+  CHECK(result.verification().phases[0].max_relative_state_error == 0.0);
+  CHECK_FALSE(result.verdict().verified);
+}
+
 TEST_CASE("multiphase_solve: bad options are refused before any work") {
   const auto problem = Validation("bryson-denham-3-phase");
   MultiPhaseSolveOptions options = Options("hermite-simpson", 4);
