@@ -145,6 +145,7 @@ int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& argume
   if (const auto run = arguments.Value("--run")) {
     throw InvalidInput("--run", *run, "only with --worker (internal to parallel matrices)");
   }
+  RefuseMpiRanks("bench");
   request.workers.jobs = JobsOption(arguments, context, 1);
   const std::vector<std::string> words =
       CommandWords(BenchCommandSpec(), arguments, {"--jobs", "--out", "--json", "--quiet"});

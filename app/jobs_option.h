@@ -2,6 +2,8 @@
 // (benchmarks/case_pool.h): read once for `sweep`, `reproduce` and `bench` alike.
 #pragma once
 
+#include <string>
+
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
 #include "ocplab/app/option_values.h"
@@ -18,5 +20,10 @@ int CoreCount();
 /// inside another program.  Throws InvalidInput for a value out of range and, inside another
 /// program, for more than 1 (the workers are copies of the `ocplab` program).
 int JobsOption(const ParsedArguments& arguments, const CommandContext& context, int fallback);
+
+/// Throws InvalidInput (field "mpirun") when the program was started as several MPI ranks:
+/// `command` runs its cases on local worker processes (--jobs) only, and every rank would
+/// run all of it into the same output.  Under mpirun only `sweep` shares its cases out.
+void RefuseMpiRanks(const std::string& command);
 
 }  // namespace ocplab::cli

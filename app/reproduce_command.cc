@@ -60,6 +60,7 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
   if (const auto run = arguments.Value("--run")) {
     throw InvalidInput("--run", *run, "only with --worker (internal to parallel reproductions)");
   }
+  RefuseMpiRanks("reproduce");
   const int jobs = JobsOption(arguments, context, CoreCount());
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");

@@ -7,24 +7,20 @@
 #endif
 
 namespace ocplab::bench {
-namespace {
 
-/// The world size mpirun announced, or 1.
-int LaunchedSize() {
+int LaunchedWorldSize() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
     if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
   }
   return 1;
 }
 
-}  // namespace
-
 #if defined(OCPLAB_WITH_MPI)
 
 bool MpiBuilt() { return true; }
 
 MpiWorld JoinMpiWorld() {
-  if (LaunchedSize() <= 1) return {};
+  if (LaunchedWorldSize() <= 1) return {};
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) {

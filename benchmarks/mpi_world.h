@@ -10,6 +10,10 @@ namespace ocplab::bench {
 /// Whether this build has MPI (CMake found it).
 bool MpiBuilt();
 
+/// The number of ranks mpirun started (OMPI_COMM_WORLD_SIZE or PMI_SIZE), 1 outside mpirun;
+/// read from the environment, without initialising MPI.
+int LaunchedWorldSize();
+
 struct MpiWorld {
   int rank = 0;
   int size = 1;

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -180,6 +181,23 @@ TEST_CASE("reproduce process: --jobs 0, -1, x and the internal options alone are
       ProgramPath(), {"reproduce", "formation-keeping", "--run", "/tmp", "--worker", "1"});
   CHECK(no_serve.exit_code == kExitBadInput);
   CHECK(no_serve.err.find("a paper whose solves run in worker processes") != std::string::npos);
+}
+
+TEST_CASE("reproduce process: reproduce and bench started as several MPI ranks are refused") {
+  // As mpirun announces its ranks to each (Open MPI); every rank would run the whole command
+  // into the same output.  The child inherits the variable.
+  setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
+  const ChildResult reproduce = RunChild(ProgramPath(), {"reproduce", "leo-altitude", "--quiet"});
+  const ChildResult bench = RunChild(ProgramPath(), {"bench", "lq-scalar", "--quiet"});
+  unsetenv("OMPI_COMM_WORLD_SIZE");
+  for (const ChildResult& run : {reproduce, bench}) {
+    INFO(run.err);
+    CHECK(run.exit_code == kExitBadInput);
+    CHECK(run.out.empty());
+    CHECK(run.err.rfind("error: mpirun: invalid value '-n 2' (allowed: one process for `", 0) == 0);
+    CHECK(run.err.find('\n') == run.err.size() - 1);
+    CHECK(run.seconds < 5.0 * kChildTimeScale);
+  }
 }
 
 }  // namespace
