@@ -129,7 +129,8 @@ struct LeoReproductionOptions {
   /// with 4.8e-5 more fuel (docs/performance.md).
   std::vector<solvers::SolverOption> solver_options;
   /// The verdict's tolerance (solve/verdict.h): a cycle solution that is not verified is
-  /// solved again on a mesh 1.5 times finer, at most twice, started from the coarser solution.
+  /// solved again on a mesh 1.5 times finer, at most twice, from the model's guess
+  /// (SolveLeoCase says why not from the coarser solution).
   double verification_tolerance = kDefaultVerificationTolerance;
   /// Set: passed to every solve (SolverOptions::progress).
   std::function<void(const solvers::SolverProgress&)> solver_progress;
