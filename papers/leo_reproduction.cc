@@ -280,9 +280,11 @@ LeoCaseResult SolveLeoCase(const LeoCase& c, const std::string& problem, LeoMeth
   const bool refinable = problem == "leo-altitude" && c.strategy == "cycle";
   while (refinable && result.refinements < kMaxRefinements && !result.verification.verified) {
     method.per_revolution *= kRefinementFactor;
-    // From the model's guess, not the coarser solution: started there, three 10-day
-    // cycles (450 km min, 500 km mean and min) converged to points that re-propagate to
-    // 1.9e-6 to 8.7e-6; from the guess they verify (450 km min: 6.4e-9, 115 iterations).
+    // From the model's guess, not the coarser solution, which is a point the solver
+    // stopped at unverified.  With Ipopt's defaults of solve/solver_defaults.h every cycle
+    // of the reproduction verifies on its first mesh (2 intervals per revolution, state
+    // errors 1.0e-8 to 8.0e-8); the refinement is there for other solvers and options (with
+    // Ipopt's gradient-based scaling three 10-day cycles needed it).
     LeoCaseResult finer = SolveOnce(c, problem, method, options);
     finer.refinements = result.refinements + 1;
     finer.seconds += result.seconds;

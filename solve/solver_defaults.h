@@ -21,6 +21,18 @@
 //    every factorisation; ten times the estimate made a 10-day LEO cycle (13,403 variables)
 //    cost 4.5 s of CPU against 2.5 s, in page faults, for the same 44 iterations.  MUMPS
 //    reports a space too small, and Ipopt then doubles the percentage and factorises again.
+//  * nlp_scaling_method = none (Ipopt's default: gradient-based): the NLP is already scaled by the
+//    problem's Scales (core/phase_setup.h; variables and defect rows in those units); Ipopt's own
+//    rescaling divides every function whose gradient exceeds 100 and checks its tolerance on the
+//    rescaled problem, so on a problem with a small state scale (leo-altitude's flight-path angle,
+//    1e-5: defect rows of gradient 1e5) it stopped early.  On the 22 full-model cycles of
+//    `reproduce leo-altitude` every objective came out lower with none (by 2e-7 to 2.5e-5), the
+//    three 10-day cycles that needed a mesh refined twice or once verify on the first, and the
+//    reproduction took 86 s instead of 191 s; LEO trapezoidal 320 converges in 40 iterations
+//    instead of 283, LGL 1 x 80 in 33 instead of 41, and the two-impulse transfer by LGR 10 x 8 in
+//    13 (verified) instead of stopping "acceptable" at a wrong point after 115.  Problems whose
+//    gradients stay below 100 (the other validation problems, the launch) are unchanged: Ipopt did
+//    not rescale them.
 #pragma once
 
 #include <vector>

@@ -161,13 +161,13 @@ TEST_CASE("mesh refinement: iterations count every solve, the last one's count i
 }
 
 TEST_CASE("mesh refinement: a step that fails does not replace the solution it started from") {
-  // Goddard on 20 Hermite-Simpson intervals converges in 21 iterations; the refined mesh
-  // needs more than 25 (measured: iteration limit).  The result is the first mesh's solve,
+  // Goddard on 20 Hermite-Simpson intervals converges in 29 iterations; the refined mesh
+  // (44 intervals) needs 46, more than the limit of 35.  The result is the first mesh's solve,
   // and the note says why.
   ocplab::SolveOptions options = Options("hermite-simpson", 20, 1);
   options.refinement = MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
-  options.solver_options.max_iterations = 25;
+  options.solver_options.max_iterations = 35;
   const auto outcome = Solve("goddard", options);
   REQUIRE(outcome.mesh_history().size() == 2);
   CHECK(outcome.mesh_history()[1].status == "iteration_limit");

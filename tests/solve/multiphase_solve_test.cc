@@ -187,15 +187,15 @@ TEST_CASE("multiphase_solve: mesh refinement refines each phase on its own") {
 }
 
 TEST_CASE("multiphase_solve: a refinement step that fails does not replace the solve before it") {
-  // Goddard as one phase on 20 Hermite-Simpson intervals converges in 21 iterations
-  // (unverified, its thrust switches: 1.1e-3); the refined mesh needs more than 25 (measured:
-  // the iteration limit).  The result is the first mesh's
-  // solve, as in Solve (tests/solve/mesh_refinement_test.cc), and the note says why.
+  // Goddard as one phase on 20 Hermite-Simpson intervals converges within 35 iterations
+  // (unverified, its thrust switches: 1.1e-3); the refined mesh needs more.  The result is
+  // the first mesh's solve, as in Solve (tests/solve/mesh_refinement_test.cc), and the note
+  // says why.
   MultiPhaseProblem one;
   one.AddPhase("goddard", problems::Goddard(ParameterValues(problems::Goddard::Parameters())));
   MultiPhaseSolveOptions options = Options("hermite-simpson", 20);
   options.solve.refinement = MeshRefinementOptions{.tolerance = 1e-7};
-  options.solve.solver_options.max_iterations = 25;
+  options.solve.solver_options.max_iterations = 35;
   const MultiPhaseSolveResult result =
       SolveMultiPhase(std::make_shared<MultiPhaseProblem>(std::move(one)), options);
   REQUIRE(result.mesh_history().size() == 2);
