@@ -1,9 +1,7 @@
 #include "ocplab/app/sweep_command.h"
 
-#include <atomic>
 #include <cctype>
 #include <cmath>
-#include <csignal>
 #include <exception>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include <sstream>
 
 #include "ocplab/app/exit_codes.h"
+#include "ocplab/app/interrupt_guard.h"
 #include "ocplab/app/jobs_option.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
@@ -37,28 +36,6 @@ constexpr long long kMaxAxisValues = 1000000;
 /// The options a worker does not take (the parent's own) and the internal one.
 const std::set<std::string> kParentOnlyOptions = {"--jobs", "--resume", "--plot",
                                                   "--json", "--quiet",  "--worker"};
-
-std::atomic<bool> interrupted{false};
-
-extern "C" void OnInterrupt(int) { interrupted.store(true); }
-
-/// SIGINT sets `interrupted` while it lives, in a process the command owns.
-class InterruptGuard {
- public:
-  explicit InterruptGuard(bool install) : installed_(install) {
-    interrupted.store(false);
-    if (installed_) previous_ = std::signal(SIGINT, OnInterrupt);
-  }
-  ~InterruptGuard() {
-    if (installed_) std::signal(SIGINT, previous_);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  bool installed_;
-  void (*previous_)(int) = SIG_DFL;
-};
 
 std::vector<std::string> Split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -382,7 +359,7 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
     bench::JournalWriter journal(
         directory, world.size > 1 ? "rank" + std::to_string(world.rank) : std::string("0"));
     for (const int index : todo) {
-      if (interrupted.load()) break;
+      if (guard.interrupted()) break;
       const bench::SweepRow row = bench::SweepCase(registry, request, cases[index]);
       journal.Append(index, row);
       report(ExitCodeOfRow(row));
@@ -394,7 +371,7 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
     pool.arguments.insert(pool.arguments.end(), words.begin(), words.end());
     pool.arguments.push_back("--quiet");
     pool.jobs = jobs;
-    pool.stop = &interrupted;
+    pool.stop = guard.flag();
     std::optional<bench::JournalWriter> lost_journal;  // created at the first lost case
     bench::RunCasePool(
         pool, todo,
@@ -428,7 +405,7 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
         << failures << " not verified; results in "
         << (fs::path(directory) / "results.csv").string() << "\n";
   }
-  if (interrupted.load() && static_cast<int>(rows.size()) < total) {
+  if (guard.interrupted() && static_cast<int>(rows.size()) < total) {
     err << "interrupted: " << rows.size() << " of " << total
         << " cases kept; --resume continues the sweep\n";
     return kExitInterrupted;

@@ -11,13 +11,10 @@
 
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
+#include "ocplab/app/interrupt_guard.h"
 #include "ocplab/core/problem_registry.h"
 
 namespace ocplab::cli {
-
-/// Exit code of a sweep stopped by SIGINT (the shell's 128 + 2); the finished cases are
-/// kept and `--resume` continues.
-inline constexpr int kExitInterrupted = 130;
 
 /// The grammar and help of `sweep` (the options of `solve`, then the sweep's own).
 CommandSpec SweepCommandSpec();

@@ -3,14 +3,10 @@
 // workers and ranks, a killed worker
 // losing only its case (retried), a killed sweep resumed with every case exactly once, and
 // SIGINT keeping the finished cases.
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -19,8 +15,9 @@
 
 #include "ocplab/app/exit_codes.h"
 #include "ocplab/app/sweep_command.h"
-#include "ocplab/benchmarks/mpi_world.h"
+#include "tests/support/background_child.h"
 #include "tests/support/child_process.h"
+#include "tests/support/mpirun.h"
 #include "tests/support/scratch_directory.h"
 #include "tests/support/sweep_files.h"
 #include "tests/support/without_timing.h"
@@ -40,24 +37,6 @@ std::vector<std::string> LqSweep(const fs::path& out, const std::string& jobs) {
           "--out",   out.string(), "--jobs", jobs,           "--quiet"};
 }
 
-/// Starts the program with `arguments` without waiting (stdout and stderr discarded).
-pid_t Start(const std::vector<std::string>& arguments) {
-  std::vector<std::string> words = {ProgramPath()};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  const pid_t child = fork();
-  if (child == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return child;
-}
-
 /// Waits until the journal of `directory` holds `lines` lines (or 20 s pass).
 void WaitForJournal(const fs::path& directory, int lines) {
   const auto start = std::chrono::steady_clock::now();
@@ -69,22 +48,6 @@ void WaitForJournal(const fs::path& directory, int lines) {
     if (count >= lines) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-}
-
-/// The worker processes of `parent` (its children, from /proc).
-std::vector<pid_t> Children(pid_t parent) {
-  std::ifstream in("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
-                   "/children");
-  std::vector<pid_t> children;
-  pid_t pid;
-  while (in >> pid) children.push_back(pid);
-  return children;
-}
-
-int Wait(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 void RequireEveryCaseOnce(const fs::path& directory, int cases) {
@@ -158,36 +121,16 @@ TEST_CASE("sweep process: --jobs 1 and --jobs 2 write the same results but for t
 }
 
 TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but for timings") {
-  if (!bench::MpiBuilt() || !fs::exists("/usr/bin/mpirun")) {
+  if (!MpirunAvailable()) {
     WARN("skipped: this build has no MPI or /usr/bin/mpirun is missing");
     return;
   }
   const fs::path scratch = Scratch("mpi");
   const ChildResult serial = RunChild(ProgramPath(), LqSweep(scratch / "serial", "1"));
   REQUIRE(serial.exit_code == kExitSuccess);
-  std::vector<std::string> words = {"--allow-run-as-root", "--oversubscribe", "-n", "2",
-                                    ProgramPath()};
   std::vector<std::string> sweep = LqSweep(scratch / "mpi", "1");
   sweep.erase(sweep.end() - 3, sweep.end() - 1);  // no --jobs: one process per rank
-  words.insert(words.end(), sweep.begin(), sweep.end());
-  ChildLimits limits;
-  limits.memory_bytes = 0.0;  // mpirun's daemon reserves address space freely
-#if defined(__SANITIZE_ADDRESS__)
-  // Open MPI's initialisation leaves allocations of its own (ompi_op_base_op_select, opal_argv,
-  // its plugins) unfreed at exit, which LeakSanitizer would turn into a failing exit code; the
-  // ranks keep every other check of AddressSanitizer.
-  const char* previous = std::getenv("ASAN_OPTIONS");
-  const std::string kept = previous ? previous : "";
-  setenv("ASAN_OPTIONS", (kept.empty() ? "" : kept + ":") .append("detect_leaks=0").c_str(), 1);
-#endif
-  const ChildResult mpi = RunChild("/usr/bin/mpirun", words, limits);
-#if defined(__SANITIZE_ADDRESS__)
-  if (previous) {
-    setenv("ASAN_OPTIONS", kept.c_str(), 1);
-  } else {
-    unsetenv("ASAN_OPTIONS");
-  }
-#endif
+  const ChildResult mpi = RunUnderMpirun(2, sweep);
   INFO(mpi.err);
   REQUIRE(mpi.exit_code == kExitSuccess);
   CHECK(fs::exists(scratch / "mpi" / "journal-rank0.jsonl"));
@@ -198,21 +141,21 @@ TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but fo
 
 TEST_CASE("sweep process: a killed worker loses only its case, which runs again") {
   const fs::path out = Scratch("kill_worker") / "out";
-  const pid_t sweep = Start(LqSweep(out, "2"));
+  const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 2);
-  const std::vector<pid_t> workers = Children(sweep);
+  const std::vector<pid_t> workers = ChildrenOf(sweep);
   REQUIRE(!workers.empty());
   kill(workers.front(), SIGKILL);
-  CHECK(Wait(sweep) == kExitSuccess);
+  CHECK(WaitForExit(sweep) == kExitSuccess);
   RequireEveryCaseOnce(out, 16);
 }
 
 TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") {
   const fs::path out = Scratch("kill_sweep") / "out";
-  const pid_t sweep = Start(LqSweep(out, "2"));
+  const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 4);
   kill(sweep, SIGKILL);  // the workers die with it
-  Wait(sweep);
+  WaitForExit(sweep);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const nlohmann::json before = JournalCounts(out).size();
   CHECK(before.get<size_t>() < 16);
@@ -221,10 +164,10 @@ TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") 
 
 TEST_CASE("sweep process: SIGINT stops after the running cases and keeps them") {
   const fs::path out = Scratch("interrupt") / "out";
-  const pid_t sweep = Start(LqSweep(out, "2"));
+  const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 2);
   kill(sweep, SIGINT);
-  CHECK(Wait(sweep) == cli::kExitInterrupted);
+  CHECK(WaitForExit(sweep) == cli::kExitInterrupted);
   const size_t kept = ReadJson(out / "results.json")["rows"].size();
   CHECK(kept >= 2);
   CHECK(kept < 16);
