@@ -16,7 +16,7 @@ void RefuseMpiRanks(const std::string& command) {
   if (ranks > 1) {
     throw InvalidInput("mpirun", "-n " + std::to_string(ranks),
                        "one process for `" + command + "` (its cases run on local workers: "
-                       "--jobs N); under mpirun only `sweep` shares its cases over the ranks");
+                       "--jobs N); under mpirun only `sweep` and `reproduce` share their cases over the ranks");
   }
 }
 

@@ -23,7 +23,8 @@ int JobsOption(const ParsedArguments& arguments, const CommandContext& context, 
 
 /// Throws InvalidInput (field "mpirun") when the program was started as several MPI ranks:
 /// `command` runs its cases on local worker processes (--jobs) only, and every rank would
-/// run all of it into the same output.  Under mpirun only `sweep` shares its cases out.
+/// run all of it into the same output.  Under mpirun `sweep` and `reproduce` share their
+/// cases out.
 void RefuseMpiRanks(const std::string& command);
 
 }  // namespace ocplab::cli

@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "ocplab/app/exit_codes.h"
+#include "ocplab/app/interrupt_guard.h"
 #include "ocplab/app/jobs_option.h"
 #include "ocplab/app/progress.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "ocplab/core/error.h"
 #include "ocplab/solve/output_directory.h"
 
@@ -26,8 +28,22 @@ CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
            {"--jobs", "N",
             "worker processes for the solves of leo-altitude, " + kJobsRange.Text() +
                 " (the other papers' few solves run in this process); 1: every solve in "
-                "this process",
+                "this process; under `mpirun -n N` the ranks share leo-altitude's solves "
+                "instead (with --out; " +
+                std::string(bench::MpiBuilt() ? "this build has MPI" : "this build has no MPI") +
+                ")",
             false, "the number of cores"},
+           {"--resume", "",
+            "continue the run kept in --out (DIR/leo-altitude/cases: one file per finished "
+            "solve), solving only what is missing; without it an --out holding a run is "
+            "refused",
+            false, ""},
+           {"--cases", "LIST",
+            "only these cases of leo-altitude (a short run, without the cross-check by other "
+            "transcriptions), comma-separated "
+            "ALTITUDE_KM:SOLAR:PERIOD_DAYS:STRATEGY as leo_cases.csv lists them, e.g. "
+            "450:max:1.03:cycle,400:max:10.23:t-equals-drag",
+            true, ""},
            {"--run", "DIR", "internal: the files of a parallel reproduction (with --worker)",
             false, ""},
            {"--worker", "ID", "internal: serve the solves of a parallel reproduction", false,
@@ -60,36 +76,116 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
   if (const auto run = arguments.Value("--run")) {
     throw InvalidInput("--run", *run, "only with --worker (internal to parallel reproductions)");
   }
-  RefuseMpiRanks("reproduce");
   const int jobs = JobsOption(arguments, context, CoreCount());
   const bool json = arguments.Has("--json");
+  const bool resume = arguments.Has("--resume");
   const std::optional<std::string> out_directory = arguments.Value("--out");
-  if (out_directory) {
-    PrepareOutputDirectory("--out", *out_directory);
-    for (const bench::PaperEntry* entry : selected) {
-      PrepareOutputDirectory("--out",
-                             (std::filesystem::path(*out_directory) / entry->name).string());
+  if (resume && !out_directory) {
+    throw InvalidInput("--resume", "", "with --out DIR, the directory of the run to continue");
+  }
+  std::vector<std::string> cases;
+  for (const std::string& list : arguments.Values("--cases")) {
+    std::string item;
+    std::istringstream stream(list);
+    while (std::getline(stream, item, ',')) cases.push_back(item);
+    if (list.empty() || list.back() == ',') cases.push_back("");
+  }
+  if (!cases.empty()) {
+    if (selected.size() != 1 || !selected.front()->check_cases) {
+      throw InvalidInput("--cases", arguments.Values("--cases").front(),
+                         "only for a paper whose cases can be chosen (leo-altitude)");
+    }
+    selected.front()->check_cases(cases);
+  }
+  const int ranks = bench::LaunchedWorldSize();
+  if (ranks > 1 && !out_directory) {
+    throw InvalidInput("--out", "", "a directory every rank can write under mpirun (the ranks "
+                       "share the solves through its files)");
+  }
+  if (ranks > 1 && jobs > 1 && arguments.Has("--jobs")) {
+    throw InvalidInput("--jobs", std::to_string(jobs), "1 under mpirun (the ranks are the workers)");
+  }
+  const auto run_directory = [&](const bench::PaperEntry& entry) {
+    return (std::filesystem::path(*out_directory) / entry.name / "cases").string();
+  };
+  const bench::MpiWorld world = bench::JoinMpiWorld();
+  // Rank 0 prepares the directories; every rank refuses what it refuses.
+  std::exception_ptr failure;
+  if (out_directory && world.rank == 0) {
+    try {
+      PrepareOutputDirectory("--out", *out_directory);
+      for (const bench::PaperEntry* entry : selected) {
+        PrepareOutputDirectory("--out",
+                               (std::filesystem::path(*out_directory) / entry->name).string());
+        if (!entry->serve) continue;
+        const bool kept = std::filesystem::exists(run_directory(*entry));
+        if (kept && !resume) {
+          throw InvalidInput("--out", *out_directory,
+                             "a directory without a run of " + entry->name + " (" +
+                                 run_directory(*entry) +
+                                 " holds one: --resume continues it, or remove it)");
+        }
+        if (!kept && resume) {
+          throw InvalidInput("--resume", *out_directory,
+                             "a directory holding a run of " + entry->name + " (" +
+                                 run_directory(*entry) + " does not exist)");
+        }
+      }
+    } catch (...) {
+      failure = std::current_exception();
     }
   }
-  const Progress progress(context.quiet ? nullptr : &err);
+  if (!bench::AllRanksOk(world, !failure)) {
+    if (failure) std::rethrow_exception(failure);
+    return kExitBadInput;
+  }
+  const Progress progress(context.quiet || world.rank != 0 ? nullptr : &err);
+  const InterruptGuard guard(context.owns_process);
   nlohmann::json reproductions = nlohmann::json::array();
   std::ostringstream summary;
   int code = kExitSuccess;
   for (const bench::PaperEntry* entry : selected) {
+    if (world.rank != 0 && !entry->serve) continue;  // the others' few solves: rank 0's
+    if (guard.interrupted()) {
+      err << "interrupted before " << entry->name << (out_directory ? "; --resume continues" : "")
+          << "\n";
+      return kExitInterrupted;
+    }
     bench::PaperRunOptions options;
     options.progress = progress.stream();
     options.solver_progress = progress.SolverCallback();
-    options.workers.jobs = jobs;
-    options.workers.arguments = [name = entry->name](const std::string& run_directory) {
-      return std::vector<std::string>{"reproduce", name, "--run", run_directory, "--quiet"};
+    options.workers.jobs = world.size > 1 ? 1 : jobs;
+    options.workers.arguments = [name = entry->name](const std::string& run) {
+      return std::vector<std::string>{"reproduce", name, "--run", run, "--quiet"};
     };
+    options.resume = resume;
+    options.stop = guard.flag();
+    options.world = world;
+    options.cases = cases;
     if (out_directory) {
       options.out_directory = (std::filesystem::path(*out_directory) / entry->name).string();
+      if (entry->serve) options.run_directory = run_directory(*entry);
     }
     progress.Line(entry->name + ": start" +
-                  (entry->serve && jobs > 1 ? ", " + std::to_string(jobs) + " worker processes"
-                                            : std::string()));
-    const bench::PaperReproduction reproduction = entry->reproduce(options);
+                  (!entry->serve        ? std::string()
+                   : world.size > 1     ? ", " + std::to_string(world.size) + " MPI ranks"
+                   : options.workers.jobs > 1
+                       ? ", " + std::to_string(options.workers.jobs) + " worker processes"
+                       : std::string()));
+    bench::PaperReproduction reproduction;
+    try {
+      reproduction = entry->reproduce(options);
+    } catch (const bench::RunInterrupted&) {
+      err << "interrupted: the finished solves of " << entry->name
+          << (out_directory ? " are kept in " + options.run_directory + "; --resume continues"
+                            : " are dropped (no --out)")
+          << "\n";
+      return kExitInterrupted;
+    } catch (const InvalidInput&) {
+      if (world.rank != 0) return kExitBadInput;  // rank 0 says why
+      throw;
+    }
+    if (world.rank != 0) continue;  // rank 0 writes and reports
     char done[64];
     std::snprintf(done, sizeof done, ": done in %.1f s", reproduction.seconds);
     progress.Line(entry->name + done);
@@ -105,6 +201,7 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
     summary << bench::SummaryLine(reproduction) << "\n";
     if (bench::UnverifiedRows(reproduction) > 0) code = kExitUnverified;
   }
+  if (world.rank != 0) return kExitSuccess;
   if (json) {
     out << (reproductions.size() == 1 ? reproductions.front()
                                       : nlohmann::json{{"reproductions", reproductions}})

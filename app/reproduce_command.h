@@ -2,7 +2,11 @@
 // each published table row printed beside ours with the relative difference; progress
 // lines per case on stderr.  `--jobs N` (default: the number of cores) runs the solves of
 // the papers that have many (PaperEntry::serve) in N worker processes of the program, each
-// started as `reproduce PAPER --run DIR --quiet --worker ID`.
+// started as `reproduce PAPER --run DIR --quiet --worker ID`; under `mpirun -n N` the ranks
+// share them instead.  With --out, such a paper's run is kept in OUT/PAPER/cases, one file
+// per finished solve (papers/leo_case_pool.h): Ctrl-C (exit 130) or a killed job leaves it,
+// and `--resume` solves only what is missing; an --out holding a run is refused without
+// --resume, as `sweep` refuses its journal.
 #pragma once
 
 #include <ostream>

@@ -11,10 +11,18 @@
 
 #include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace ocplab::bench {
+
+/// Thrown by a run stopped (CasePoolOptions::stop) before every case finished; what it
+/// finished is kept for a resumed run.
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct CasePoolOptions {
   std::string program = "/proc/self/exe";  ///< The worker program.

@@ -12,6 +12,7 @@
 // assumption.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "ocplab/benchmarks/case_pool.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "ocplab/solvers/solver.h"
 
 namespace ocplab::bench {
@@ -108,6 +110,20 @@ struct PaperRunOptions {
   std::function<void(const solvers::SolverProgress&)> solver_progress = {};
   /// The papers with many long solves run them in these workers; the others in process.
   WorkerProcesses workers = {};
+  /// The papers with many long solves (PaperEntry::serve) keep their run here, one file per
+  /// finished solve, so that it can be resumed; empty: in a temporary directory removed at
+  /// the end.
+  std::string run_directory = {};
+  /// Continue the run kept in run_directory: only the solves without a result run again.
+  bool resume = false;
+  /// When it becomes true no further solve starts; the running ones finish and are kept,
+  /// and the reproduction throws RunInterrupted.
+  const std::atomic<bool>* stop = nullptr;
+  /// Under mpirun the ranks share the solves of run_directory (each rank in process); rank
+  /// 0's reproduction holds every result, the others' only placeholders.
+  MpiWorld world = {};
+  /// Only these cases, in the paper's form (PaperEntry::check_cases); empty: every case.
+  std::vector<std::string> cases = {};
 };
 
 /// A reproduced paper: its command-line name and the function that reproduces it.
@@ -118,6 +134,9 @@ struct PaperEntry {
   /// solves of the run whose files are in `run_directory` as worker `worker`; returns an
   /// exit code.
   std::function<int(const std::string& run_directory, const std::string& worker)> serve = {};
+  /// Set for a paper whose cases the command line can restrict (PaperRunOptions::cases):
+  /// throws InvalidInput for a case it cannot read.
+  std::function<void(const std::vector<std::string>& cases)> check_cases = {};
 };
 
 }  // namespace ocplab::bench

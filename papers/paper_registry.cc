@@ -10,7 +10,7 @@ namespace ocplab::papers {
 
 std::vector<bench::PaperEntry> Papers() {
   return {
-      {"leo-altitude", ReproduceLeoPaper, ServeLeoTasks},
+      {"leo-altitude", ReproduceLeoPaperRun, ServeLeoTasks, CheckLeoCases},
       {"formation-keeping", ReproduceFormationKeeping},
       {"geo-station-keeping", ReproduceGeoStationKeeping},
       {"thruster-attitude", ReproduceThrusterAttitude},
