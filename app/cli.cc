@@ -63,7 +63,8 @@ CommandSpec BenchCommandSpec() {
            {"--quiet", "", "no progress lines on stderr", false, ""},
            {"--jobs", "N",
             "worker processes running cells at once, " + kJobsRange.Text() +
-                " (above 1 the timings include the contention for the cores and mislead)",
+                " (above 1 the timings include the contention for the cores and mislead); "
+                "under `mpirun -n N` (with --out) the ranks share the cells instead",
             false, "1"},
            {"--run", "DIR", "internal: the files of a parallel matrix (with --worker)", false, ""},
            {"--worker", "ID", "internal: serve the cells of a parallel matrix", false, ""}}};
@@ -145,8 +146,8 @@ int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& argume
   if (const auto run = arguments.Value("--run")) {
     throw InvalidInput("--run", *run, "only with --worker (internal to parallel matrices)");
   }
-  RefuseMpiRanks("bench");
   request.workers.jobs = JobsOption(arguments, context, 1);
+  request.world = JoinRanks(arguments, !request.out_directory.empty(), request.workers.jobs);
   const std::vector<std::string> words =
       CommandWords(BenchCommandSpec(), arguments, {"--jobs", "--out", "--json", "--quiet"});
   request.workers.arguments = [words](const std::string& run_directory) {
@@ -156,7 +157,8 @@ int RunBenchCommand(const CliCatalogue& catalogue, const ParsedArguments& argume
     return arguments;
   };
   std::ostream null_stream(nullptr);
-  return bench::RunBench(catalogue.problems, request, out, context.quiet ? null_stream : err);
+  return bench::RunBench(catalogue.problems, request, out,
+                         context.quiet || request.world.rank != 0 ? null_stream : err);
 }
 
 /// The command names, for the error of an unknown one.

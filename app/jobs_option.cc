@@ -11,13 +11,17 @@ namespace ocplab::cli {
 
 int CoreCount() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-void RefuseMpiRanks(const std::string& command) {
-  const int ranks = bench::LaunchedWorldSize();
-  if (ranks > 1) {
-    throw InvalidInput("mpirun", "-n " + std::to_string(ranks),
-                       "one process for `" + command + "` (its cases run on local workers: "
-                       "--jobs N); under mpirun only `sweep` and `reproduce` share their cases over the ranks");
+bench::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jobs) {
+  if (bench::LaunchedWorldSize() > 1) {
+    if (!has_out) {
+      throw InvalidInput("--out", "", "a directory every rank can write under mpirun (the "
+                         "ranks share the cases through its files)");
+    }
+    if (jobs > 1 && arguments.Has("--jobs")) {
+      throw InvalidInput("--jobs", std::to_string(jobs), "1 under mpirun (the ranks are the workers)");
+    }
   }
+  return bench::JoinMpiWorld();
 }
 
 int JobsOption(const ParsedArguments& arguments, const CommandContext& context, int fallback) {

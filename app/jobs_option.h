@@ -1,5 +1,6 @@
 // `--jobs N`, the worker processes of the commands that run independent cases
-// (benchmarks/case_pool.h): read once for `sweep`, `reproduce` and `bench` alike.
+// (benchmarks/case_pool.h), and the MPI ranks that replace them under mpirun
+// (benchmarks/mpi_world.h): read once for `sweep`, `reproduce` and `bench` alike.
 #pragma once
 
 #include <string>
@@ -7,6 +8,7 @@
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
 #include "ocplab/app/option_values.h"
+#include "ocplab/benchmarks/mpi_world.h"
 
 namespace ocplab::cli {
 
@@ -21,10 +23,10 @@ int CoreCount();
 /// program, for more than 1 (the workers are copies of the `ocplab` program).
 int JobsOption(const ParsedArguments& arguments, const CommandContext& context, int fallback);
 
-/// Throws InvalidInput (field "mpirun") when the program was started as several MPI ranks:
-/// `command` runs its cases on local worker processes (--jobs) only, and every rank would
-/// run all of it into the same output.  Under mpirun `sweep` and `reproduce` share their
-/// cases out.
-void RefuseMpiRanks(const std::string& command);
+/// The MPI world of a command whose ranks share its cases through the files of its --out
+/// (`sweep`, `reproduce`, `bench`): under mpirun (bench::LaunchedWorldSize() > 1) throws
+/// InvalidInput without --out (`has_out` false) and for an --jobs above 1 given (the ranks
+/// are the workers), then joins the world; outside mpirun rank 0 of 1.
+bench::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jobs);
 
 }  // namespace ocplab::cli

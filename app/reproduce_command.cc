@@ -97,18 +97,10 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
     }
     selected.front()->check_cases(cases);
   }
-  const int ranks = bench::LaunchedWorldSize();
-  if (ranks > 1 && !out_directory) {
-    throw InvalidInput("--out", "", "a directory every rank can write under mpirun (the ranks "
-                       "share the solves through its files)");
-  }
-  if (ranks > 1 && jobs > 1 && arguments.Has("--jobs")) {
-    throw InvalidInput("--jobs", std::to_string(jobs), "1 under mpirun (the ranks are the workers)");
-  }
+  const bench::MpiWorld world = JoinRanks(arguments, out_directory.has_value(), jobs);
   const auto run_directory = [&](const bench::PaperEntry& entry) {
     return (std::filesystem::path(*out_directory) / entry.name / "cases").string();
   };
-  const bench::MpiWorld world = bench::JoinMpiWorld();
   // Rank 0 prepares the directories; every rank refuses what it refuses.
   std::exception_ptr failure;
   if (out_directory && world.rank == 0) {

@@ -293,10 +293,7 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   }
 
   bench::CheckSweepFits(registry, request);
-  const bench::MpiWorld world = bench::JoinMpiWorld();
-  if (world.size > 1 && jobs > 1 && arguments.Has("--jobs")) {
-    throw InvalidInput("--jobs", std::to_string(jobs), "1 under mpirun (the ranks are the workers)");
-  }
+  const bench::MpiWorld world = JoinRanks(arguments, true, jobs);
   // Rank 0 prepares the directory; every rank refuses what it refuses.
   std::exception_ptr failure;
   if (world.rank == 0) {

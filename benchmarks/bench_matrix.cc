@@ -417,6 +417,12 @@ std::vector<CellName> CellNames(const BenchRequest& request) {
   return names;
 }
 
+/// "N worker processes" or "N MPI ranks".
+std::string AtOnceText(const BenchRequest& request) {
+  return request.world.size > 1 ? std::to_string(request.world.size) + " MPI ranks"
+                                : std::to_string(request.workers.jobs) + " worker processes";
+}
+
 std::string CellPath(const std::string& directory, int index) {
   return (std::filesystem::path(directory) / ("cell-" + std::to_string(index) + ".json")).string();
 }
@@ -498,7 +504,7 @@ std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
   const std::vector<CellName> names = CellNames(request);
   const int count = static_cast<int>(names.size());
   std::vector<BenchCell> cells;
-  if (request.workers.jobs <= 1) {
+  if (request.workers.jobs <= 1 && request.world.size <= 1) {
     for (const CellName& name : names) {
       cells.push_back(RunCell(request, registry.Find(name.problem), name.transcription,
                               name.solver, name.nodes, static_cast<int>(cells.size()) + 1, count,
@@ -506,17 +512,11 @@ std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
     }
     return cells;
   }
-  progress << "bench: " << count << " cells on " << request.workers.jobs
-           << " worker processes at once: the timings include the contention for the cores "
-              "and mislead (--jobs 1 for timings)\n"
+  const MpiWorld& world = request.world;
+  progress << "bench: " << count << " cells on " << AtOnceText(request)
+           << " at once: the timings include the contention for the cores and mislead "
+              "(--jobs 1 for timings)\n"
            << std::flush;
-  const RunDirectory run("ocplab-bench");
-  CasePoolOptions pool;
-  pool.program = request.workers.program;
-  pool.arguments = request.workers.arguments(run.path());
-  pool.jobs = request.workers.jobs;
-  std::vector<int> indices;
-  for (int i = 0; i < count; ++i) indices.push_back(i);
   std::vector<std::optional<BenchCell>> results(names.size());
   int finished = 0;
   const auto report = [&](int index, BenchCell cell) {
@@ -528,12 +528,51 @@ std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
              << std::flush;
     results[index] = std::move(cell);
   };
-  RunCasePool(
-      pool, indices,
-      [&](int index, int) { report(index, ReadCell(run.path(), index, names[index])); },
-      [&](int index, const std::string& reason) { report(index, LostCell(names[index], reason)); });
+  if (world.size > 1) {
+    // Cell k to rank k mod N (neighbouring cells differ in size: nodes innermost), each
+    // written to OUT/cells/cell-<k>.json; rank 0 reads the others' once all have finished.
+    const std::string directory = (std::filesystem::path(request.out_directory) / "cells").string();
+    std::error_code error;
+    if (world.rank == 0) {
+      std::filesystem::remove_all(directory, error);
+      std::filesystem::create_directories(directory, error);
+    }
+    if (!AllRanksOk(world, !error)) throw OutputError("cannot create " + directory);
+    std::ostream silent(nullptr);
+    for (int i = world.rank; i < count; i += world.size) {
+      const CellName& name = names[i];
+      BenchCell cell = RunCell(request, registry.Find(name.problem), name.transcription,
+                               name.solver, name.nodes, i + 1, count, silent);
+      if (!WriteWholeFile(CellPath(directory, i), CellJson(cell).dump())) {
+        throw OutputError("cannot write " + CellPath(directory, i));
+      }
+      report(i, std::move(cell));
+    }
+    Barrier(world);
+    for (int i = 0; i < count; ++i) {
+      if (results[i]) continue;
+      if (world.rank == 0) {
+        report(i, ReadCell(directory, i, names[i]));
+      } else {
+        results[i] = LostCell(names[i], "run by another rank");
+      }
+    }
+    if (world.rank == 0) std::filesystem::remove_all(directory, error);
+  } else {
+    const RunDirectory run("ocplab-bench");
+    CasePoolOptions pool;
+    pool.program = request.workers.program;
+    pool.arguments = request.workers.arguments(run.path());
+    pool.jobs = request.workers.jobs;
+    std::vector<int> indices;
+    for (int i = 0; i < count; ++i) indices.push_back(i);
+    RunCasePool(
+        pool, indices,
+        [&](int index, int) { report(index, ReadCell(run.path(), index, names[index])); },
+        [&](int index, const std::string& reason) { report(index, LostCell(names[index], reason)); });
+  }
   for (auto& cell : results) {
-    OCPLAB_ASSERT(cell.has_value());  // the pool reports every cell
+    OCPLAB_ASSERT(cell.has_value());  // every cell is run, read or lost
     cells.push_back(std::move(*cell));
   }
   return cells;
@@ -598,10 +637,10 @@ void WriteBenchReport(const ProblemRegistry& registry, const BenchRequest& reque
       << "Median of " << request.repeats << " timed run" << (request.repeats > 1 ? "s" : "")
       << " per cell after one untimed warm-up; times in seconds (setup includes building the "
       << "NLP).\n\n"
-      << (request.workers.jobs > 1
-              ? "The cells ran on " + std::to_string(request.workers.jobs) +
-                    " worker processes at once: their timings include the contention for the "
-                    "cores and mislead (`--jobs 1` for timings).\n\n"
+      << (request.workers.jobs > 1 || request.world.size > 1
+              ? "The cells ran on " + AtOnceText(request) +
+                    " at once: their timings include the contention for the cores and "
+                    "mislead (`--jobs 1` for timings).\n\n"
               : std::string())
       << "- machine: " << MachineText() << "\n"
       << "- compiler: "
@@ -737,8 +776,22 @@ void WriteBenchFiles(const ProblemRegistry& registry, const BenchRequest& reques
 int RunBench(const ProblemRegistry& registry, const BenchRequest& request, std::ostream& out,
              std::ostream& err) {
   request.Validate(registry);
-  if (!request.out_directory.empty()) PrepareOutputDirectory("--out", request.out_directory);
+  // Rank 0 prepares --out; every rank refuses what it refuses.
+  std::exception_ptr failure;
+  if (!request.out_directory.empty() && request.world.rank == 0) {
+    try {
+      PrepareOutputDirectory("--out", request.out_directory);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  if (!AllRanksOk(request.world, !failure)) {
+    if (failure) std::rethrow_exception(failure);
+    throw InvalidInput("mpirun", "rank " + std::to_string(request.world.rank),
+                       "a --out rank 0 can write (rank 0 says why not)");
+  }
   const std::vector<BenchCell> cells = RunBenchMatrix(registry, request, err);
+  if (request.world.rank != 0) return 0;  // rank 0 writes and reports
   if (!request.out_directory.empty()) WriteBenchFiles(registry, request, cells);
   if (request.json) {
     out << ResultsJson(request, cells).dump(2) << "\n";

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ocplab/benchmarks/case_pool.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "ocplab/core/problem_registry.h"
 #include "ocplab/solvers/solver.h"
 
@@ -43,6 +44,9 @@ struct BenchRequest {
   /// More than 1 job: the cells run in worker processes at once (benchmarks/case_pool.h),
   /// whose timings include the contention for the cores (report.md says so).
   WorkerProcesses workers;
+  /// Under mpirun the ranks share the cells (cell k to rank k mod N, in each rank's
+  /// process) through out_directory/cells, and rank 0 writes and prints the results.
+  MpiWorld world;
 
   /// Throws InvalidInput for an unknown name, a parameter a problem does not have, nodes
   /// outside [1, 100000], repeats outside [1, 1000], an unknown warm start or invalid solver
@@ -67,7 +71,7 @@ struct BenchCell {
 };
 
 /// Runs the validated matrix, problems outermost, nodes innermost; one progress line per run
-/// on `progress` (per cell, on request.workers.jobs > 1 workers).
+/// on `progress` (per cell, on request.workers.jobs > 1 workers or several MPI ranks).
 std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
                                       const BenchRequest& request, std::ostream& progress);
 
@@ -100,7 +104,8 @@ void WriteBenchFiles(const ProblemRegistry& registry, const BenchRequest& reques
                      const std::vector<BenchCell>& cells);
 
 /// Validates, runs the matrix, writes the files with --out, prints report.md (or the
-/// results JSON).  Returns 0 when every cell that was not refused succeeded, 1 otherwise.
+/// results JSON) on rank 0.  Returns 0 when every cell that was not refused succeeded, 1
+/// otherwise (0 on the other ranks).
 int RunBench(const ProblemRegistry& registry, const BenchRequest& request, std::ostream& out,
              std::ostream& err);
 
