@@ -125,15 +125,18 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
                            "Fig. 13's), as leo_cases.csv lists them, e.g. 450:max:1.03:cycle");
       }
     }
+    // Files are needed to keep the run or to hear from workers; a serial run without a
+    // directory solves in memory.
+    const bool files = !settings.directory.empty() || settings.workers.jobs > 1;
     std::optional<bench::RunDirectory> temporary;
     std::string directory = settings.directory;
-    if (directory.empty()) {
+    if (directory.empty() && files) {
       temporary.emplace("ocplab-leo");
       directory = temporary->path();
     }
     const bench::MpiWorld& world = settings.world;
     std::exception_ptr failure;
-    if (world.rank == 0) {
+    if (world.rank == 0 && files) {
       try {
         OpenRun(directory, settings.resume, RunDescription(tasks, options));
       } catch (...) {
@@ -148,24 +151,23 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
 
     // What is left: the tasks without a result file (a lost task has none).
     std::vector<bool> reported(tasks.size(), false);
-    std::vector<int> todo;
+    std::vector<int> todo, kept;
     for (size_t i = 0; i < tasks.size(); ++i) {
       const int index = static_cast<int>(i);
-      if (!settings.resume || !fs::exists(ResultPath(directory, index))) {
-        todo.push_back(index);
-      } else if (world.rank == 0) {
-        done(i, ReadResult(directory, index, tasks[i]));
-        reported[i] = true;
-      }
+      const bool have = settings.resume && fs::exists(ResultPath(directory, index));
+      (have ? kept : todo).push_back(index);
     }
     if (settings.resume && settings.progress && world.rank == 0) {
-      *settings.progress << "  " << tasks.size() - todo.size() << " of " << tasks.size()
-                         << " solves kept in " << directory << ", " << todo.size()
-                         << " to solve\n"
+      *settings.progress << "  " << kept.size() << " of " << tasks.size() << " solves kept in "
+                         << directory << ", " << todo.size() << " to solve\n"
                          << std::flush;
     }
+    for (const int index : world.rank == 0 ? kept : std::vector<int>{}) {
+      done(index, ReadResult(directory, index, tasks[index]));
+      reported[index] = true;
+    }
     const auto write = [&](int index, const LeoCaseResult& result) {
-      if (!bench::WriteWholeFile(ResultPath(directory, index).string(),
+      if (files && !bench::WriteWholeFile(ResultPath(directory, index).string(),
                                  LeoCaseResultToJson(result).dump())) {
         throw OutputError("cannot write " + ResultPath(directory, index).string());
       }

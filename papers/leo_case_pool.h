@@ -26,8 +26,8 @@ namespace ocplab::papers {
 struct LeoRunSettings {
   /// jobs 1: in this process (or, under MPI, in each rank's process).
   bench::WorkerProcesses workers;
-  /// The run's files; empty: a fresh directory under the system's temporary directory,
-  /// removed at the end (also when the run stops).
+  /// The run's files; empty: none for a serial run, else a fresh directory under the
+  /// system's temporary directory, removed at the end (also when the run stops).
   std::string directory;
   /// Continue the run of `directory`: its tasks.json must record the same tasks and
   /// options; only the tasks without a result file are solved.

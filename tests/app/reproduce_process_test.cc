@@ -199,24 +199,27 @@ TEST_CASE("reproduce process: --jobs 0, -1, x and the internal options alone are
   CHECK(no_serve.err.find("a paper whose solves run in worker processes") != std::string::npos);
 }
 
-TEST_CASE("reproduce process: bench started as several MPI ranks is refused, reproduce "
-          "without --out too") {
-  // As mpirun announces its ranks to each (Open MPI); every rank of bench would run the whole
-  // matrix into the same output, and the ranks of reproduce share their solves through
-  // --out.  The child inherits the variable.
+TEST_CASE("reproduce process: reproduce and bench started as several MPI ranks without --out "
+          "are refused") {
+  // As mpirun announces its ranks to each (Open MPI); the ranks share their solves and cells
+  // through the files of --out.  The child inherits the variable.
   setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
   const ChildResult reproduce = RunChild(ProgramPath(), {"reproduce", "leo-altitude", "--quiet"});
   const ChildResult bench = RunChild(ProgramPath(), {"bench", "lq-scalar", "--quiet"});
+  const ChildResult jobs = RunChild(
+      ProgramPath(), {"reproduce", "leo-altitude", "--out", "/tmp", "--jobs", "2", "--quiet"});
   unsetenv("OMPI_COMM_WORLD_SIZE");
-  for (const ChildResult& run : {reproduce, bench}) {
+  for (const ChildResult& run : {reproduce, bench, jobs}) {
     INFO(run.err);
     CHECK(run.exit_code == kExitBadInput);
     CHECK(run.out.empty());
     CHECK(run.err.find('\n') == run.err.size() - 1);
     CHECK(run.seconds < 5.0 * kChildTimeScale);
   }
-  CHECK(reproduce.err.rfind("error: --out: invalid value '' (allowed: a directory every rank", 0) == 0);
-  CHECK(bench.err.rfind("error: mpirun: invalid value '-n 2' (allowed: one process for `", 0) == 0);
+  for (const ChildResult& run : {reproduce, bench}) {
+    CHECK(run.err.rfind("error: --out: invalid value '' (allowed: a directory every rank", 0) == 0);
+  }
+  CHECK(jobs.err.rfind("error: --jobs: invalid value '2' (allowed: 1 under mpirun", 0) == 0);
 }
 
 // ---- The whole program on a short run: --cases, --out, --resume, SIGINT, mpirun ----------
