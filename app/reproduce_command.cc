@@ -23,7 +23,10 @@ CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
           "reproduce a paper's tables (or all papers) beside ours",
           {{"paper", names + "or all"}},
           {{"--json", "", "print one JSON object instead of the tables", false, ""},
-           {"--out", "DIR", "write the tables (CSV, Markdown) and figures in DIR/PAPER", false, ""},
+           {"--out", "DIR",
+            "write the tables (CSV, Markdown) and figures in DIR/PAPER, and keep leo-altitude's "
+            "run (one file per finished solve) in DIR/leo-altitude/cases",
+            false, ""},
            {"--quiet", "", "no progress lines on stderr", false, ""},
            {"--jobs", "N",
             "worker processes for the solves of leo-altitude, " + kJobsRange.Text() +
@@ -36,7 +39,7 @@ CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
            {"--resume", "",
             "continue the run kept in --out (DIR/leo-altitude/cases: one file per finished "
             "solve), solving only what is missing; without it an --out holding a run is "
-            "refused",
+            "refused (Ctrl-C keeps the finished solves there and exits 130)",
             false, ""},
            {"--cases", "LIST",
             "only these cases of leo-altitude (a short run, without the cross-check by other "
