@@ -115,10 +115,15 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
         if (!entry->serve) continue;
         const bool kept = std::filesystem::exists(run_directory(*entry));
         if (kept && !resume) {
-          throw InvalidInput("--out", *out_directory,
-                             "a directory without a run of " + entry->name + " (" +
-                                 run_directory(*entry) +
-                                 " holds one: --resume continues it, or remove it)");
+          // A finished run gives way to the new one; an unfinished one is not dropped
+          // unasked.
+          if (!entry->run_finished || !entry->run_finished(run_directory(*entry))) {
+            throw InvalidInput("--out", *out_directory,
+                               "a directory without an unfinished run of " + entry->name +
+                                   " (" + run_directory(*entry) +
+                                   " holds one: --resume continues it, or remove it)");
+          }
+          std::filesystem::remove_all(run_directory(*entry));
         }
         if (!kept && resume) {
           throw InvalidInput("--resume", *out_directory,

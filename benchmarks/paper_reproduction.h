@@ -137,6 +137,9 @@ struct PaperEntry {
   /// Set for a paper whose cases the command line can restrict (PaperRunOptions::cases):
   /// throws InvalidInput for a case it cannot read.
   std::function<void(const std::vector<std::string>& cases)> check_cases = {};
+  /// Set with `serve`: whether the run kept in `run_directory` has every solve's result (a
+  /// finished run, which a new run may replace; an unfinished one is continued by --resume).
+  std::function<bool(const std::string& run_directory)> run_finished = {};
 };
 
 }  // namespace ocplab::bench

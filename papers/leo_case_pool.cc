@@ -278,6 +278,19 @@ void CheckLeoCases(const std::vector<std::string>& cases) {
   for (const std::string& text : cases) ParseLeoCase(text);
 }
 
+bool LeoRunFinished(const std::string& run_directory) {
+  std::ifstream in(fs::path(run_directory) / "tasks.json");
+  const json file = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!in.is_open() || !file.is_object() || !file.contains("tasks") ||
+      !file.at("tasks").is_array()) {
+    return false;
+  }
+  for (size_t i = 0; i < file.at("tasks").size(); ++i) {
+    if (!fs::exists(ResultPath(run_directory, static_cast<int>(i)))) return false;
+  }
+  return true;
+}
+
 bench::PaperReproduction ReproduceLeoPaperRun(const bench::PaperRunOptions& options) {
   LeoReproductionOptions leo_options;
   leo_options.figure_cases = !options.out_directory.empty();

@@ -62,8 +62,12 @@ LeoCase ParseLeoCase(const std::string& text);
 /// PaperEntry::check_cases: ParseLeoCase of each.
 void CheckLeoCases(const std::vector<std::string>& cases);
 
-/// The registry entry (PaperEntry::reproduce): the reproduction of ReproduceLeoPaper (with
-/// the figure cases when writing) on LeoJournalRunner: its run in options.run_directory,
+/// PaperEntry::run_finished: RUN_DIRECTORY/tasks.json is readable and every task of it has
+/// its result file.
+bool LeoRunFinished(const std::string& run_directory);
+
+/// The registry entry (PaperEntry::reproduce): ReproduceLeoAltitude (with the figure cases
+/// when writing) on LeoJournalRunner: its run in options.run_directory,
 /// resumed, stopped, shared over MPI ranks and restricted to options.cases as asked (then
 /// without the cross-check by other transcriptions); the figures written by rank 0.
 bench::PaperReproduction ReproduceLeoPaperRun(const bench::PaperRunOptions& options);

@@ -626,14 +626,4 @@ void WriteLeoReproduction(const LeoReproduction& reproduction, const std::string
   bench::RunGnuplot(directory, "leo_figures.gp");
 }
 
-bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options) {
-  LeoReproductionOptions leo_options;
-  leo_options.figure_cases = !options.out_directory.empty();
-  leo_options.solver_progress = options.solver_progress;
-  if (options.workers.jobs > 1) leo_options.runner = LeoWorkerRunner(options.workers);
-  const LeoReproduction reproduction = ReproduceLeoAltitude(leo_options, options.progress);
-  if (!options.out_directory.empty()) WriteLeoReproduction(reproduction, options.out_directory);
-  return ToPaperReproduction(reproduction);
-}
-
 }  // namespace ocplab::papers

@@ -180,7 +180,4 @@ bench::PaperReproduction ToPaperReproduction(const LeoReproduction& reproduction
 /// reproduce command for every paper).
 void WriteLeoReproduction(const LeoReproduction& reproduction, const std::string& directory);
 
-/// The registry entry: solves (with the figure cases when writing), writes, converts.
-bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options);
-
 }  // namespace ocplab::papers

@@ -7,7 +7,4 @@ generator=()
 [ -f build/CMakeCache.txt ] || generator=(-G Ninja)  # as scripts/test.sh
 cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DOCPLAB_BUILD_TESTS=OFF > /dev/null
 cmake --build build -j2 --target ocplab
-# A kept LEO run would be refused without --resume (and could come from an older build):
-# the main job solves everything again.
-rm -rf report/leo-altitude/cases
 build/app/ocplab reproduce all --out report/

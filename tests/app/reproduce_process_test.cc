@@ -282,11 +282,11 @@ TEST_CASE("reproduce process: SIGINT keeps the finished solves, --resume solves 
   CHECK(kept < kShortTasks);
   CHECK_FALSE(fs::exists(out / "leo-altitude" / "tables.csv"));  // no report of a partial run
 
-  // Without --resume the kept run is refused; with it only the missing solves run.
+  // Without --resume the unfinished run is refused; with it only the missing solves run.
   const ChildResult again = RunChild(ProgramPath(), ShortReproduce(out, {"--quiet"}));
   CHECK(again.exit_code == kExitBadInput);
   CHECK(again.err.rfind("error: --out: invalid value '" + out.string() + "' (allowed: a "
-                        "directory without a run of leo-altitude", 0) == 0);
+                        "directory without an unfinished run of leo-altitude", 0) == 0);
   const ChildResult resumed =
       RunChild(ProgramPath(), ShortReproduce(out, {"--resume", "--jobs", "1"}));
   INFO(resumed.err);
@@ -300,6 +300,14 @@ TEST_CASE("reproduce process: SIGINT keeps the finished solves, --resume solves 
   CHECK(files.count("tables.csv") == 1);
   CHECK(files.count("fig5.csv") == 1);
   CHECK(files == FilesWithoutTiming(scratch / "whole" / "leo-altitude"));
+
+  // A finished run gives way: without --resume every solve runs again.
+  const ChildResult rerun = RunChild(ProgramPath(), ShortReproduce(out, {"--jobs", "1"}));
+  INFO(rerun.err);
+  REQUIRE(rerun.exit_code == kExitSuccess);
+  CHECK(Count(rerun.err, "] start ") == static_cast<size_t>(kShortTasks));
+  CHECK(ResultFiles(out) == kShortTasks);
+  CHECK(FilesWithoutTiming(out / "leo-altitude") == files);
   fs::remove_all(scratch);
 }
 
@@ -333,7 +341,8 @@ TEST_CASE("reproduce process: --resume, --out holding a run and --cases refused 
           "solve") {
   const fs::path scratch = ScratchDirectory("reproduce_process_refusals");
   fs::create_directories(scratch / "other" / "leo-altitude" / "cases");
-  std::ofstream(scratch / "other" / "leo-altitude" / "cases" / "tasks.json") << "{\"tasks\": []}";
+  // A run of one task whose result is missing: unfinished.
+  std::ofstream(scratch / "other" / "leo-altitude" / "cases" / "tasks.json") << "{\"tasks\": [{}]}";
   fs::create_directories(scratch / "empty");
   const std::string other = (scratch / "other").string();
   const std::string empty = (scratch / "empty").string();
@@ -345,7 +354,7 @@ TEST_CASE("reproduce process: --resume, --out holding a run and --cases refused 
        "--resume: invalid value '" + other + "/leo-altitude/cases' (allowed: the directory of the "
        "same run"},
       {ShortReproduce(scratch / "other"),
-       "--out: invalid value '" + other + "' (allowed: a directory without a run"},
+       "--out: invalid value '" + other + "' (allowed: a directory without an unfinished run"},
       {{"reproduce", "leo-altitude", "--cases", "450:max:1.03"},
        "--cases: invalid value '450:max:1.03' (allowed: ALTITUDE_KM:SOLAR:PERIOD_DAYS:STRATEGY"},
       {{"reproduce", "leo-altitude", "--cases", "450:hot:1.03:cycle"},
