@@ -6,6 +6,8 @@ ocplab_library(cli
           validate_command.cc
   PUBLIC ocplab::bench ocplab::problems Threads::Threads)
 ocplab_install_headers()
+# `ocplab --version` prints the project's version.
+set_property(SOURCE cli.cc APPEND PROPERTY COMPILE_DEFINITIONS OCPLAB_VERSION="${PROJECT_VERSION}")
 
 if(OCPLAB_BUILD_PAPERS)
   add_executable(ocplab main.cc)

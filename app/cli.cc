@@ -17,6 +17,7 @@
 #include "ocplab/app/sweep_command.h"
 #include "ocplab/app/validate_command.h"
 #include "ocplab/benchmarks/bench_matrix.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solvers/registry.h"
@@ -168,10 +169,19 @@ std::string CommandNames(const std::vector<CommandSpec>& commands) {
   return names;
 }
 
+/// `ocplab --version`: the version and what this build was built with.
+std::string VersionText() {
+  return std::string("ocplab ") + OCPLAB_VERSION + " (MPI: " +
+         (bench::MpiBuilt() ? "yes, `mpirun -n N ocplab sweep|reproduce|bench` shares the cases"
+                            : "no, this build runs cases in local worker processes only") +
+         ")\n";
+}
+
 std::string ProgramHelp(const std::vector<CommandSpec>& commands) {
   std::string text =
       "ocplab: optimal-control problems, transcriptions and NLP solvers\n\n"
-      "usage: ocplab COMMAND [arguments] [options]   (ocplab COMMAND --help)\n\n"
+      "usage: ocplab COMMAND [arguments] [options]   (ocplab COMMAND --help, ocplab "
+      "--version)\n\n"
       "commands:\n";
   for (const CommandSpec& command : commands)
     text += "  " + command.name + "  -  " + command.summary + "\n";
@@ -231,6 +241,8 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
       }
       if (arguments.front() == "--help" || arguments.front() == "-h") {
         out << ProgramHelp(commands);
+      } else if (arguments.front() == "--version") {
+        out << VersionText();
       } else {
         const CommandSpec* command = nullptr;
         for (const CommandSpec& spec : commands) {

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "ocplab/app/cli.h"
+#include "ocplab/benchmarks/mpi_world.h"
 #include "tests/support/cli_run.h"
 
 namespace {
@@ -74,6 +76,14 @@ TEST_CASE("cli: list names every problem, transcription and solver") {
     INFO(name);
     CHECK(run.out.find(name) != std::string::npos);
   }
+}
+
+TEST_CASE("cli: --version names the version and whether the build has MPI") {
+  const Run run = Cli({"--version"});
+  REQUIRE(run.code == 0);
+  CHECK(std::regex_search(run.out, std::regex(R"(^ocplab [0-9]+\.[0-9]+\.[0-9]+ \(MPI: )")));
+  CHECK(run.out.find(ocplab::bench::MpiBuilt() ? "(MPI: yes" : "(MPI: no") != std::string::npos);
+  CHECK(run.err.empty());
 }
 
 TEST_CASE("cli: bad input gives a one-line error naming field and value, exit code 2") {
