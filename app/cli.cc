@@ -239,6 +239,11 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
         throw InvalidInput("command", "",
                            "one of: " + CommandNames(commands) + " (see ocplab --help)");
       }
+      const bool program_option = arguments.front() == "--help" ||
+                                  arguments.front() == "-h" || arguments.front() == "--version";
+      if (program_option && arguments.size() > 1) {
+        throw InvalidInput(arguments.front(), arguments[1], "nothing after " + arguments.front());
+      }
       if (arguments.front() == "--help" || arguments.front() == "-h") {
         out << ProgramHelp(commands);
       } else if (arguments.front() == "--version") {

@@ -84,6 +84,7 @@ TEST_CASE("cli: --version names the version and whether the build has MPI") {
   CHECK(std::regex_search(run.out, std::regex(R"(^ocplab [0-9]+\.[0-9]+\.[0-9]+ \(MPI: )")));
   CHECK(run.out.find(ocplab::bench::MpiBuilt() ? "(MPI: yes" : "(MPI: no") != std::string::npos);
   CHECK(run.err.empty());
+  RequireOneLineError(Cli({"--version", "solve"}), {"--version", "'solve'", "nothing after"});
 }
 
 TEST_CASE("cli: bad input gives a one-line error naming field and value, exit code 2") {
