@@ -291,7 +291,7 @@ bool LeoRunFinished(const std::string& run_directory) {
   return true;
 }
 
-bench::PaperReproduction ReproduceLeoPaperRun(const bench::PaperRunOptions& options) {
+bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options) {
   LeoReproductionOptions leo_options;
   leo_options.figure_cases = !options.out_directory.empty();
   leo_options.solver_progress = options.solver_progress;

@@ -70,6 +70,6 @@ bool LeoRunFinished(const std::string& run_directory);
 /// when writing) on LeoJournalRunner: its run in options.run_directory,
 /// resumed, stopped, shared over MPI ranks and restricted to options.cases as asked (then
 /// without the cross-check by other transcriptions); the figures written by rank 0.
-bench::PaperReproduction ReproduceLeoPaperRun(const bench::PaperRunOptions& options);
+bench::PaperReproduction ReproduceLeoPaper(const bench::PaperRunOptions& options);
 
 }  // namespace ocplab::papers

@@ -10,7 +10,7 @@ namespace ocplab::papers {
 
 std::vector<bench::PaperEntry> Papers() {
   return {
-      {"leo-altitude", ReproduceLeoPaperRun, ServeLeoTasks, CheckLeoCases, LeoRunFinished},
+      {"leo-altitude", ReproduceLeoPaper, ServeLeoTasks, CheckLeoCases, LeoRunFinished},
       {"formation-keeping", ReproduceFormationKeeping},
       {"geo-station-keeping", ReproduceGeoStationKeeping},
       {"thruster-attitude", ReproduceThrusterAttitude},

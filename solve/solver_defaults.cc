@@ -1,6 +1,16 @@
 #include "ocplab/solve/solver_defaults.h"
 
 namespace ocplab {
+namespace {
+
+/// Ipopt's defaults of every family but the ordering (solve/solver_defaults.h).
+std::vector<solvers::SolverOption> IpoptDefaults(const char* pivot_order) {
+  return {{"mumps_pivot_order", pivot_order},
+          {"mumps_mem_percent", "100"},
+          {"nlp_scaling_method", "none"}};
+}
+
+}  // namespace
 
 std::vector<solvers::SolverOption> DefaultSolverOptions(
     const transcriptions::Transcription& transcription, const transcriptions::Mesh& mesh,
@@ -8,14 +18,12 @@ std::vector<solvers::SolverOption> DefaultSolverOptions(
   if (solver.name() != "ipopt") return {};
   // One pseudospectral interval: dense differentiation blocks, a dense KKT matrix.
   const bool dense = transcription.minimum_degree() > 0 && mesh.intervals() == 1;
-  return {{"mumps_pivot_order", dense ? "7" : "0"},
-          {"mumps_mem_percent", "100"},
-          {"nlp_scaling_method", "none"}};
+  return IpoptDefaults(dense ? "7" : "0");
 }
 
 std::vector<solvers::SolverOption> DefaultMultiPhaseSolverOptions(const solvers::Solver& solver) {
   if (solver.name() != "ipopt") return {};
-  return {{"mumps_pivot_order", "7"}, {"mumps_mem_percent", "100"}, {"nlp_scaling_method", "none"}};
+  return IpoptDefaults("7");
 }
 
 }  // namespace ocplab
