@@ -1,7 +1,9 @@
 #include "ocplab/solve/mesh_refinement.h"
 
 #include <algorithm>
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/integrate/integrate_times.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -109,6 +111,14 @@ double RefinementTolerance(double tolerance, double max_estimate, double verific
   if (!(verification_error > verification_tolerance) || !(max_estimate > 0.0)) return tolerance;
   if (!std::isfinite(verification_error)) return tolerance;
   return std::min(tolerance, verification_tolerance * max_estimate / verification_error);
+}
+
+MeshRefinementOptions StepRefinement(const MeshRefinementOptions& options, double max_estimate,
+                                     double verification_error, double verification_tolerance) {
+  MeshRefinementOptions step = options;
+  step.tolerance = RefinementTolerance(options.tolerance, max_estimate, verification_error,
+                                       verification_tolerance);
+  return step;
 }
 
 transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,

@@ -68,6 +68,10 @@ std::vector<double> EstimateIntervalErrors(const Problem& problem, const Traject
 double RefinementTolerance(double tolerance, double max_estimate, double verification_error,
                            double verification_tolerance);
 
+/// `options` with the tolerance of RefinementTolerance, for one step of the refinement loop.
+MeshRefinementOptions StepRefinement(const MeshRefinementOptions& options, double max_estimate,
+                                     double verification_error, double verification_tolerance);
+
 /// The refined mesh for the estimates `errors` (one per interval of `mesh`).  `order` is the
 /// local method's order p (Transcription::order()), ignored when mesh.degrees is set.
 /// Intervals with e_k <= tolerance are kept unchanged.

@@ -136,10 +136,8 @@ class MultiPhaseSolveRun {
         step.intervals.push_back(phases[k].mesh.intervals());
         step.estimated_errors.push_back(error);
       }
-      MeshRefinementOptions step_refinement = refinement;
-      step_refinement.tolerance = RefinementTolerance(
-          refinement.tolerance,
-          *std::max_element(step.estimated_errors.begin(), step.estimated_errors.end()),
+      const MeshRefinementOptions step_refinement = StepRefinement(
+          refinement, *std::max_element(step.estimated_errors.begin(), step.estimated_errors.end()),
           attempt.verification_.max_relative_state_error, options_.solve.verdict.tolerance);
       for (double error : step.estimated_errors) {
         below_tolerance = below_tolerance && error < step_refinement.tolerance;

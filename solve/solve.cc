@@ -157,10 +157,8 @@ class SolveRun {
       previous = attempt.trajectory_;
       const std::vector<double> interval_errors = attempt.interval_errors_;
       kept_solve.Offer(std::move(attempt), step.verified, converged, step.verification_error);
-      MeshRefinementOptions step_refinement = refinement;
-      step_refinement.tolerance =
-          RefinementTolerance(refinement.tolerance, step.estimated_error,
-                              step.verification_error, options_.verdict.tolerance);
+      const MeshRefinementOptions step_refinement = StepRefinement(
+          refinement, step.estimated_error, step.verification_error, options_.verdict.tolerance);
       note = RefinementStop(iteration, converged, step.status,
                             step.estimated_error < step_refinement.tolerance, PastDeadline(),
                             refinement);

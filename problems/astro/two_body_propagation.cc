@@ -4,7 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/integrate/integrate_times.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 
 #include "ocplab/problems/astro/gravity.h"
 

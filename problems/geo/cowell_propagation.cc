@@ -1,7 +1,9 @@
 #include "ocplab/problems/geo/cowell_propagation.h"
 
 #include <Eigen/Geometry>
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 #include <cmath>
 #include <numbers>
 

@@ -1,7 +1,9 @@
 #include "ocplab/problems/attitude/attitude_dynamics.h"
 
 #include <Eigen/Dense>
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
 
