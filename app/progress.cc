@@ -2,14 +2,15 @@
 
 #include <cstdio>
 
+#include "ocplab/core/seconds_since.h"
+
 namespace ocplab::cli {
 
 Progress::Progress(std::ostream* err) : err_(err), start_(std::chrono::steady_clock::now()) {}
 
 void Progress::Line(const std::string& text) const {
   if (!err_) return;
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double seconds = SecondsSince(start_);
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "[%.1f s] ", seconds);
   *err_ << stamp << text << "\n" << std::flush;

@@ -13,6 +13,7 @@
 #include "ocplab/app/progress.h"
 #include "ocplab/app/time_limit.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solve/multiphase_report.h"
 #include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
@@ -186,8 +187,7 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   std::optional<Watchdog> watchdog;
   if (context.owns_process) {
     watchdog.emplace(WatchdogDeadline(context.start, seconds), [&, iterations] {
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - context.start).count();
+      const double elapsed = SecondsSince(context.start);
       WriteTimeLimitOutcome(entry.name, specification, solver_name, options.nodes, options.segments,
                             seconds, iterations->load(), elapsed, json, out, err);
       std::_Exit(kExitSolverFailure);

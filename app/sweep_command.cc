@@ -24,6 +24,7 @@
 #include "ocplab/benchmarks/sweep_journal.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/number_text.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solve/output_directory.h"
 
 namespace ocplab::cli {
@@ -336,8 +337,7 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   const auto report = [&](int row_code) {
     ++done;
     if (row_code != kExitSuccess) ++failures;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed = SecondsSince(start);
     const double left = elapsed / (done - done_before) * (total - done);
     progress.Line(std::to_string(done) + "/" + std::to_string(total) + " done, " +
                   std::to_string(failures) + " failed, " + FormatNumber(std::round(elapsed * 10) / 10) +

@@ -20,6 +20,7 @@
 #include "ocplab/solve/multiphase_report.h"
 #include "ocplab/solve/multiphase_solve.h"
 #include "ocplab/solve/output_directory.h"
+#include "ocplab/solve/report_fields.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
@@ -28,6 +29,8 @@
 namespace ocplab::bench {
 namespace {
 
+using report::Number;
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 double Median(std::vector<double> values) {
@@ -35,10 +38,6 @@ double Median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-nlohmann::json Number(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
 /// The relative objective error of a run, NaN without a reference or a minimised objective.

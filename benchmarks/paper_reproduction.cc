@@ -9,9 +9,12 @@
 #include <sstream>
 
 #include "ocplab/core/error.h"
+#include "ocplab/solve/report_fields.h"
 
 namespace ocplab::bench {
 namespace {
+
+using report::Number;
 
 std::string Significant(double x, int digits = 6) {
   if (!std::isfinite(x)) return "-";
@@ -53,8 +56,6 @@ std::vector<std::string> CaseKeys(const PaperReproduction& reproduction) {
   }
   return keys;
 }
-
-nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 std::string CsvQuoted(const std::string& text) {
   std::string quoted = "\"";

@@ -11,6 +11,7 @@
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/formation/impulse_multiphase.h"
@@ -29,10 +30,6 @@ using Clock = std::chrono::steady_clock;
 using formation::ImpulseProblem;
 using formation::ImpulseSolution;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Table 2 of the paper: alpha, beta, dm_c, dm_d, dm_sum [g].
 struct TableTwoRow {

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "ocplab/benchmarks/gnuplot.h"
+#include "ocplab/core/angles.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/geo/cowell_propagation.h"
 #include "ocplab/problems/geo/ns_targeting_multiphase.h"
@@ -22,7 +24,6 @@ namespace {
 
 namespace geo = problems::geo;
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kLongitudes[] = {128.2, 116.0};
 
 // The paper's one-year results (abstract, sec. 3.1-3.2) and the 2005 study of the same
@@ -63,10 +64,6 @@ double UnmergedEastWest(const geo::StationKeepingResult& result, double duration
     total += std::abs(v1 + v2) + std::abs(v1 - v2);
   }
   return total;
-}
-
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 geo::StationKeepingOptions RunOptions(double longitude, geo::NsStrategy strategy,
@@ -328,7 +325,7 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
       run.options = RunOptions(longitude, strategy, mft, burns);
       run.result = geo::PlanStationKeeping(run.options);
       run.check = CheckAgainstCowell(run.result, run.options);
-      run.seconds = Seconds(run_start);
+      run.seconds = SecondsSince(run_start);
       if (run_options.progress) {
         *run_options.progress << "  " << Number(longitude, 1) << " E " << std::setw(9)
                               << geo::ToString(strategy) << ": E/W "
@@ -529,7 +526,7 @@ bench::PaperReproduction ReproduceGeoStationKeeping(const bench::PaperRunOptions
         {"synchronous_semi_major_axis_km", geo::SynchronousSemiMajorAxis()}}}};
   paper.extra_text = text.str();
   if (!run_options.out_directory.empty()) WriteFigures(runs, cycle, run_options.out_directory);
-  paper.seconds = Seconds(start);
+  paper.seconds = SecondsSince(start);
   return paper;
 }
 

@@ -14,6 +14,7 @@
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/papers/leo_case_pool.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/leo/leo_altitude.h"
@@ -252,8 +253,7 @@ LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoM
   result.verification = LeoVerificationOf(outcome, full ? 3 : 1);
   result.derived = outcome.derived();
   result.trajectory = outcome.trajectory();
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = SecondsSince(start);
   return result;
 }
 
@@ -347,9 +347,7 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
     roles.push_back(Role::kCrossCheck);
   }
 
-  const auto elapsed = [start] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+  const auto elapsed = [start] { return SecondsSince(start); };
   const auto text = [](const LeoTask& task) {
     return CaseText(task.leo_case) +
            (task.problem == "leo-altitude" ? std::string() : std::string(" averaged"));
@@ -418,8 +416,7 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
     }
     reproduction.rows.push_back(row);
   }
-  reproduction.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  reproduction.seconds = SecondsSince(start);
   return reproduction;
 }
 

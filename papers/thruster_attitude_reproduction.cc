@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <numbers>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +14,9 @@
 #include <vector>
 
 #include "ocplab/benchmarks/gnuplot.h"
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/attitude/closed_loop.h"
 #include "ocplab/solve/solve.h"
@@ -118,7 +119,7 @@ RecoveryRun SolveRecovery(const std::string& transcription, int nodes, int segme
   if (mesh_tolerance) run.mesh += ", refined to " + FormatNumber(*mesh_tolerance);
   run.iterations = outcome.total_iterations();
   run.verification = outcome.verification();
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.seconds = SecondsSince(t0);
   if (!solvers::IsSuccess(outcome.status())) return run;
   const Trajectory& trajectory = outcome.trajectory();
   run.tf = trajectory.tf - trajectory.t0;
@@ -131,8 +132,8 @@ RecoveryRun SolveRecovery(const std::string& transcription, int nodes, int segme
     trajectory.Control(t, u);
     trajectory.State(t, x);
     if (k % 10 == 0) {
-      constexpr double kDeg = 180.0 / std::numbers::pi;
-      run.samples.push_back({t, x[0] * kDeg, x[1] * kDeg, x[2] * kDeg, u[0], u[1], u[2], u[3]});
+      run.samples.push_back(
+          {t, x[0] / kDegree, x[1] / kDegree, x[2] / kDegree, u[0], u[1], u[2], u[3]});
     }
     const double weight = (k == 0 || k == kSamples) ? 0.5 : 1.0;
     for (int i = 0; i < 4; ++i) {
@@ -278,10 +279,7 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
       const auto& r = runs.back().result;
       *options.progress << "  " << std::setw(14) << std::left << allocator->name() << std::right
                         << " settling " << r.settling_time_s << " s, steady error "
-                        << r.steady_error_deg << " deg ("
-                        << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                               .count()
-                        << " s)\n";
+                        << r.steady_error_deg << " deg (" << SecondsSince(t0) << " s)\n";
     }
   }
 
@@ -434,8 +432,7 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
                    {"orbit_rate_rad_s", loop.body.orbit_rate},
                    {"allocation_comparison", AllocationComparison(allocators)}};
   if (!options.out_directory.empty()) WriteFigures(runs, recoveries, options.out_directory);
-  paper.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  paper.seconds = SecondsSince(start);
   return paper;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solver_defaults.h"
@@ -13,10 +14,6 @@
 
 namespace ocplab {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// Throws InvalidInput (CheckSizeFits) when the phases' NLP blocks together would not fit:
 /// the sum of their estimates (the linkage, event and jump rows, a few per junction, left out).

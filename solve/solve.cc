@@ -12,6 +12,7 @@
 #include <string>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solve/warm_start.h"
@@ -21,10 +22,6 @@
 
 namespace ocplab {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// Physical memory, or the address-space limit of the process when lower [bytes].
 double AvailableMemoryBytes() {

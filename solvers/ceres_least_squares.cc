@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
@@ -24,10 +25,6 @@ constexpr double kInitialPenalty = 10.0;
 constexpr double kPenaltyGrowth = 10.0;
 constexpr double kMaxPenalty = 1e12;
 constexpr double kRequiredDecrease = 0.25;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// v - P(v) for P the projection onto [lower, upper]; `active` when v is on or outside it.
 double Distance(double value, double lower, double upper, bool& active) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
@@ -22,10 +23,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kFeasibilityMode = "ceres: feasibility mode (objective ignored)";
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// Signed distance d = v - P(v) of `value` from [lower, upper], and whether the bound is
 /// active: the value on or outside a bound (always, for an equality), so that Gauss-Newton

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solvers/mumps_mutex.h"
 
 namespace ocplab::solvers {
@@ -33,10 +34,6 @@ constexpr double kIpoptInfinity = 2e19;
 
 double ToIpoptBound(double bound) {
   return std::isinf(bound) ? std::copysign(kIpoptInfinity, bound) : bound;
-}
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 /// Ipopt's name of an ApplicationReturnStatus, for messages.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 #include "ocplab/solvers/mumps_mutex.h"
 
 namespace ocplab::solvers {
@@ -140,7 +141,7 @@ KktFactorisation TimeKktFactorisation(const Nlp& nlp, const Eigen::VectorXd& x,
 
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
+    return SecondsSince(start);
   };
   const auto run = [&](int job) {
     mumps.job = job;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -25,10 +26,6 @@ constexpr int kMaxDenseVariables = 2000;
 // SLSQP's dense subproblems grow as n^3: on lq-scalar 402 variables took 1.7 s, 802 took
 // 40 s and 1602 took 460 s, so it is limited to about the size that solves in a minute.
 constexpr int kMaxSlsqpVariables = 1000;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 nlopt::algorithm ToNlopt(NloptAlgorithm algorithm) {
   switch (algorithm) {

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -20,7 +21,7 @@ bool Timed(double& seconds, int& count, Evaluation&& evaluation) {
   } catch (const std::exception&) {
     ok = false;  // a model that throws (domain error, range check) failed to evaluate here
   }
-  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  seconds += SecondsSince(start);
   ++count;
   return ok;
 }

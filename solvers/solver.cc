@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/seconds_since.h"
 
 namespace ocplab::solvers {
 
@@ -117,8 +118,7 @@ SolverResult Solver::Solve(const Nlp& nlp, const SolverOptions& options) const {
   NlpEvaluator evaluator(nlp);
   result = DoSolve(nlp, options, evaluator);
   result.evaluations = evaluator.counts();
-  result.times.total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.times.total = SecondsSince(start);
   result.times.evaluation = evaluator.seconds();
   result.times.solver =
       std::max(0.0, result.times.total - result.times.setup - result.times.evaluation);

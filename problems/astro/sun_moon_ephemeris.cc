@@ -3,13 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/astro/constants.h"
 
 namespace ocplab::astro {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 double SinDeg(double degrees) { return std::sin(degrees * kDegree); }
 double CosDeg(double degrees) { return std::cos(degrees * kDegree); }

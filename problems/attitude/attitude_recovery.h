@@ -13,10 +13,10 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <span>
 #include <vector>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/model.h"
 #include "ocplab/problems/attitude/attitude_dynamics.h"
 #include "ocplab/problems/attitude/closed_loop.h"
@@ -42,15 +42,14 @@ class AttitudeRecovery {
     }
     const ClosedLoopOptions table1;
     body_ = table1.body;
-    constexpr double kDeg = std::numbers::pi / 180.0;
-    const Vec3<double> theta0 = {table1.initial_angles_deg[0] * kDeg,
-                                 table1.initial_angles_deg[1] * kDeg,
-                                 table1.initial_angles_deg[2] * kDeg};
+    const Vec3<double> theta0 = {table1.initial_angles_deg[0] * kDegree,
+                                 table1.initial_angles_deg[1] * kDegree,
+                                 table1.initial_angles_deg[2] * kDegree};
     const Vec3<double> c2 = Column(DcmFromEuler213(theta0), 1);
     for (int i = 0; i < 3; ++i) {
       initial_[i] = theta0[i];
       initial_[3 + i] = table1.initial_rate[i] + body_.orbit_rate * c2[i];
-      final_[i] = table1.target_angles_deg[i] * kDeg;
+      final_[i] = table1.target_angles_deg[i] * kDegree;
       final_[3 + i] = 0.0;
     }
   }

@@ -6,20 +6,19 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kStandardGravity = 9.80665;  // m/s^2
 
 using State = std::array<double, 7>;  // q0..q3, omega_rel
 
 Vec3<double> Radians(const Vec3<double>& deg) {
-  return {deg[0] * kDeg, deg[1] * kDeg, deg[2] * kDeg};
+  return {deg[0] * kDegree, deg[1] * kDegree, deg[2] * kDegree};
 }
 
 }  // namespace
@@ -111,8 +110,8 @@ ClosedLoopResult SimulateClosedLoop(const ClosedLoopOptions& options, const Allo
     const Mat3<double> c = DcmFromQuaternion(q);
     const Vec3<double> angles = EulerFromDcm213(c);
     r.time_s.push_back(t);
-    r.angles_deg.push_back({angles[0] / kDeg, angles[1] / kDeg, angles[2] / kDeg});
-    r.error_deg.push_back(RotationAngleBetween(c, target_dcm) / kDeg);
+    r.angles_deg.push_back({angles[0] / kDegree, angles[1] / kDegree, angles[2] / kDegree});
+    r.error_deg.push_back(RotationAngleBetween(c, target_dcm) / kDegree);
   };
   double axial_impulse = 0.0, impulse = 0.0;
   for (int k = 0; k < periods; ++k) {

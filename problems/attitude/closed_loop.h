@@ -20,9 +20,9 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <numbers>
 #include <vector>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/problems/attitude/allocation.h"
 #include "ocplab/problems/attitude/attitude_dynamics.h"
 #include "ocplab/problems/attitude/pulse_modulation.h"
@@ -31,7 +31,7 @@ namespace ocplab::attitude {
 
 /// Orbit rate [rad/s] taken for the paper: 0.0607 deg/s (period 98.8 min, about 710 km
 /// altitude), the magnitude of the Table 1 initial rate read in deg/s (see docs).
-inline constexpr double kPaperOrbitRate = 0.0607 * std::numbers::pi / 180.0;
+inline constexpr double kPaperOrbitRate = 0.0607 * kDegree;
 
 /// u_R of the derived outer law [N m] for the attitude theta (2-1-3, rad) and omega_rel.
 Vec3<double> OuterLawTorque(const RigidBody& body, const Vec3<double>& theta,

@@ -2,9 +2,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <numbers>
 #include <string>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
 namespace ocplab::attitude {
@@ -37,7 +37,6 @@ double ThrusterSet::BurnEfficiency(const Eigen::VectorXd& delta) const {
 }
 
 ThrusterSet PaperThrusters() {
-  constexpr double kDeg = std::numbers::pi / 180.0;
   const double longitude[4] = {181.0, 0.0, 1.0, 179.0};
   const double latitude[4] = {77.0, 79.0, 78.0, 80.0};
   const double x[4] = {0.13, -0.12, -0.11, 0.10};
@@ -45,7 +44,8 @@ ThrusterSet PaperThrusters() {
   const double z[4] = {-0.51, -0.52, -0.49, -0.48};
   std::vector<Thruster> thrusters;
   for (int i = 0; i < 4; ++i) {
-    thrusters.push_back({Eigen::Vector3d(x[i], y[i], z[i]), longitude[i] * kDeg, latitude[i] * kDeg});
+    thrusters.push_back(
+        {Eigen::Vector3d(x[i], y[i], z[i]), longitude[i] * kDegree, latitude[i] * kDegree});
   }
   return ThrusterSet(std::move(thrusters), 1.0);
 }

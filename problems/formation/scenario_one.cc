@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/two_body_propagation.h"
@@ -11,8 +12,6 @@
 
 namespace ocplab::formation {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 double NormalisedEnergy(const astro::CartesianState<double>& chief,
                         const astro::CartesianState<double>& deputy) {

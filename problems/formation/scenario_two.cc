@@ -1,8 +1,8 @@
 #include "ocplab/problems/formation/scenario_two.h"
 
 #include <cmath>
-#include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/exponential_atmosphere.h"
 #include "ocplab/problems/astro/lvlh.h"
@@ -10,8 +10,6 @@
 
 namespace ocplab::formation {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 astro::ClassicalElements Elements(double raan, double argp, double a, double i, double e,
                                   double f) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/astro/constants.h"
@@ -15,7 +16,6 @@ namespace {
 
 using astro::Vector3;
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kDay = astro::kSecondsPerDay;
 // Mean motion of the Sun [rad/s] (one tropical year of 365.2422 days).
 constexpr double kSunMeanMotion = 2.0 * std::numbers::pi / (365.2422 * kDay);

@@ -1,14 +1,14 @@
 #include "ocplab/problems/validation/launch_ascent.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "ocplab/core/angles.h"
 
 namespace ocplab::problems {
 namespace {
 
 using D = LaunchData;
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 /// Characteristic speed sqrt(mu / Re) [m/s].
 const double kSpeed = std::sqrt(D::kMu / D::kRe);
 

@@ -15,10 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Scratch(const std::string& name) {
-  return ocplab::test::ScratchDirectory("program_" + name);
-}
-
 /// Every path under `root`.
 std::set<std::string> Tree(const fs::path& root) {
   std::set<std::string> paths;
@@ -31,7 +27,7 @@ std::set<std::string> Tree(const fs::path& root) {
 TEST_CASE(
     "program: an --out directory named with quotes, ;, $(), backquotes and newlines is "
     "written to and executes nothing") {
-  const fs::path scratch = Scratch("injection");
+  const fs::path scratch = ScratchDirectory("program_injection");
   // Each piece would create a file named PWNED if a shell saw the path.
   const std::string name = "q'; touch PWNED; echo '$(touch PWNED)`touch PWNED`\n\"; touch PWNED";
   ChildLimits limits;
@@ -95,7 +91,7 @@ TEST_CASE("program: --max-seconds bounds the whole command, one dense factorisat
   // longer than the limit (the command ran 97 s with --max-seconds 5).  The limit plus the
   // watchdog's grace (max(0.2 s, 2 %)) plus the program's start and exit must bound it.
   constexpr double kLimit = 2.0;
-  const fs::path scratch = Scratch("time_limit");
+  const fs::path scratch = ScratchDirectory("program_time_limit");
   ChildLimits limits;
   limits.directory = scratch.string();
   limits.seconds = 30.0;

@@ -19,10 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Scratch(const std::string& name) {
-  return ocplab::test::ScratchDirectory("sweep_" + name);
-}
-
 const std::vector<std::string> kLqSweep = {"sweep", "lq-scalar", "--grid", "x0=1:3:1",
                                            "--nodes",  "10",        "--quiet"};
 
@@ -34,7 +30,7 @@ std::vector<std::string> With(std::vector<std::string> words, const std::vector<
 }
 
 TEST_CASE("sweep: a grid's rows are the solves in case order, J = x0^2 tanh(1) / 2") {
-  const fs::path dir = Scratch("grid");
+  const fs::path dir = ScratchDirectory("sweep_grid");
   const CliRun run = Cli(With(kLqSweep, {"--out", dir.string(), "--json", "--plot"}));
   INFO(run.err);
   REQUIRE(run.code == kExitSuccess);
@@ -61,7 +57,7 @@ TEST_CASE("sweep: a grid's rows are the solves in case order, J = x0^2 tanh(1) /
 }
 
 TEST_CASE("sweep: a cases file gives one row per line, in the file's order") {
-  const fs::path dir = Scratch("cases");
+  const fs::path dir = ScratchDirectory("sweep_cases");
   std::ofstream(dir / "cases.csv") << "x0\n-4\n0.5\n";
   const CliRun run = Cli({"sweep", "lq-scalar", "--cases", (dir / "cases.csv").string(),
                           "--nodes", "10", "--out", (dir / "out").string(), "--quiet", "--json"});
@@ -74,7 +70,7 @@ TEST_CASE("sweep: a cases file gives one row per line, in the file's order") {
 }
 
 TEST_CASE("sweep: --resume runs only the cases the journal lacks, a torn line among them") {
-  const fs::path dir = Scratch("resume");
+  const fs::path dir = ScratchDirectory("sweep_resume");
   REQUIRE(Cli(With(kLqSweep, {"--out", dir.string()})).code == kExitSuccess);
   // Keep the first case's line and half of the second's, as a kill during a write would.
   std::ifstream in(dir / "journal-0.jsonl");
@@ -100,7 +96,7 @@ TEST_CASE("sweep: --resume runs only the cases the journal lacks, a torn line am
 }
 
 TEST_CASE("sweep: bad input is refused with one line and exit 2 before any work") {
-  const fs::path dir = Scratch("bad");
+  const fs::path dir = ScratchDirectory("sweep_bad");
   const std::string out = (dir / "out").string();
   const auto sweep = [&](const std::vector<std::string>& words) {
     return Cli(With({"sweep", "bryson-denham", "--nodes", "20", "--out", out}, words));

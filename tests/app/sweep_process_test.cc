@@ -27,10 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Scratch(const std::string& name) {
-  return ocplab::test::ScratchDirectory("sweep_process_" + name);
-}
-
 /// 16 cases of about 20 ms each.
 std::vector<std::string> LqSweep(const fs::path& out, const std::string& jobs) {
   return {"sweep",   "lq-scalar", "--grid", "x0=-4:3.5:0.5", "--nodes", "60",
@@ -73,7 +69,7 @@ void ResumeToTheEnd(const fs::path& out, const std::string& jobs) {
 }
 
 TEST_CASE("sweep process: --jobs 1 and --jobs 2 write the same results but for timings") {
-  const fs::path scratch = Scratch("jobs");
+  const fs::path scratch = ScratchDirectory("sweep_process_jobs");
   const ChildResult serial = RunChild(ProgramPath(), LqSweep(scratch / "serial", "1"));
   INFO(serial.err);
   REQUIRE(serial.exit_code == kExitSuccess);
@@ -125,7 +121,7 @@ TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but fo
     WARN("skipped: this build has no MPI or /usr/bin/mpirun is missing");
     return;
   }
-  const fs::path scratch = Scratch("mpi");
+  const fs::path scratch = ScratchDirectory("sweep_process_mpi");
   const ChildResult serial = RunChild(ProgramPath(), LqSweep(scratch / "serial", "1"));
   REQUIRE(serial.exit_code == kExitSuccess);
   std::vector<std::string> sweep = LqSweep(scratch / "mpi", "1");
@@ -140,7 +136,7 @@ TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but fo
 }
 
 TEST_CASE("sweep process: a killed worker loses only its case, which runs again") {
-  const fs::path out = Scratch("kill_worker") / "out";
+  const fs::path out = ScratchDirectory("sweep_process_kill_worker") / "out";
   const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 2);
   const std::vector<pid_t> workers = ChildrenOf(sweep);
@@ -151,7 +147,7 @@ TEST_CASE("sweep process: a killed worker loses only its case, which runs again"
 }
 
 TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") {
-  const fs::path out = Scratch("kill_sweep") / "out";
+  const fs::path out = ScratchDirectory("sweep_process_kill_sweep") / "out";
   const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 4);
   kill(sweep, SIGKILL);  // the workers die with it
@@ -163,7 +159,7 @@ TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") 
 }
 
 TEST_CASE("sweep process: SIGINT stops after the running cases and keeps them") {
-  const fs::path out = Scratch("interrupt") / "out";
+  const fs::path out = ScratchDirectory("sweep_process_interrupt") / "out";
   const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 2);
   kill(sweep, SIGINT);

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "ocplab/core/seconds_since.h"
+
 namespace ocplab::test {
 
 /// The program built beside the tests (CMake passes its path).
@@ -93,8 +95,7 @@ inline ChildResult RunChild(const std::string& program, const std::vector<std::s
   std::string* sinks[2] = {&result.out, &result.err};
   int open_pipes = 2;
   while (open_pipes > 0) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed = SecondsSince(start);
     if (elapsed > limits.seconds) {
       kill(child, SIGKILL);
       result.timed_out = true;
@@ -121,7 +122,7 @@ inline ChildResult RunChild(const std::string& program, const std::vector<std::s
   int status = 0;
   while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = SecondsSince(start);
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;

@@ -2,14 +2,12 @@
 
 #include <catch2/catch.hpp>
 #include <limits>
-#include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
 namespace ocplab::astro {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 TEST_CASE("Julian date of published epochs") {
   // Vallado (2013), Fundamentals of Astrodynamics and Applications, 4th ed., Example 3-4:

@@ -1,11 +1,11 @@
 #include "ocplab/problems/astro/lvlh.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/dual_numbers.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/astro/two_body_propagation.h"
@@ -13,14 +13,14 @@
 namespace ocplab::astro {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 // Mok et al. (2010), Table 3: chief and deputy of scenario 2.
 CartesianState<double> Chief() {
-  return StateFromElements({7500.0, 0.05, 30.0 * kDeg, 50.0 * kDeg, 30.0 * kDeg, 30.0 * kDeg});
+  return StateFromElements(
+      {7500.0, 0.05, 30.0 * kDegree, 50.0 * kDegree, 30.0 * kDegree, 30.0 * kDegree});
 }
 CartesianState<double> Deputy() {
-  return StateFromElements({7500.0, 0.051, 30.1 * kDeg, 50.1 * kDeg, 30.1 * kDeg, 30.1 * kDeg});
+  return StateFromElements(
+      {7500.0, 0.051, 30.1 * kDegree, 50.1 * kDegree, 30.1 * kDegree, 30.1 * kDegree});
 }
 
 TEST_CASE("lvlh: frame axes and chief kinematics", "[astro]") {

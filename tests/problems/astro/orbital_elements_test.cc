@@ -8,10 +8,10 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
+#include "ocplab/core/angles.h"
+
 namespace ocplab::astro {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // |a - b| modulo 2 pi.
 double AngleError(double a, double b) {
@@ -20,7 +20,7 @@ double AngleError(double a, double b) {
 
 ClassicalElements Elements(double a, double e, double i_deg, double raan_deg, double argp_deg,
                            double nu_deg) {
-  return {a, e, i_deg * kDeg, raan_deg * kDeg, argp_deg * kDeg, nu_deg * kDeg};
+  return {a, e, i_deg * kDegree, raan_deg * kDegree, argp_deg * kDegree, nu_deg * kDegree};
 }
 
 TEST_CASE("orbital_elements: Vallado Example 2-5 (RV2COE)", "[astro]") {
@@ -36,10 +36,10 @@ TEST_CASE("orbital_elements: Vallado Example 2-5 (RV2COE)", "[astro]") {
   CHECK(p == Approx(11067.790).margin(0.01));
   CHECK(el.semi_major_axis_km == Approx(36127.343).margin(0.01));
   CHECK(el.eccentricity == Approx(0.832853).margin(1e-6));
-  CHECK(el.inclination_rad / kDeg == Approx(87.870).margin(0.002));
-  CHECK(el.raan_rad / kDeg == Approx(227.898).margin(0.002));
-  CHECK(el.argument_of_periapsis_rad / kDeg == Approx(53.38).margin(0.01));
-  CHECK(el.true_anomaly_rad / kDeg == Approx(92.335).margin(0.002));
+  CHECK(el.inclination_rad / kDegree == Approx(87.870).margin(0.002));
+  CHECK(el.raan_rad / kDegree == Approx(227.898).margin(0.002));
+  CHECK(el.argument_of_periapsis_rad / kDegree == Approx(53.38).margin(0.01));
+  CHECK(el.true_anomaly_rad / kDegree == Approx(92.335).margin(0.002));
 }
 
 TEST_CASE("orbital_elements: Vallado Example 2-6 (COE2RV)", "[astro]") {
@@ -90,7 +90,7 @@ TEST_CASE("orbital_elements: singular and near-singular orbits round trip", "[as
       {"elliptic retrograde equatorial", Elements(10000.0, 0.1, 180.0, 0.0, 60.0, 300.0)},
       {"circular equatorial (nu = true longitude)", Elements(42164.0, 0.0, 0.0, 0.0, 0.0, 75.0)},
       {"near circular, near equatorial (regular branch)",
-       Elements(7000.0, 1e-6, 1e-6 / kDeg, 80.0, 10.0, 20.0)},
+       Elements(7000.0, 1e-6, 1e-6 / kDegree, 80.0, 10.0, 20.0)},
   };
   for (const Case& c : cases) {
     INFO(c.name);
@@ -111,14 +111,14 @@ TEST_CASE("orbital_elements: singular and near-singular orbits round trip", "[as
   // The conventions themselves.
   const ClassicalElements circular = ElementsFromState(StateFromElements(cases[0].elements));
   CHECK(circular.argument_of_periapsis_rad == 0.0);
-  CHECK(AngleError(circular.true_anomaly_rad, 45.0 * kDeg) < 1e-12);
+  CHECK(AngleError(circular.true_anomaly_rad, 45.0 * kDegree) < 1e-12);
   const ClassicalElements equatorial = ElementsFromState(StateFromElements(cases[1].elements));
   CHECK(equatorial.raan_rad == 0.0);
-  CHECK(AngleError(equatorial.argument_of_periapsis_rad, 120.0 * kDeg) < 1e-10);
+  CHECK(AngleError(equatorial.argument_of_periapsis_rad, 120.0 * kDegree) < 1e-10);
   const ClassicalElements geo = ElementsFromState(StateFromElements(cases[3].elements));
   CHECK(geo.raan_rad == 0.0);
   CHECK(geo.argument_of_periapsis_rad == 0.0);
-  CHECK(AngleError(geo.true_anomaly_rad, 75.0 * kDeg) < 1e-12);
+  CHECK(AngleError(geo.true_anomaly_rad, 75.0 * kDegree) < 1e-12);
 }
 
 TEST_CASE("orbital_elements: energy and semi-major axis from the state", "[astro]") {

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 
 namespace ocplab::astro {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 double AngleDifference(double a, double b) {
   return std::remainder(a - b, 2.0 * std::numbers::pi);

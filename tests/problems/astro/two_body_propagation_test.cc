@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/problems/astro/exponential_atmosphere.h"
 #include "ocplab/problems/astro/kennewell_atmosphere.h"
 #include "ocplab/problems/astro/orbital_elements.h"
@@ -14,7 +15,6 @@
 namespace ocplab::astro {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double Period(double a_km) { return kTwoPi * std::sqrt(a_km * a_km * a_km / kMuEarth); }
@@ -23,8 +23,9 @@ TEST_CASE("two_body_propagation: energy and angular momentum over 10 orbits", "[
   // Mok et al. (2010) Table 1 chief (a = 8000 km, e = 0.2) and an e = 0.5 orbit; measured
   // relative energy drift 4.9e-12 and 6.9e-12 with the default 1e-12 tolerances.
   for (const ClassicalElements& el :
-       {ClassicalElements{8000.0, 0.2, 50.0 * kDeg, 30.0 * kDeg, 40.0 * kDeg, 30.0 * kDeg},
-        ClassicalElements{20000.0, 0.5, 63.4 * kDeg, 100.0 * kDeg, 270.0 * kDeg, 0.0}}) {
+       {ClassicalElements{8000.0, 0.2, 50.0 * kDegree, 30.0 * kDegree, 40.0 * kDegree,
+                          30.0 * kDegree},
+        ClassicalElements{20000.0, 0.5, 63.4 * kDegree, 100.0 * kDegree, 270.0 * kDegree, 0.0}}) {
     INFO("e = " << el.eccentricity);
     const CartesianState<double> initial = StateFromElements(el);
     const CartesianState<double> final_state =
@@ -40,7 +41,7 @@ TEST_CASE("two_body_propagation: energy and angular momentum over 10 orbits", "[
 TEST_CASE("two_body_propagation: circular orbit returns after one period", "[astro]") {
   const double a = kEarthRadiusKm + 400.0;
   const CartesianState<double> initial =
-      StateFromElements({a, 0.0, 97.0 * kDeg, 10.0 * kDeg, 0.0, 0.0});
+      StateFromElements({a, 0.0, 97.0 * kDegree, 10.0 * kDegree, 0.0, 0.0});
   const double period = Period(a);
   const std::vector<CartesianState<double>> states =
       PropagateToTimes(initial, {0.0, 0.5 * period, period}, PropagationOptions{});
@@ -62,7 +63,7 @@ TEST_CASE("two_body_propagation: J2 node regression matches the secular rate", "
   // 15 orbits at the same argument of latitude, so short-period terms largely cancel;
   // measured relative difference 2.0e-3 (first order in J2, as expected).
   const double a = 7000.0;
-  const double inclination = 50.0 * kDeg;
+  const double inclination = 50.0 * kDegree;
   const CartesianState<double> initial =
       StateFromElements({a, 0.0, inclination, 0.0, 0.0, 0.0});
   PropagationOptions options;
@@ -91,7 +92,7 @@ TEST_CASE("two_body_propagation: drag decay matches the circular-orbit rate", "[
                            .mass_kg = 800.0,
                            .density_kg_m3 = [&](double h) { return atmosphere.Density(h); }};
   const double a = kEarthRadiusKm + 400.0;
-  const CartesianState<double> initial = StateFromElements({a, 0.0, 97.0 * kDeg, 0.0, 0.0, 0.0});
+  const CartesianState<double> initial = StateFromElements({a, 0.0, 97.0 * kDegree, 0.0, 0.0, 0.0});
   const double period = Period(a);
   const double loss = a - SemiMajorAxis(Propagate(initial, period, options));
   const double expected = kTwoPi * 1e3 * (3.4 * 13.6 / 800.0) * atmosphere.Density(400.0) * a * a;
@@ -108,8 +109,8 @@ TEST_CASE("two_body_propagation: exponential drag on the formation orbit", "[ast
   options.drag = DragModel{.vehicle = vehicle,
                            .mass_kg = 500.0,
                            .density_kg_m3 = [&](double h) { return atmosphere.Density(h); }};
-  const CartesianState<double> initial =
-      StateFromElements({7500.0, 0.05, 30.0 * kDeg, 50.0 * kDeg, 30.0 * kDeg, 30.0 * kDeg});
+  const CartesianState<double> initial = StateFromElements(
+      {7500.0, 0.05, 30.0 * kDegree, 50.0 * kDegree, 30.0 * kDegree, 30.0 * kDegree});
   const double duration = 40000.0;
   const double energy_loss =
       SpecificOrbitalEnergy(initial) - SpecificOrbitalEnergy(Propagate(initial, duration, options));

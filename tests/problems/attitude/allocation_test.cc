@@ -3,17 +3,15 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 #include "ocplab/papers/thruster_attitude_reproduction.h"
 #include "ocplab/problems/attitude/allocation_nlp.h"
 
 namespace ocplab::attitude {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Eigen::VectorXd FirstColumn(int n) {
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(n);
@@ -52,7 +50,7 @@ double BruteForceBestBurn(const ThrusterSet& set, const Eigen::Vector3d& u) {
 
 ThrusterSet FiveThrusters() {
   std::vector<Thruster> t = PaperThrusters().thrusters();
-  t.push_back({Eigen::Vector3d(0.05, -0.10, -0.50), 90.0 * kDeg, 75.0 * kDeg});
+  t.push_back({Eigen::Vector3d(0.05, -0.10, -0.50), 90.0 * kDegree, 75.0 * kDegree});
   return ThrusterSet(t, 1.0);
 }
 
@@ -61,9 +59,9 @@ ThrusterSet FiveThrusters() {
 ThrusterSet SymmetricThrusters() {
   std::vector<Thruster> t;
   for (int k = 0; k < 4; ++k) {
-    const double corner = (45.0 + 90.0 * k) * kDeg;
+    const double corner = (45.0 + 90.0 * k) * kDegree;
     t.push_back({Eigen::Vector3d(0.1 * std::cos(corner), 0.1 * std::sin(corner), -0.5),
-                 corner + (k % 2 == 0 ? 20.0 : -20.0) * kDeg, 80.0 * kDeg});
+                 corner + (k % 2 == 0 ? 20.0 : -20.0) * kDegree, 80.0 * kDegree});
   }
   return ThrusterSet(t, 1.0);
 }
@@ -77,8 +75,8 @@ TEST_CASE("torque matrix follows eq. 1 of the paper") {
   const double x[4] = {0.13, -0.12, -0.11, 0.10}, y[4] = {0.08, 0.06, -0.09, -0.07},
                z[4] = {-0.51, -0.52, -0.49, -0.48};
   for (int i = 0; i < 4; ++i) {
-    const double sl = std::sin(lambda[i] * kDeg), cl = std::cos(lambda[i] * kDeg);
-    const double sp = std::sin(phi[i] * kDeg), cp = std::cos(phi[i] * kDeg);
+    const double sl = std::sin(lambda[i] * kDegree), cl = std::cos(lambda[i] * kDegree);
+    const double sp = std::sin(phi[i] * kDegree), cp = std::cos(phi[i] * kDegree);
     CHECK(set.torque_matrix()(0, i) == Approx(y[i] * sp - z[i] * cp * sl).margin(1e-15));
     CHECK(set.torque_matrix()(1, i) == Approx(z[i] * cp * cl - x[i] * sp).margin(1e-15));
     CHECK(set.torque_matrix()(2, i) == Approx(x[i] * cp * sl - y[i] * cp * cl).margin(1e-15));

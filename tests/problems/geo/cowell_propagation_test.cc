@@ -2,15 +2,13 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/problems/astro/gravity.h"
 #include "ocplab/problems/geo/station_keeping_planner.h"
 
 namespace ocplab::problems::geo {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 TEST_CASE("Sectorial acceleration is the gradient of U22 (central differences)") {
   const double jd = Table1JulianDate() + 0.3;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/astro/sun_moon_ephemeris.h"
@@ -12,8 +13,6 @@
 
 namespace ocplab::problems::geo {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 double SemiMajorAxisRateMetresPerDay(double longitude_deg, TesseralModel model) {
   GeoForceModel force;

@@ -2,16 +2,14 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/problems/geo/cowell_propagation.h"
 #include "ocplab/problems/geo/geo_elements.h"
 #include "ocplab/problems/geo/station_keeping_planner.h"
 
 namespace ocplab::problems::geo {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // The elements after an exact impulse: to Cartesian, add the velocity change, and back.
 GeoElements ExactImpulse(const GeoElements& x, double jd, const Impulse& impulse) {

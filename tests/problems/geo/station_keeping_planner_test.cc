@@ -3,14 +3,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
 namespace ocplab::problems::geo {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 TEST_CASE("Table 1 initial state") {
   const GeoElements x = Table1Elements(128.2);
