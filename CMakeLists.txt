@@ -13,6 +13,10 @@ else()
   set(ocplab_top_level OFF)
 endif()
 option(OCPLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Four source files to a translation unit (cmake/ocplab_targets.cmake): about a third less
+# compile time for a whole build; OFF compiles each file alone, a quicker rebuild after
+# editing one file.
+option(OCPLAB_UNITY_BUILD "Compile the libraries and tests four files to a translation unit" ON)
 option(OCPLAB_BUILD_TESTS "Build the Catch2 test suite" ${ocplab_top_level})
 # The four papers' problems and reproductions (ocplab::papers) and the `ocplab` program that
 # reproduces them; a project that adds ocplab with add_subdirectory does not build them.

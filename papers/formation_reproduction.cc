@@ -11,6 +11,7 @@
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/phase_setup.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/orbital_elements.h"
@@ -29,7 +30,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using formation::ImpulseProblem;
 using formation::ImpulseSolution;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Table 2 of the paper: alpha, beta, dm_c, dm_d, dm_sum [g].
 struct TableTwoRow {

@@ -39,7 +39,6 @@ std::string CaseWords(const LeoCase& c) {
 
 /// The result of a task no worker finished.
 LeoCaseResult LostResult(const LeoTask& task, const std::string& reason) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   LeoCaseResult result;
   result.leo_case = task.leo_case;
   result.problem = task.problem;

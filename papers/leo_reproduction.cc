@@ -14,6 +14,7 @@
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/phase_setup.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/papers/leo_case_pool.h"
 #include "ocplab/papers/paper_problems.h"
@@ -24,8 +25,6 @@
 
 namespace ocplab::papers {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<std::string> Assignments(const LeoCase& c) {
   return {"altitude_km=" + FormatNumber(c.altitude_km), "solar=" + c.solar,
@@ -422,7 +421,7 @@ LeoReproduction ReproduceLeoAltitude(const LeoReproductionOptions& options,
 
 namespace {
 
-nlohmann::json CaseJson(const LeoCase& c) {
+nlohmann::json ReportCaseJson(const LeoCase& c) {
   return {{"altitude_km", c.altitude_km},
           {"solar", c.solar},
           {"period_days", c.period_days},
@@ -432,7 +431,7 @@ nlohmann::json CaseJson(const LeoCase& c) {
 nlohmann::json ResultJson(const LeoCaseResult& r) {
   nlohmann::json derived = nlohmann::json::object();
   for (const auto& d : r.derived) derived[d.name] = d.value;
-  return {{"case", CaseJson(r.leo_case)},
+  return {{"case", ReportCaseJson(r.leo_case)},
           {"problem", r.problem},
           {"transcription", r.transcription},
           {"refinements", r.refinements},
@@ -501,7 +500,7 @@ bench::PaperReproduction ToPaperReproduction(const LeoReproduction& reproduction
   paper.citation = "Park, Park, Kim, Choi (2008), JASS 25(2), Tables 4-7 (" +
                    std::to_string(reproduction.cases.size()) + " cases)";
   for (const auto& row : reproduction.rows) {
-    bench::ReproductionRow out{row.table, CaseJson(row.leo_case), row.quantity, row.paper,
+    bench::ReproductionRow out{row.table, ReportCaseJson(row.leo_case), row.quantity, row.paper,
                                row.ours,  row.rel_diff,         row.verification_error,
                                row.note};
     out.kind = row.kind;

@@ -16,6 +16,7 @@
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
+#include "ocplab/core/phase_setup.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/attitude/closed_loop.h"
@@ -26,7 +27,6 @@
 namespace ocplab::papers {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kNoNumber = "the paper prints no number (figure only)";
 
 struct AllocatorRun {

@@ -13,6 +13,7 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/core/seconds_since.h"
+#include "ocplab/solvers/bound_distance.h"
 #include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
@@ -25,12 +26,6 @@ constexpr double kInitialPenalty = 10.0;
 constexpr double kPenaltyGrowth = 10.0;
 constexpr double kMaxPenalty = 1e12;
 constexpr double kRequiredDecrease = 0.25;
-
-/// v - P(v) for P the projection onto [lower, upper]; `active` when v is on or outside it.
-double Distance(double value, double lower, double upper, bool& active) {
-  active = !(value > lower && value < upper);
-  return value - std::clamp(value, lower, upper);
-}
 
 /// The penalty and multipliers of the current outer iteration, read by the residual blocks.
 struct Multipliers {
@@ -124,8 +119,8 @@ class RowResidual final : public ceres::CostFunction {
     } else {
       const double mu = multipliers_.mu;
       factor = std::sqrt(mu);
-      residuals[0] =
-          factor * Distance(values[row_] + multipliers_.lambda[row_] / mu, lower_, upper_, active);
+      residuals[0] = factor * BoundDistance(values[row_] + multipliers_.lambda[row_] / mu, lower_,
+                                            upper_, active);
     }
     if (jacobians == nullptr) return true;
     const double* derivatives =
@@ -152,17 +147,17 @@ class RowResidual final : public ceres::CostFunction {
 };
 
 /// sqrt(mu) d(x_j + nu_j/mu, [lower, upper]) over the block x_j.
-class BoundResidual final : public ceres::SizedCostFunction<1, 1> {
+class PenalisedBoundResidual final : public ceres::SizedCostFunction<1, 1> {
  public:
-  BoundResidual(const Multipliers& multipliers, int column, double lower, double upper)
+  PenalisedBoundResidual(const Multipliers& multipliers, int column, double lower, double upper)
       : multipliers_(multipliers), column_(column), lower_(lower), upper_(upper) {}
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const double mu = multipliers_.mu, factor = std::sqrt(mu);
     bool active = false;
-    residuals[0] =
-        factor * Distance(parameters[0][0] + multipliers_.nu[column_] / mu, lower_, upper_, active);
+    residuals[0] = factor * BoundDistance(parameters[0][0] + multipliers_.nu[column_] / mu, lower_,
+                                          upper_, active);
     if (jacobians && jacobians[0]) jacobians[0][0] = active ? factor : 0.0;
     return true;
   }
@@ -246,7 +241,7 @@ SolverResult CeresLeastSquaresSolver::DoSolve(const Nlp& nlp, const SolverOption
     if (xl[j] == xu[j]) {
       problem.SetParameterBlockConstant(&x[j]);
     } else if (std::isfinite(xl[j]) || std::isfinite(xu[j])) {
-      residuals.push_back(std::make_unique<BoundResidual>(multipliers, j, xl[j], xu[j]));
+      residuals.push_back(std::make_unique<PenalisedBoundResidual>(multipliers, j, xl[j], xu[j]));
       problem.AddResidualBlock(residuals.back().get(), nullptr, &x[j]);
     }
   }
@@ -292,15 +287,16 @@ SolverResult CeresLeastSquaresSolver::DoSolve(const Nlp& nlp, const SolverOption
     double violation = 0.0;
     bool active = false;
     for (int i = 0; i < m; ++i) {
-      violation = std::max(violation, std::abs(Distance(c[i], cl[i], cu[i], active)));
-      multipliers.lambda[i] = multipliers.mu * Distance(c[i] + multipliers.lambda[i] / multipliers.mu,
-                                                        cl[i], cu[i], active);
+      violation = std::max(violation, std::abs(BoundDistance(c[i], cl[i], cu[i], active)));
+      multipliers.lambda[i] =
+          multipliers.mu *
+          BoundDistance(c[i] + multipliers.lambda[i] / multipliers.mu, cl[i], cu[i], active);
     }
     for (int j = 0; j < n; ++j) {
       if (xl[j] == xu[j]) continue;
-      violation = std::max(violation, std::abs(Distance(x[j], xl[j], xu[j], active)));
-      multipliers.nu[j] = multipliers.mu * Distance(x[j] + multipliers.nu[j] / multipliers.mu,
-                                                    xl[j], xu[j], active);
+      violation = std::max(violation, std::abs(BoundDistance(x[j], xl[j], xu[j], active)));
+      multipliers.nu[j] = multipliers.mu * BoundDistance(x[j] + multipliers.nu[j] / multipliers.mu,
+                                                         xl[j], xu[j], active);
     }
     const bool stationary = std::abs(f - previous_objective) <=
                             options.tolerance * std::max(1.0, std::abs(f));

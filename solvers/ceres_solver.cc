@@ -15,6 +15,7 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/core/seconds_since.h"
+#include "ocplab/solvers/bound_distance.h"
 #include "ocplab/solvers/ceres_linear_solver.h"
 
 namespace ocplab::solvers {
@@ -23,14 +24,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kFeasibilityMode = "ceres: feasibility mode (objective ignored)";
-
-/// Signed distance d = v - P(v) of `value` from [lower, upper], and whether the bound is
-/// active: the value on or outside a bound (always, for an equality), so that Gauss-Newton
-/// linearises it there.
-double Distance(double value, double lower, double upper, bool& active) {
-  active = !(value > lower && value < upper);
-  return value - std::clamp(value, lower, upper);
-}
 
 /// The callbacks of one solve.  As an evaluation callback: c(x) and its Jacobian values at the
 /// point Ceres is about to evaluate, computed once for all residual blocks (Ceres copies its
@@ -154,7 +147,7 @@ class ConstraintResidual final : public ceres::CostFunction {
     const double* c = callbacks_.c();
     if (c == nullptr) return false;
     bool active = false;
-    residuals[0] = Distance(c[row_], lower_, upper_, active);
+    residuals[0] = BoundDistance(c[row_], lower_, upper_, active);
     if (jacobians == nullptr) return true;
     const double* values = callbacks_.jacobian();
     if (values == nullptr) return false;
@@ -184,7 +177,7 @@ class BoundResidual final : public ceres::SizedCostFunction<1, 1> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     bool active = false;
-    residuals[0] = Distance(parameters[0][0], lower_, upper_, active);
+    residuals[0] = BoundDistance(parameters[0][0], lower_, upper_, active);
     if (jacobians && jacobians[0]) jacobians[0][0] = active ? 1.0 : 0.0;
     return true;
   }

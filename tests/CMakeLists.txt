@@ -11,17 +11,11 @@ endif()
 if(OCPLAB_SANITIZE)
   set(sanitizer_spec TEST_SPEC "~[long]")
 endif()
-# Each test executable compiles its files four to a translation unit, which parses the
-# shared headers (Catch2, Eigen, Ceres' Jet, the model templates) once for the four: the
-# core, transcriptions and solve tests took 100 s of CPU instead of 166 s.  Off, every file
-# compiles alone (a quicker rebuild after editing one).
-option(OCPLAB_UNITY_TESTS "Compile the test files four to a translation unit" ON)
 set(test_folders core transcriptions solvers problems solve benchmarks papers app)
 foreach(folder ${test_folders})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   add_executable(${folder}_tests ${sources})
-  set_target_properties(${folder}_tests PROPERTIES UNITY_BUILD ${OCPLAB_UNITY_TESTS}
-                                                   UNITY_BUILD_BATCH_SIZE 4)
+  ocplab_unity_build(${folder}_tests)
   target_include_directories(${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${folder}_tests PRIVATE ocplab::cli ocplab::papers Catch2::Catch2WithMain)
   ocplab_compile_options(${folder}_tests)

@@ -3,8 +3,8 @@
 namespace ocplab::transcriptions {
 namespace {
 
-void Interpolate(const CollocationScheme& scheme, const CollocationSolution& s,
-                 Trajectory& trajectory) {
+void InterpolateHermiteSimpson(const CollocationScheme& scheme, const CollocationSolution& s,
+                               Trajectory& trajectory) {
   for (const auto& [k, next] : scheme.intervals) {
     const int mid = k + 1;
     const double h = s.times[next] - s.times[k];
@@ -63,7 +63,7 @@ CollocationScheme HermiteSimpson::Scheme(const Mesh& mesh) const {
     scheme.quadrature[right] += h / 6;
     scheme.intervals.push_back({left, right});
   }
-  scheme.interpolate = Interpolate;
+  scheme.interpolate = InterpolateHermiteSimpson;
   return scheme;
 }
 

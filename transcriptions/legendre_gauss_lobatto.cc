@@ -10,8 +10,8 @@ namespace ocplab::transcriptions {
 namespace {
 
 /// State and control: the Lagrange polynomial through each interval's nodes.
-void Interpolate(const CollocationScheme& scheme, const CollocationSolution& s,
-                 Trajectory& trajectory) {
+void InterpolateLobatto(const CollocationScheme& scheme, const CollocationSolution& s,
+                        Trajectory& trajectory) {
   for (const auto& [first, last] : scheme.intervals) {
     const int n = last - first + 1;
     const std::vector<double> times(s.times.begin() + first, s.times.begin() + last + 1);
@@ -49,7 +49,7 @@ CollocationScheme LobattoPseudospectral::Scheme(const Mesh& mesh) const {
   }
   scheme.evaluated.assign(scheme.tau.size(), 1);
   scheme.path = scheme.evaluated;
-  scheme.interpolate = Interpolate;
+  scheme.interpolate = InterpolateLobatto;
   return scheme;
 }
 

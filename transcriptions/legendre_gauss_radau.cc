@@ -12,8 +12,8 @@ namespace {
 
 /// State through the n + 1 support points; control through the n collocation points,
 /// sampled also at the interval end by extrapolation.
-void Interpolate(const CollocationScheme& scheme, const CollocationSolution& s,
-                 Trajectory& trajectory) {
+void InterpolateRadau(const CollocationScheme& scheme, const CollocationSolution& s,
+                      Trajectory& trajectory) {
   for (const auto& [first, last] : scheme.intervals) {
     const int n = last - first;
     const std::vector<double> times(s.times.begin() + first, s.times.begin() + last + 1);
@@ -55,7 +55,7 @@ CollocationScheme RadauPseudospectral::Scheme(const Mesh& mesh) const {
   scheme.evaluated.assign(scheme.tau.size(), 1);
   scheme.evaluated.back() = 0;
   scheme.path = scheme.evaluated;
-  scheme.interpolate = Interpolate;
+  scheme.interpolate = InterpolateRadau;
   return scheme;
 }
 

@@ -3,8 +3,8 @@
 namespace ocplab::transcriptions {
 namespace {
 
-void Interpolate(const CollocationScheme& scheme, const CollocationSolution& s,
-                 Trajectory& trajectory) {
+void InterpolateTrapezoidal(const CollocationScheme& scheme, const CollocationSolution& s,
+                            Trajectory& trajectory) {
   for (const auto& [k, next] : scheme.intervals) {
     const double h = s.times[next] - s.times[k];
     Eigen::MatrixXd states(3, s.states.cols());
@@ -39,7 +39,7 @@ CollocationScheme Trapezoidal::Scheme(const Mesh& mesh) const {
     scheme.quadrature[k + 1] += h / 2;
     scheme.intervals.push_back({k, k + 1});
   }
-  scheme.interpolate = Interpolate;
+  scheme.interpolate = InterpolateTrapezoidal;
   return scheme;
 }
 

@@ -7,12 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#include "ocplab/core/angles.h"
+
 namespace ocplab::astro {
 namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-double WrapTwoPi(double angle) { return angle < 0.0 ? angle + kTwoPi : angle; }
 
 // Angle in [0, 2 pi) from direction p to direction w, positive about unit vector h_hat.
 double AngleAbout(const Eigen::Vector3d& p, const Eigen::Vector3d& w,

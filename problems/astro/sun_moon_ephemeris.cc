@@ -13,11 +13,6 @@ namespace {
 double SinDeg(double degrees) { return std::sin(degrees * kDegree); }
 double CosDeg(double degrees) { return std::cos(degrees * kDegree); }
 
-double WrapTwoPi(double angle) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  return angle - two_pi * std::floor(angle / two_pi);
-}
-
 }  // namespace
 
 double MeanObliquity(double julian_date) {

@@ -7,7 +7,6 @@
 namespace ocplab::problems::geo {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 /// The shortest wait before the first part [days]: a phase needs a positive length.
 constexpr double kShortestWait = 0.01;
 
@@ -131,7 +130,7 @@ void NsCycle::Validate() const {
     throw InvalidInput("velocity_km_s", FormatNumber(velocity_km_s), "a finite speed > 0");
   }
   if (parts != 1 && parts != 2) throw InvalidInput("parts", std::to_string(parts), "1 or 2");
-  const double spacing = parts == 2 ? kPi / right_ascension_rate_rad_day : 0.0;
+  const double spacing = parts == 2 ? std::numbers::pi / right_ascension_rate_rad_day : 0.0;
   if (!(window_days > kShortestWait && window_days + spacing < times.back())) {
     std::string allowed = "(";
     allowed += FormatNumber(kShortestWait) + ", " + FormatNumber(times.back() - spacing);
@@ -147,7 +146,7 @@ NsBurnWindow::NsBurnWindow(NsCycle cycle) : cycle_(std::move(cycle)) {
 MultiPhaseProblem NsBurnWindow::Setup() const {
   const double horizon = cycle_.times.back(), window = cycle_.window_days;
   const double rate = cycle_.right_ascension_rate_rad_day;
-  const double spacing = cycle_.parts == 2 ? kPi / rate : 0.0;
+  const double spacing = cycle_.parts == 2 ? std::numbers::pi / rate : 0.0;
   const double gain = 1e-3 / (cycle_.velocity_km_s * cycle_.radius);  // dy per m/s
   const Eigen::Vector2d y0 = (cycle_.initial - cycle_.center) / cycle_.radius;
 
@@ -160,8 +159,8 @@ MultiPhaseProblem NsBurnWindow::Setup() const {
     return Eigen::Vector2d(after - before);
   };
   const double direction = std::atan2(change_at(0.0).y(), change_at(0.0).x());
-  double wait = std::fmod(direction - cycle_.right_ascension_rad, kPi);
-  if (wait < 0.0) wait += kPi;
+  double wait = std::fmod(direction - cycle_.right_ascension_rad, std::numbers::pi);
+  if (wait < 0.0) wait += std::numbers::pi;
   const double t1 = std::clamp(wait / rate, kShortestWait, window);
   const Eigen::Vector2d change = change_at(t1);
   const double lambda1 = cycle_.right_ascension_rad + rate * t1;

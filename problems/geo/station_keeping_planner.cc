@@ -4,14 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/sun_moon_ephemeris.h"
 
 namespace ocplab::problems::geo {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDegree = kPi / 180.0;
 constexpr double kDay = astro::kSecondsPerDay;
 
 void CheckRange(const char* field, double value, double low, double high) {
@@ -106,12 +105,13 @@ void PlanEastWest(const StationKeepingOptions& o, Simulation& sim) {
   Eigen::Vector2d de = e_target - Eigen::Vector2d(mid.e_c, mid.e_s);
   if (de.norm() > o.max_eccentricity_step) de *= o.max_eccentricity_step / de.norm();
   const double lambda1 = std::atan2(de.y(), de.x());
-  const double first = DaysToRightAscension(x, jd, lambda1, 2.0 * kPi);
-  const double half = kPi / RightAscensionRate(x);
+  const double first = DaysToRightAscension(x, jd, lambda1, 2.0 * std::numbers::pi);
+  const double half = std::numbers::pi / RightAscensionRate(x);
 
   const double station = o.station_longitude_deg * kDegree;
-  const double l0 = std::remainder(x.mean_longitude_rad - station, 2.0 * kPi);
-  const double l_end = std::remainder(free.back().mean_longitude_rad - station, 2.0 * kPi);
+  const double l0 = std::remainder(x.mean_longitude_rad - station, 2.0 * std::numbers::pi);
+  const double l_end =
+      std::remainder(free.back().mean_longitude_rad - station, 2.0 * std::numbers::pi);
   const double d0 = MeanRates(x, jd, o.model).mean_longitude_rad;
   const double acceleration = 2.0 * (l_end - l0 - d0 * period) / (period * period);
   const double target_end = acceleration * period * period / 16.0;
@@ -201,8 +201,8 @@ void PlanNorthSouth(const StationKeepingOptions& o, Simulation& sim,
   const Eigen::Vector2d first = NsTarget(o, sim.x(), sim.jd(), result) -
                                 InclinationVector(sim.x());
   if (first.norm() < 1e-12) return;  // MFT: the free drift already stays in the circle
-  sim.AdvanceTo(sim.t() + DaysToRightAscension(sim.x(), sim.jd(),
-                                               std::atan2(first.y(), first.x()), kPi));
+  sim.AdvanceTo(sim.t() + DaysToRightAscension(sim.x(), sim.jd(), std::atan2(first.y(), first.x()),
+                                               std::numbers::pi));
   const Eigen::Vector2d change = NsTarget(o, sim.x(), sim.jd(), result) -
                                  InclinationVector(sim.x());
   if (change.norm() < 1e-12) return;
@@ -244,7 +244,7 @@ GeoElements Table1Elements(double station_longitude_deg) {
   GeoElements x = ElementsFromClassical(42164.806, 0.0001142, 0.037512 * kDegree,
                                         118.423 * kDegree, 253.708 * kDegree,
                                         31.8157 * kDegree, Table1JulianDate());
-  x.mean_longitude_rad = std::remainder(station_longitude_deg * kDegree, 2.0 * kPi);
+  x.mean_longitude_rad = std::remainder(station_longitude_deg * kDegree, 2.0 * std::numbers::pi);
   return x;
 }
 
@@ -315,7 +315,8 @@ StationKeepingResult PlanStationKeeping(const StationKeepingOptions& options) {
   const double station = options.station_longitude_deg * kDegree;
   for (const PlanSample& s : result.samples) {
     const double dl =
-        std::abs(std::remainder(s.elements.mean_longitude_rad - station, 2.0 * kPi)) / kDegree;
+        std::abs(std::remainder(s.elements.mean_longitude_rad - station, 2.0 * std::numbers::pi)) /
+        kDegree;
     const double e = Eccentricity(s.elements);
     result.max_mean_longitude_excursion_deg = std::max(result.max_mean_longitude_excursion_deg, dl);
     result.max_longitude_excursion_deg =
