@@ -19,7 +19,10 @@ foreach(folder ${test_folders})
   target_include_directories(${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${folder}_tests PRIVATE ocplab::cli ocplab::papers Catch2::Catch2WithMain)
   ocplab_compile_options(${folder}_tests)
-  catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: " ${sanitizer_spec})
+  # A ctest test whose name matches no case (a name that CMake split at a ";") fails instead
+  # of passing with nothing run.
+  catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: " EXTRA_ARGS --warn NoTests
+                       ${sanitizer_spec})
 endforeach()
 
 # The README's quoted numbers are checked against the code (tests/papers/readme_numbers_test.cc).

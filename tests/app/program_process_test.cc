@@ -25,8 +25,8 @@ std::set<std::string> Tree(const fs::path& root) {
 }
 
 TEST_CASE(
-    "program: an --out directory named with quotes, ;, $(), backquotes and newlines is "
-    "written to and executes nothing") {
+    "program: an --out directory named with quotes, semicolons, $(), backquotes and newlines "
+    "is written to and executes nothing") {
   const fs::path scratch = ScratchDirectory("program_injection");
   // Each piece would create a file named PWNED if a shell saw the path.
   const std::string name = "q'; touch PWNED; echo '$(touch PWNED)`touch PWNED`\n\"; touch PWNED";
