@@ -12,6 +12,13 @@
 // t0, the middle of the horizon and tf (the union of the three, should a model branch on a
 // value); dF/dz and the Hessian of w . F can be non-zero only there.
 //
+// The Hessian pass is compiled as one function in optimised builds ([[gnu::flatten]], GCC and
+// Clang): GCC otherwise leaves the nested Jet's vector arithmetic as out-of-line calls, and
+// the pass takes 2.2 times as long (a 10-day leo-altitude cycle, LGR 319 x 6: 1.77 s against
+// 0.81 s over 214 evaluations, the same bits; docs/performance.md). It lengthens the
+// compilation of a file that instantiates many models (the unity batch of problems/validation:
+// 63 s against 17 s), hence the point Hessian alone, and not in debug and sanitizer builds.
+//
 // Why Jet: it is maintained as part of Ceres (already a dependency), fixed-size, covers the
 // cmath functions a model uses and nests for second derivatives (core/dual_numbers.h adds the
 // mixed double arithmetic nesting needs); Eigen's AutoDiffScalar is in Eigen's unsupported
@@ -30,6 +37,12 @@
 #include "ocplab/core/model.h"
 #include "ocplab/core/model_checks.h"
 #include "ocplab/core/problem.h"
+
+#if defined(NDEBUG)
+#define OCPLAB_INLINE_WHOLE_PASS [[gnu::flatten]]
+#else
+#define OCPLAB_INLINE_WHOLE_PASS
+#endif
 
 namespace ocplab {
 
@@ -85,8 +98,10 @@ class AutoDiffProblem final : public Problem {
     Unpack(out, values, jacobian);
   }
 
-  void PointHessian(std::span<const double> z, std::span<const double> weights,
-                    std::span<double> gradient, std::span<double> hessian) const override {
+  OCPLAB_INLINE_WHOLE_PASS void PointHessian(std::span<const double> z,
+                                             std::span<const double> weights,
+                                             std::span<double> gradient,
+                                             std::span<double> hessian) const override {
     using J2 = Dual2<kPointSize>;
     std::array<J2, kPointSize> zj;
     for (int j = 0; j < kPointSize; ++j) {
