@@ -106,18 +106,14 @@ std::vector<double> EstimateIntervalErrors(const Problem& problem, const Traject
   return errors;
 }
 
-double RefinementTolerance(double tolerance, double max_estimate, double verification_error,
-                           double verification_tolerance) {
-  if (!(verification_error > verification_tolerance) || !(max_estimate > 0.0)) return tolerance;
-  if (!std::isfinite(verification_error)) return tolerance;
-  return std::min(tolerance, verification_tolerance * max_estimate / verification_error);
-}
-
 MeshRefinementOptions StepRefinement(const MeshRefinementOptions& options, double max_estimate,
                                      double verification_error, double verification_tolerance) {
   MeshRefinementOptions step = options;
-  step.tolerance = RefinementTolerance(options.tolerance, max_estimate, verification_error,
-                                       verification_tolerance);
+  if (verification_error > verification_tolerance && max_estimate > 0.0 &&
+      std::isfinite(verification_error)) {
+    step.tolerance =
+        std::min(options.tolerance, verification_tolerance * max_estimate / verification_error);
+  }
   return step;
 }
 

@@ -63,12 +63,9 @@ struct MeshRefinementOptions {
 std::vector<double> EstimateIntervalErrors(const Problem& problem, const Trajectory& trajectory,
                                            const transcriptions::Mesh& mesh);
 
-/// The tolerance the intervals' estimates must meet (see the header comment): `tolerance`,
-/// or less when `verification_error` (finite) exceeds `verification_tolerance`.
-double RefinementTolerance(double tolerance, double max_estimate, double verification_error,
-                           double verification_tolerance);
-
-/// `options` with the tolerance of RefinementTolerance, for one step of the refinement loop.
+/// `options` for one step of the refinement loop: its tolerance is the one the intervals'
+/// estimates must meet (see the header comment), options.tolerance, or less when
+/// `verification_error` (finite) exceeds `verification_tolerance`.
 MeshRefinementOptions StepRefinement(const MeshRefinementOptions& options, double max_estimate,
                                      double verification_error, double verification_tolerance);
 

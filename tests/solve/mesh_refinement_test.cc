@@ -79,14 +79,24 @@ TEST_CASE("mesh refinement: RefineMesh splits local intervals and raises pseudos
 }
 
 TEST_CASE("mesh refinement: a failed verification lowers the tolerance by the error's growth") {
+  // The tolerance of a step from --mesh-tol 1e-7 with the verification's 1e-6.
+  ocplab::MeshRefinementOptions options;
+  options.tolerance = 1e-7;
+  options.max_split = 3;
+  const auto step_tolerance = [&](double max_estimate, double verification_error) {
+    const ocplab::MeshRefinementOptions step =
+        ocplab::StepRefinement(options, max_estimate, verification_error, 1e-6);
+    CHECK(step.max_split == 3);  // the other fields are the loop's own
+    return step.tolerance;
+  };
   // Local estimates of at most 7e-8 grew into a re-propagated error of 5e-6: the intervals
   // must meet 1e-6 * 7e-8 / 5e-6 = 1.4e-8 for the verification's 1e-6.
-  CHECK(ocplab::RefinementTolerance(1e-7, 7e-8, 5e-6, 1e-6) == Approx(1.4e-8).epsilon(1e-12));
-  CHECK(ocplab::RefinementTolerance(1e-7, 7e-8, 9e-7, 1e-6) == 1e-7);  // verified
-  CHECK(ocplab::RefinementTolerance(1e-7, 1e-3, 5e-6, 1e-6) == 1e-7);  // never above tol
-  CHECK(ocplab::RefinementTolerance(1e-7, 7e-8, ocplab::kInfinity, 1e-6) == 1e-7);
-  CHECK(ocplab::RefinementTolerance(1e-7, 7e-8, std::nan(""), 1e-6) == 1e-7);
-  CHECK(ocplab::RefinementTolerance(1e-7, 0.0, 5e-6, 1e-6) == 1e-7);
+  CHECK(step_tolerance(7e-8, 5e-6) == Approx(1.4e-8).epsilon(1e-12));
+  CHECK(step_tolerance(7e-8, 9e-7) == 1e-7);  // verified
+  CHECK(step_tolerance(1e-3, 5e-6) == 1e-7);  // never above tol
+  CHECK(step_tolerance(7e-8, ocplab::kInfinity) == 1e-7);
+  CHECK(step_tolerance(7e-8, std::nan("")) == 1e-7);
+  CHECK(step_tolerance(0.0, 5e-6) == 1e-7);
 }
 
 TEST_CASE("mesh refinement: bryson-denham with lgr from one interval of 100 nodes sees its "
