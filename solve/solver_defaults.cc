@@ -18,7 +18,10 @@ std::vector<solvers::SolverOption> DefaultSolverOptions(
   if (solver.name() != "ipopt") return {};
   // One pseudospectral interval: dense differentiation blocks, a dense KKT matrix.
   const bool dense = transcription.minimum_degree() > 0 && mesh.intervals() == 1;
-  return IpoptDefaults(dense ? "7" : "0");
+  if (dense) return IpoptDefaults("7");
+  std::vector<solvers::SolverOption> banded = IpoptDefaults("0");
+  banded.push_back({"quality_function_max_section_steps", "24"});
+  return banded;
 }
 
 std::vector<solvers::SolverOption> DefaultMultiPhaseSolverOptions(const solvers::Solver& solver) {

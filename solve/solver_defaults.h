@@ -17,6 +17,18 @@
 //    7529.7123 kg verified in 226 with 7) and Hermite-Simpson 100 per phase to 7529.7123 kg
 //    in 258 iterations (324 with 7, both verified; 7 takes SCOTCH there, which repeats since
 //    solvers/mumps_mutex.h).
+//  * quality_function_max_section_steps = 24 (Ipopt's default 8), banded KKT matrices only: the
+//    golden-section search of the adaptive barrier rule (mu_strategy adaptive,
+//    solvers/ipopt_solver.cc) for the centring parameter.  A finer search picks a better mu at
+//    each iteration: on the 20 long cycles of `reproduce leo-altitude` 937 iterations instead
+//    of 1838, 19 of them at the same J to 1e-6 (the 10.45-day 500 km solar-minimum cycle ends
+//    on a solution its mesh does not resolve and is solved again on the reproduction's finer
+//    mesh, where it verifies), and the serial reproduction in 40 s instead of 67 s; LEO LGR
+//    32 x 6 in 34 iterations instead of 70, Hermite-Simpson 160 in 36 instead of 58, LGL
+//    16 x 8 in 186 instead of 95 but at an optimum 9.3e-4 lower; the validation problems
+//    within 2 iterations and 1e-9 of their objectives.  Not for the other families: one LGL
+//    interval of 80 points took 38 iterations instead of 33, the four-phase launch 435
+//    instead of 324 (docs/performance.md).
 //  * mumps_mem_percent = 100 (Ipopt's default 1000): MUMPS allocates its working space for
 //    every factorisation; ten times the estimate made a 10-day LEO cycle (13,403 variables)
 //    cost 4.5 s of CPU against 2.5 s, in page faults, for the same 44 iterations.  MUMPS

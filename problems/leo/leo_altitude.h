@@ -34,8 +34,10 @@
 // Initial guess of a cycle: guess = circular (default) starts from T = D on the reference
 // orbit; guess = climb-coast from the orbit-averaged optimum, full thrust then a coast
 // (ClimbCoast below). Measured at 450 km, solar max, 1.03 days (Ipopt iterations, circular /
-// climb-coast): lgr 6 x 32 41 / 127, lgl 8 x 16 423 (stops at "acceptable", unverified) / 94,
-// hermite-simpson 160 intervals 93 / 130: LGL needs the climb-coast guess, LGR does not.
+// climb-coast, with the banded family's defaults of solve/solver_defaults.h): lgr 6 x 32
+// 35 / 61, lgl 8 x 16 97 (converged, unverified, J 2.4 % high) / 143 (stops at "acceptable";
+// 8 x 24 converges, verified), hermite-simpson 160 intervals 46 / 88: LGL needs the
+// climb-coast guess, LGR does not.
 //
 // Mesh: a cycle of tau days has about 15.3 tau revolutions (93.6 min at 450 km); the
 // solution oscillates once per revolution (eccentricity), so a collocation mesh needs a few
