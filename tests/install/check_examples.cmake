@@ -57,7 +57,7 @@ function(check_solve name tolerance)
   require("${name}: relative error ${relative} >= ${tolerance}" relative LESS ${tolerance})
   require("${name}: verification error ${state_error} >= 1e-6" state_error LESS 1e-6)
 endfunction()
-# Measured: lander 1.7e-7 (6 refinements to 332 intervals), chain 1.3e-14.
+# Measured: lander 1.1e-7 (6 refinements to 328 intervals), chain 1.3e-14.
 check_solve(lander 1e-6 --transcription hermite-simpson --nodes 20 --mesh-tol 1e-7)
 check_solve(hanging-chain 1e-9 --transcription lgl --nodes 8 --segments 10)
 
