@@ -3,7 +3,7 @@
 namespace ocplab {
 namespace {
 
-/// Ipopt's defaults of every family but the ordering (solve/solver_defaults.h).
+/// The defaults every family shares, with the family's ordering (solve/solver_defaults.h).
 std::vector<solvers::SolverOption> IpoptDefaults(const char* pivot_order) {
   return {{"mumps_pivot_order", pivot_order},
           {"mumps_mem_percent", "100"},
