@@ -4,8 +4,10 @@
 // revolution, LGL with 1 interval of 8 points per revolution from the climb-coast guess), then
 // its KKT matrix at the solution is factorised by MUMPS with the ordering Ipopt used.  Prints
 // a Markdown table: sizes, the median factorisation time, Ipopt's own time per iteration (its
-// time less the NLP's evaluations, over its iterations), the evaluations' time per iteration
-// and the ratio of Ipopt's time per iteration to one factorisation.
+// time less the NLP's evaluations, over its iterations), the evaluations' time per iteration,
+// the ratio of Ipopt's time per iteration to one factorisation, the factorisations Ipopt made
+// per iteration (SolverResult::kkt_factorisations: more than one where its inertia correction
+// perturbs the Hessian) and the ratio of its time per factorisation made to one factorisation.
 //
 //   leo_kkt_benchmark [repeats]     (benchmarks/leo_kkt.sh runs it; default 5 runs each)
 #include <algorithm>
@@ -56,8 +58,9 @@ int Run(int repeats) {
                                    {"lgl", 10.34, 8, 1.0, "climb-coast"}};
   std::cout << "| case | variables | constraints | KKT n | KKT nnz | factor entries | "
                "analysis s | factorisation s | Ipopt iterations | Ipopt s/iteration | "
-               "evaluation s/iteration | Ipopt / factorisation |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "evaluation s/iteration | Ipopt / factorisation | factorisations / iteration | "
+               "Ipopt / factorisation made |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const ProblemRegistry& registry = papers::PaperProblems();
   for (const Case& c : cases) {
     const std::vector<std::string> assignments = {
@@ -92,16 +95,19 @@ int Run(int repeats) {
       last = std::move(outcome);
     }
     const double ipopt = Median(per_iteration), factor = Median(factorisation);
+    const solvers::SolverResult& solved = last.solver_result();
+    const double made_per_iteration =
+        static_cast<double>(solved.kkt_factorisations.value_or(0)) / std::max(1, solved.iterations);
     char line[512];
     std::snprintf(line, sizeof line,
                   "| %s %d x %d, %.2f d | %d | %d | %d | %d | %lld | %.4f | %.5f | %d (%s) | "
-                  "%.5f | %.5f | %.2f |\n",
+                  "%.5f | %.5f | %.2f | %.2f | %.2f |\n",
                   c.transcription.c_str(), options.segments, c.nodes, c.period_days,
                   last.nlp().num_variables(), last.nlp().num_constraints(), kkt.dimension,
                   kkt.matrix_nonzeros, kkt.factor_entries, kkt.analysis_seconds, factor,
-                  last.solver_result().iterations,
-                  std::string(solvers::ToString(last.status())).c_str(), ipopt,
-                  Median(evaluation_per_iteration), ipopt / factor);
+                  solved.iterations, std::string(solvers::ToString(last.status())).c_str(), ipopt,
+                  Median(evaluation_per_iteration), ipopt / factor, made_per_iteration,
+                  ipopt / (made_per_iteration * factor));
     std::cout << line << std::flush;
   }
   return 0;

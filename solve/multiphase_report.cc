@@ -51,6 +51,7 @@ nlohmann::json ToJson(const MultiPhaseSolveResult& outcome) {
   json["reference"] =
       report::ReferenceJson(problem.reference, outcome.objective(), outcome.objective_minimised());
   json["iterations"] = outcome.total_iterations();
+  json["kkt_factorisations"] = report::CountJson(result.kkt_factorisations);
   json["solver_options"] = report::SolverOptionsJson(outcome.solver_options().specific);
   json["warm_start"] = report::WarmStartJson(outcome.warm_start_result());
   json["time_s"] = report::TimesJson(outcome.times().transcription, outcome.times().warm_start,

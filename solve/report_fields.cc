@@ -24,6 +24,10 @@ nlohmann::json ReferenceJson(const std::optional<Reference>& reference, double o
           {"relative_error", Number(error / std::max(1e-300, std::abs(reference->objective)))}};
 }
 
+nlohmann::json CountJson(const std::optional<int>& count) {
+  return count ? nlohmann::json(*count) : nlohmann::json(nullptr);
+}
+
 nlohmann::json SolverOptionsJson(const std::vector<solvers::SolverOption>& options) {
   nlohmann::json json = nlohmann::json::object();
   for (const auto& option : options) json[option.name] = option.value;

@@ -29,6 +29,9 @@ nlohmann::json Number(double value);
 nlohmann::json ReferenceJson(const std::optional<Reference>& reference, double objective,
                              bool minimised);
 
+/// `count`, or null where the solver does not report it (SolverResult::kkt_factorisations).
+nlohmann::json CountJson(const std::optional<int>& count);
+
 /// {name: value} of the solver's own options (a later entry wins, as in the solver).
 nlohmann::json SolverOptionsJson(const std::vector<solvers::SolverOption>& options);
 

@@ -42,6 +42,7 @@ nlohmann::json ToJson(const SolveResult& outcome) {
       report::ReferenceJson(setup.reference, result.objective, outcome.objective_minimised());
   json["solver_options"] = report::SolverOptionsJson(outcome.solver_options().specific);
   json["iterations"] = outcome.total_iterations();
+  json["kkt_factorisations"] = report::CountJson(result.kkt_factorisations);
   json["warm_start"] = report::WarmStartJson(outcome.warm_start_result());
   json["time_s"] = report::TimesJson(outcome.times().transcription, outcome.times().warm_start,
                                      result.times, outcome.times().verification);

@@ -1,6 +1,7 @@
 #include "ocplab/solvers/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpJournalist.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <dlfcn.h>
@@ -9,7 +10,9 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -61,6 +64,30 @@ std::string_view StatusName(Ipopt::ApplicationReturnStatus status) {
   }
   return "unknown status";
 }
+
+/// Counts the factorisations of Ipopt's primal-dual systems: after each one solved (the
+/// restoration phase's too) Ipopt reports how many trial factorisations its inertia correction
+/// made, on the linear algebra journal category at J_DETAILED.  The journal listens to that
+/// category alone and formats nothing, so no iterate changes.
+class FactorisationCounter final : public Ipopt::Journal {
+ public:
+  FactorisationCounter() : Ipopt::Journal("ocplab-factorisations", Ipopt::J_NONE) {
+    SetPrintLevel(Ipopt::J_LINEAR_ALGEBRA, Ipopt::J_DETAILED);
+  }
+  int count() const { return count_; }
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char*) override {}
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format,
+                  va_list arguments) override {
+    if (std::strcmp(format, kTrialFactorisations) == 0) count_ += va_arg(arguments, int);
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  static constexpr char kTrialFactorisations[] = "Number of trial factorizations performed: %d\n";
+  int count_ = 0;
+};
 
 // ---- Ipopt's own options (--solver-option) ---------------------------------------------------
 
@@ -417,6 +444,8 @@ SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
   // Ipopt's log goes to stderr (stdout carries the results), at print_level.
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   app->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
+  const Ipopt::SmartPtr<FactorisationCounter> factorisations = new FactorisationCounter();
+  app->Jnlst()->AddJournal(Ipopt::GetRawPtr(factorisations));
   Ipopt::OptionsList& ipopt_options = *app->Options();
   const bool options_accepted =
       ipopt_options.SetNumericValue("tol", options.tolerance) &&
@@ -446,6 +475,7 @@ SolverResult IpoptSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
   result.message = "Ipopt: " + std::string(StatusName(status)) +
                    (adapter->timed_out() ? " at the wall-clock limit" : "");
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
+  result.kkt_factorisations = factorisations->count();
   result.times.setup = adapter->setup_seconds().value_or(SecondsSince(start));
   return result;
 }

@@ -23,12 +23,14 @@ namespace ocplab::solvers {
 /// any option of Ipopt's own registry (name, type, range or list of values checked against
 /// it), except those set from SolverOptions (tol, max_iter, max_cpu_time, print_level,
 /// hessian_approximation), the file and documentation output options and linear solvers
-/// other than MUMPS; ./ipopt.opt is never read.  Ipopt with MUMPS is not thread-safe, so solves from several
-/// threads are serialised.  An exception raised inside the NLP other than a failed
+/// other than MUMPS; ./ipopt.opt is never read.  Ipopt with MUMPS is not thread-safe, so solves
+/// from several threads are serialised.  An exception raised inside the NLP other than a failed
 /// evaluation (an InternalError) stops Ipopt and is rethrown once Ipopt has returned.
 /// times.setup runs from the start of the solve to Ipopt's first evaluation of the NLP (its
 /// own set-up before that: option parsing, structure, MUMPS allocation; MUMPS' symbolic
-/// factorisation comes later and counts as solver time).
+/// factorisation comes later and counts as solver time).  kkt_factorisations is the sum of
+/// the trial factorisations Ipopt reports for its search directions (restoration included;
+/// the factorisation of the initial least-squares multiplier estimate is not among them).
 class IpoptSolver final : public Solver {
  public:
   std::string_view name() const override { return "ipopt"; }

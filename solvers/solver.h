@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,6 +91,10 @@ struct SolverResult {
   double objective = std::numeric_limits<double>::quiet_NaN();
   double max_constraint_violation = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;
+  /// Numerical factorisations of the KKT matrix for the search directions, from a solver that
+  /// reports them (Ipopt, restoration phase included): one per iteration, more where the
+  /// inertia correction tries several Hessian perturbations.
+  std::optional<int> kkt_factorisations;
   EvaluationCounts evaluations;
   SolverTimes times;
 };

@@ -76,8 +76,9 @@ def _frame(rows, frame):
 class Result:
     """One solve: the fields of `ocplab solve --json` and the trajectory as NumPy arrays.
 
-    status, message, verdict, objective, reference, iterations, time (`time_s`), nlp,
-    verification, derived, parameters: Python values equal to the command line's JSON.
+    status, message, verdict, objective, reference, iterations, kkt_factorisations, time
+    (`time_s`), nlp, verification, derived, parameters: Python values equal to the command
+    line's JSON.
     t (n,), x (n, nx), u (n, nu): the transcription's nodes; costates (n, nx) when the
     method estimates them, else None.
     """

@@ -23,11 +23,11 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
                        "60", "--json"});
   REQUIRE(run.code == 0);
   const auto json = nlohmann::json::parse(run.out);
-  for (const char* field : {"problem", "transcription", "solver", "nodes", "status", "verdict",
-                            "objective", "reference", "iterations", "time_s", "nlp",
-                            "max_constraint_violation_scaled",
-                            "max_constraint_violation_problem_units", "verification",
-                            "parameters", "derived"}) {
+  for (const char* field :
+       {"problem", "transcription", "solver", "nodes", "status", "verdict", "objective",
+        "reference", "iterations", "kkt_factorisations", "time_s", "nlp",
+        "max_constraint_violation_scaled", "max_constraint_violation_problem_units", "verification",
+        "parameters", "derived"}) {
     INFO(field);
     CHECK(json.contains(field));
   }
@@ -38,6 +38,9 @@ TEST_CASE("cli: solve --json prints one object with the documented fields") {
   // within 1e-5 (the boundary-arc junctions limit it to about order 2 here).
   CHECK(json["objective"].get<double>() == Approx(4.0).epsilon(1e-5));
   CHECK(json["reference"]["objective"].get<double>() == 4.0);
+  // A convex quadratic programme (linear dynamics and defects, a cost quadratic in u, a bound
+  // on x): the KKT matrix has the inertia Ipopt requires at every first trial.
+  CHECK(json["kkt_factorisations"] == json["iterations"]);
   CHECK(json["parameters"]["l"].get<double>() == Approx(1.0 / 9.0));
   for (const char* phase : {"total", "setup", "evaluation", "solver"}) {
     CHECK(json["time_s"][phase].get<double>() >= 0.0);

@@ -77,6 +77,45 @@ class SquareSystem final : public Nlp {
   }
 };
 
+/// min -5 sum x_i^2 on [-1, 1]^n from x_i = 1/2: a concave objective, whose Lagrangian Hessian
+/// -10 sigma I is negative definite, so that Ipopt's inertia correction must perturb it while
+/// the barrier term's curvature is smaller (at the start z_i / s_i = 1/1.5 + 1/0.5 = 8/3 with
+/// Ipopt's bound multipliers 1); the minimum is at a vertex, f* = -5 n.
+class Concave final : public Nlp {
+ public:
+  explicit Concave(int n) {
+    variable_lower_ = Eigen::VectorXd::Constant(n, -1.0);
+    variable_upper_ = Eigen::VectorXd::Constant(n, 1.0);
+    initial_point_ = Eigen::VectorXd::Constant(n, 0.5);
+    for (int i = 0; i < n; ++i) {
+      hessian_pattern_.rows.push_back(i);
+      hessian_pattern_.cols.push_back(i);
+    }
+  }
+
+ protected:
+  bool DoObjective(std::span<const double> x, NlpWorkspace&, double& f) const override {
+    f = 0.0;
+    for (const double xi : x) f -= 5.0 * xi * xi;
+    return true;
+  }
+  bool DoGradient(std::span<const double> x, NlpWorkspace&, std::span<double> g) const override {
+    for (std::size_t i = 0; i < x.size(); ++i) g[i] = -10.0 * x[i];
+    return true;
+  }
+  bool DoConstraints(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
+    return true;
+  }
+  bool DoJacobianValues(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
+    return true;
+  }
+  bool DoHessianValues(std::span<const double>, double sigma, std::span<const double>,
+                       NlpWorkspace&, std::span<double> values) const override {
+    for (double& value : values) value = -10.0 * sigma;
+    return true;
+  }
+};
+
 /// Gradient of the HS71 Lagrangian sigma f + lambda^T c at x.
 Eigen::Vector4d LagrangianGradient(const Nlp& nlp, NlpWorkspace& work, const Eigen::Vector4d& x,
                                    double sigma, const Eigen::Vector2d& lambda) {
@@ -152,6 +191,24 @@ TEST_CASE("ipopt_solver: HS71 reaches the published optimum") {
   CHECK(result.times.evaluation > 0.0);
   CHECK(result.times.solver >= 0.0);
   CHECK(result.times.total >= result.times.evaluation + result.times.setup);
+}
+
+TEST_CASE("ipopt_solver: KKT factorisations, one per iteration unless the Hessian is indefinite") {
+  // SquareSystem's Lagrangian Hessian 2 I is positive definite and its Jacobian has full row
+  // rank, so the KKT matrix has the inertia Ipopt requires at the first trial: one
+  // factorisation per search direction.
+  const SolverResult convex = IpoptSolver().Solve(SquareSystem(), SolverOptions{});
+  REQUIRE(convex.status == SolverStatus::kConverged);
+  REQUIRE(convex.iterations > 0);
+  CHECK(convex.kkt_factorisations == convex.iterations);
+
+  // On Concave the first trial fails wherever -10 plus the barrier's curvature is negative,
+  // and each failure costs a factorisation more.
+  const SolverResult concave = IpoptSolver().Solve(Concave(3), SolverOptions{});
+  REQUIRE(concave.status == SolverStatus::kConverged);
+  CHECK(concave.objective == Approx(-15.0).margin(1e-6));
+  REQUIRE(concave.kkt_factorisations.has_value());
+  CHECK(*concave.kkt_factorisations > concave.iterations);
 }
 
 TEST_CASE("ipopt_solver: limited-memory Hessian also reaches the HS71 optimum") {
