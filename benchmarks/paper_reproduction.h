@@ -48,6 +48,9 @@ struct RowCause {
   std::string evidence;  ///< e.g. "Table 5 gives 12.9 kg at 5 days, Table 7 22.9 at 10".
 };
 
+/// No value: the paper prints none, or it was not measured (the reports write it as null).
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
 /// One published value beside ours.
 struct ReproductionRow {
   std::string table;       ///< The paper's table or figure, e.g. "4" or "scenario-2".
@@ -56,7 +59,7 @@ struct ReproductionRow {
   double paper = 0.0;
   double ours = 0.0;
   double rel_diff = 0.0;  ///< (ours - paper) / paper; see RelativeDifference.
-  double verification_error = std::numeric_limits<double>::quiet_NaN();
+  double verification_error = kNoValue;
   std::string note;
   RowKind kind = RowKind::kResult;
   /// Set: the row's difference from the paper is explained by this evidence.

@@ -22,8 +22,6 @@
 namespace ocplab {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
-/// A value that was not measured (the JSON reports write it as null).
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Sizes of a phase's vectors.
 struct Dimensions {

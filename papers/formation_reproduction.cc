@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "ocplab/benchmarks/gnuplot.h"
+#include "ocplab/benchmarks/paper_reproduction.h"
 #include "ocplab/core/error.h"
-#include "ocplab/core/phase_setup.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/orbital_elements.h"
@@ -25,6 +25,8 @@
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::papers {
+
+using bench::kNoValue;
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -200,8 +202,8 @@ double RelativeEnergyMismatch(const formation::ScenarioOneImpulse& impulse) {
 }
 
 struct QuarticCheck {
-  double derived_root_rel_diff = kNaN, printed_root_rel_diff = kNaN;
-  double derived_energy_mismatch = kNaN, printed_energy_mismatch = kNaN;
+  double derived_root_rel_diff = kNoValue, printed_root_rel_diff = kNoValue;
+  double derived_energy_mismatch = kNoValue, printed_energy_mismatch = kNoValue;
 };
 
 // Relative |eps_d^+ - eps_c^+| / |eps_c^+| after the impulses of multiplier lambda.
@@ -387,7 +389,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
   const double ydot_chief_rate_ms = 1e3 * chief_rate_setup.along_track_rate_km_s;
   reproduction.rows.push_back(
       {"eq-21", {{"scenario", 1}, {"n", "mean motion"}}, "ydot0_m_s", kPaperAlongTrackRateMS,
-       ydot_ms, bench::RelativeDifference(ydot_ms, kPaperAlongTrackRateMS), kNaN,
+       ydot_ms, bench::RelativeDifference(ydot_ms, kPaperAlongTrackRateMS), kNoValue,
        "Table 2 hardly changes with the other reading (details: with_chief_angular_rate)"});
   reproduction.rows.back().cause = bench::RowCause{
       bench::CauseKind::kPaperInconsistency,
@@ -396,7 +398,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
       "angular rate thetadot_c at f = 30 deg (the alternative row)"};
   reproduction.rows.push_back(
       {"eq-21", {{"scenario", 1}, {"n", "thetadot_c"}}, "ydot0_m_s", kPaperAlongTrackRateMS,
-       ydot_chief_rate_ms, bench::RelativeDifference(ydot_chief_rate_ms, kPaperAlongTrackRateMS), kNaN,
+       ydot_chief_rate_ms, bench::RelativeDifference(ydot_chief_rate_ms, kPaperAlongTrackRateMS), kNoValue,
        "xdot0 = 0.0002 thetadot_c a: the printed value to its four digits"});
   reproduction.rows.back().kind = bench::RowKind::kAlternative;
 
@@ -413,12 +415,12 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
     nlohmann::json case_of = case_two;
     case_of["impulse"] = static_cast<int>(k + 1);
     const double a_diff = impulse.deputy_a_after_km - impulse.chief_a_after_km;
-    reproduction.rows.push_back({"scenario-2", case_of, "dm_c_g", kNaN, 1e3 * impulse.chief_fuel_kg,
-                                 kNaN, kNaN, "Fig. 7 shows the fuel, no value printed"});
-    reproduction.rows.push_back({"scenario-2", case_of, "dm_d_g", kNaN, 1e3 * impulse.deputy_fuel_kg,
-                                 kNaN, kNaN, "Fig. 7: the chief spends less than the deputy"});
+    reproduction.rows.push_back({"scenario-2", case_of, "dm_c_g", kNoValue, 1e3 * impulse.chief_fuel_kg,
+                                 kNoValue, kNoValue, "Fig. 7 shows the fuel, no value printed"});
+    reproduction.rows.push_back({"scenario-2", case_of, "dm_d_g", kNoValue, 1e3 * impulse.deputy_fuel_kg,
+                                 kNoValue, kNoValue, "Fig. 7: the chief spends less than the deputy"});
     reproduction.rows.push_back({"scenario-2", case_of, "a_d_minus_a_c_after_km", 0.0, a_diff,
-                                 bench::RelativeDifference(a_diff, 0.0), kNaN,
+                                 bench::RelativeDifference(a_diff, 0.0), kNoValue,
                                  "Fig. 5: equal semi-major axes right after each impulse"});
     impulses_two.push_back({{"t_s", impulse.t_s},
                             {"alpha", impulse.alpha},
@@ -435,12 +437,12 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
   const double drift_m = 1e3 * (last.relative_km.y() - last.relative_drag_free_km.y());
   const double drift_uncontrolled_m =
       1e3 * (last.relative_uncontrolled_km.y() - last.relative_drag_free_km.y());
-  reproduction.rows.push_back({"scenario-2", case_two, "y_drift_end_controlled_m", kNaN, drift_m,
-                               kNaN, kNaN,
+  reproduction.rows.push_back({"scenario-2", case_two, "y_drift_end_controlled_m", kNoValue, drift_m,
+                               kNoValue, kNoValue,
                                "Fig. 6, no value printed; drift = y - y of the drag-free "
                                "relative orbit at the end (160000 s)"});
-  reproduction.rows.push_back({"scenario-2", case_two, "y_drift_end_uncontrolled_m", kNaN,
-                               drift_uncontrolled_m, kNaN, kNaN,
+  reproduction.rows.push_back({"scenario-2", case_two, "y_drift_end_uncontrolled_m", kNoValue,
+                               drift_uncontrolled_m, kNoValue, kNoValue,
                                "Fig. 6: drift without control, larger; no value printed"});
 
   // The fuel-balancing rule from unequal fuel (chief 40 % of the total: the paper's weights).

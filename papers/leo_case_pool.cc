@@ -13,6 +13,8 @@
 #include "ocplab/papers/leo_case_json.h"
 
 namespace ocplab::papers {
+
+using bench::kNoValue;
 namespace {
 
 namespace fs = std::filesystem;
@@ -44,8 +46,8 @@ LeoCaseResult LostResult(const LeoTask& task, const std::string& reason) {
   result.problem = task.problem;
   result.transcription = task.method.transcription;
   result.status = "worker_lost";
-  result.seconds = result.solver_seconds = result.evaluation_seconds = kNaN;
-  result.verification = {kNaN, kNaN, kNaN, kNaN, kNaN, false, reason};
+  result.seconds = result.solver_seconds = result.evaluation_seconds = kNoValue;
+  result.verification = {kNoValue, kNoValue, kNoValue, kNoValue, kNoValue, false, reason};
   return result;
 }
 

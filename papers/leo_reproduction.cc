@@ -14,7 +14,6 @@
 
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
-#include "ocplab/core/phase_setup.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/papers/leo_case_pool.h"
 #include "ocplab/papers/paper_problems.h"
@@ -24,6 +23,8 @@
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::papers {
+
+using bench::kNoValue;
 namespace {
 
 std::vector<std::string> Assignments(const LeoCase& c) {
@@ -112,10 +113,10 @@ std::vector<PaperValue> PaperValues() {
                             {425, 41.175, 68.624, 20.048, 33.413, 12.743, 21.238},
                             {450, 29.345, 48.908, 13.258, 22.097, 7.423, 12.372},
                             {450, 27.187, 45.312, 12.486, 20.810, 7.113, 11.854},
-                            {475, 19.537, 32.561, 8.301, 13.836, kNaN, kNaN},
-                            {475, 18.266, 30.443, 7.918, 13.196, kNaN, kNaN},
-                            {500, 12.343, 21.940, 5.270, 8.783, kNaN, kNaN},
-                            {500, 12.343, 20.571, 5.012, 8.353, kNaN, kNaN}};
+                            {475, 19.537, 32.561, 8.301, 13.836, kNoValue, kNoValue},
+                            {475, 18.266, 30.443, 7.918, 13.196, kNoValue, kNoValue},
+                            {500, 12.343, 21.940, 5.270, 8.783, kNoValue, kNoValue},
+                            {500, 12.343, 20.571, 5.012, 8.353, kNoValue, kNoValue}};
   const char* levels[3] = {"max", "mean", "min"};
   for (int i = 0; i < 10; ++i) {
     const double h = t7[i][0];
@@ -268,7 +269,7 @@ double LeoCaseResult::Value(const std::string& name) const {
   for (const auto& d : derived) {
     if (d.name == name) return d.value;
   }
-  return kNaN;
+  return kNoValue;
 }
 
 LeoCaseResult SolveLeoCase(const LeoCase& c, const std::string& problem, LeoMethod method,

@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "ocplab/benchmarks/gnuplot.h"
+#include "ocplab/benchmarks/paper_reproduction.h"
 #include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
-#include "ocplab/core/phase_setup.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/attitude/closed_loop.h"
@@ -25,6 +25,8 @@
 #include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::papers {
+
+using bench::kNoValue;
 namespace {
 
 constexpr const char* kNoNumber = "the paper prints no number (figure only)";
@@ -48,7 +50,7 @@ bench::ReproductionRow Row(const std::string& table, const nlohmann::json& case_
   row.quantity = quantity;
   row.paper = paper;
   row.ours = ours;
-  row.rel_diff = std::isfinite(paper) ? bench::RelativeDifference(ours, paper) : kNaN;
+  row.rel_diff = std::isfinite(paper) ? bench::RelativeDifference(ours, paper) : kNoValue;
   row.note = std::move(note);
   return row;
 }
@@ -81,9 +83,9 @@ struct RecoveryRun {
   std::string status;
   bool verified = false;
   std::string verdict;
-  double tf = kNaN;
-  double dv_efficiency = kNaN;  // during the recovery
-  double fuel_kg = kNaN;
+  double tf = kNoValue;
+  double dv_efficiency = kNoValue;  // during the recovery
+  double fuel_kg = kNoValue;
   VerificationReport verification;
   int iterations = 0;
   double seconds = 0.0;
@@ -292,22 +294,22 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
   for (const auto& run : runs) {
     const nlohmann::json c = {{"allocator", run.name}};
     const auto& r = run.result;
-    paper.rows.push_back(Row("fig3", c, "settling_time_s", kNaN, r.settling_time_s,
+    paper.rows.push_back(Row("fig3", c, "settling_time_s", kNoValue, r.settling_time_s,
                              std::string(kNoNumber) + "; 2 % band of the initial error" +
                                  (std::isfinite(r.settling_time_s)
                                       ? ""
                                       : "; not settled at the end of the run")));
-    paper.rows.push_back(Row("fig3", c, "steady_attitude_error_deg", kNaN, r.steady_error_deg,
+    paper.rows.push_back(Row("fig3", c, "steady_attitude_error_deg", kNoValue, r.steady_error_deg,
                              std::string(kNoNumber) + "; max over the last 25 %"));
-    paper.rows.push_back(Row("fig3", c, "dv_efficiency", kNaN, r.dv_efficiency,
+    paper.rows.push_back(Row("fig3", c, "dv_efficiency", kNoValue, r.dv_efficiency,
                              "not in the paper: axial impulse / all-on impulse"));
-    paper.rows.push_back(Row("fig3", c, "fuel_kg", kNaN, r.fuel_kg,
+    paper.rows.push_back(Row("fig3", c, "fuel_kg", kNoValue, r.fuel_kg,
                              "not in the paper: Isp 220 s assumed, over the run"));
     int modulated = 0;
     for (int i = 0; i < 4; ++i) {
       modulated += r.off_duty_percent(i) > 1e-9;
       fig4_rows.push_back(Row("fig4", {{"allocator", run.name}, {"thruster", i + 1}},
-                              "off_duty_percent", kNaN, r.off_duty_percent(i), kNoNumber));
+                              "off_duty_percent", kNoValue, r.off_duty_percent(i), kNoNumber));
     }
     fig4_rows.push_back(Row("fig4", c, "modulated_thrusters", 3.0, modulated,
                             modulated == 3 ? "" : "paper: three modulated, one always on"));
@@ -334,7 +336,7 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
     for (auto [quantity, value] : {std::pair{"recovery_time_s", rec.tf},
                                    std::pair{"dv_efficiency", rec.dv_efficiency},
                                    std::pair{"fuel_kg", rec.fuel_kg}}) {
-      bench::ReproductionRow row = Row("recovery", c, quantity, kNaN, value,
+      bench::ReproductionRow row = Row("recovery", c, quantity, kNoValue, value,
                                        beyond + (std::string(quantity) == "recovery_time_s"
                                                      ? "; " + rec.status + ", " + rec.mesh
                                                      : ""));
@@ -345,7 +347,7 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
   }
   for (const auto& run : runs) {
     paper.rows.push_back(Row("recovery", {{"method", "feedback"}, {"allocator", run.name}},
-                             "recovery_time_s", kNaN, run.result.settling_time_s,
+                             "recovery_time_s", kNoValue, run.result.settling_time_s,
                              std::string("feedback law: settling time into the 2 % band") +
                                  (std::isfinite(run.result.settling_time_s)
                                       ? ""
