@@ -307,3 +307,5 @@ class AutoDiffProblem final : public Problem {
 };
 
 }  // namespace ocplab
+
+#undef OCPLAB_INLINE_WHOLE_PASS  // a spelling of this header, not of the files that include it

@@ -18,6 +18,7 @@
 #include "ocplab/problems/validation/goddard.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solve/solve.h"
+#include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
@@ -118,15 +119,15 @@ TEST_CASE("multiphase_solve: a one-phase multi-phase problem is the single-phase
   MultiPhaseProblem one;
   one.AddPhase("only", problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters())));
   const auto problem = std::make_shared<MultiPhaseProblem>(std::move(one));
-  // The same Ipopt options for both: the families' defaults differ (solve/solver_defaults.h).
-  const std::vector<solvers::SolverOption> same = {{"mumps_pivot_order", "0"},
-                                                   {"quality_function_max_section_steps", "24"}};
-  MultiPhaseSolveOptions multi_options = Options("hermite-simpson", 40);
-  multi_options.solve.solver_options.specific = same;
-  const MultiPhaseSolveResult multi = SolveMultiPhase(problem, multi_options);
   SolveOptions options;
   options.nodes = 40;
-  options.solver_options.specific = same;
+  // The same Ipopt options for both, the single-phase family's: the families' defaults differ
+  // (solve/solver_defaults.h).
+  options.solver_options.specific =
+      DefaultSolverOptions(*options.transcription, options.InitialMesh(), *options.solver);
+  MultiPhaseSolveOptions multi_options = Options("hermite-simpson", 40);
+  multi_options.solve.solver_options.specific = options.solver_options.specific;
+  const MultiPhaseSolveResult multi = SolveMultiPhase(problem, multi_options);
   const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").Make(), options);
   CHECK(multi.nlp().num_variables() == single.nlp().num_variables());
   CHECK(multi.nlp().num_constraints() == single.nlp().num_constraints());
