@@ -13,12 +13,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "ocplab/core/error.h"
+#include "ocplab/core/number_text.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/problems/leo/leo_altitude.h"
 #include "ocplab/solve/solve.h"
@@ -116,11 +116,14 @@ int Run(int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
-  if (repeats < 1 || repeats > 100) {
-    std::cerr << "error: repeats: invalid value '" << (argc > 1 ? argv[1] : "")
-              << "' (allowed: an integer in [1, 100])\n";
+  long long repeats = 5;
+  try {
+    if (argc > 1) {
+      repeats = ocplab::ParseInteger("repeats", argv[1], 1, 100, "an integer in [1, 100]");
+    }
+  } catch (const ocplab::InvalidInput& error) {
+    std::cerr << "error: " << error.what() << "\n";
     return 2;
   }
-  return Run(repeats);
+  return Run(static_cast<int>(repeats));
 }
