@@ -1,7 +1,7 @@
 # ocplab::cli: the command line (RunCli), a client of the library like any other; the
 # `ocplab` program adds the papers' problems and reproductions to it.
 ocplab_library(cli
-  SOURCES arguments.cc cli.cc interrupt_guard.cc jobs_option.cc multiphase_command.cc option_values.cc progress.cc
+  SOURCES arguments.cc cli.cc interrupt_guard.cc flag_names.cc jobs_option.cc mesh_options.cc option_values.cc progress.cc
           reproduce_command.cc solve_command.cc sweep_command.cc time_limit.cc
           validate_command.cc
   PUBLIC ocplab::bench ocplab::problems Threads::Threads)

@@ -9,8 +9,8 @@
 
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
+#include "ocplab/app/flag_names.h"
 #include "ocplab/app/jobs_option.h"
-#include "ocplab/app/multiphase_command.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/reproduce_command.h"
 #include "ocplab/app/solve_command.h"
@@ -44,8 +44,9 @@ CommandSpec BenchCommandSpec() {
            {"--solver", "S1,S2", "the same as --solvers", false, ""},
            {"--nodes", "N1,N2",
             "mesh sizes, each an integer in [1, " +
-                std::to_string(transcriptions::kMaxMeshIntervals) + "] (" + NodeRangesText() +
-                "; a size a transcription does not accept is a refused cell)",
+                std::to_string(transcriptions::kMaxMeshIntervals) +
+                "]: the intervals of a local method, the points per interval of lgl and lgr "
+                "(a size a transcription does not accept is a refused cell)",
             false, "100,1000"},
            {"--segments", "K", "intervals of lgl and lgr", false, "1"},
            {"--repeat", "N", "timed runs per cell, " + kRepeatRange.Text(), false, "7"},
@@ -71,6 +72,23 @@ CommandSpec BenchCommandSpec() {
            {"--worker", "ID", "internal: serve the cells of a parallel matrix", false, ""}}};
 }
 
+/// One line per phase of a multi-phase entry (built with its default parameters): name,
+/// sizes, the linkages into it and their jumps.
+void PrintPhases(const ProblemEntry& entry, std::ostream& out) {
+  const std::shared_ptr<const MultiPhaseProblem> problem = entry.Make();
+  for (int k = 0; k < problem->num_phases(); ++k) {
+    const Dimensions& d = problem->phase(k).dimensions();
+    out << "      phase " << k << " " << problem->phase_name(k) << ": " << d.states << " states, "
+        << d.controls << " controls";
+    for (const LinkageRecord& linkage : problem->linkages()) {
+      if (linkage.to != k) continue;
+      out << ", from " << (linkage.from >= 0 ? problem->phase_name(linkage.from) : "a given state");
+      for (int j : linkage.jumps) out << " with jump " << problem->jumps()[j].jump.name;
+    }
+    out << "\n";
+  }
+}
+
 void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
   out << "problems:\n";
   for (const auto& entry : catalogue.problems.entries()) {
@@ -84,12 +102,13 @@ void PrintList(const CliCatalogue& catalogue, std::ostream& out) {
   }
   out << "transcriptions:\n";
   for (const auto& transcription : transcriptions::AllTranscriptions()) {
-    out << "  " << transcription->name() << "  -  " << transcription->description() << "  (--nodes "
-        << transcription->min_nodes() << " to " << transcription->max_nodes()
-        << (transcription->minimum_degree() > 0
-                ? " per interval, --segments 1 to " + std::to_string(transcription->max_segments())
-                : std::string(" intervals"))
-        << ")\n";
+    out << "  " << transcription->name() << "  -  " << transcription->description()
+        << "  (--intervals 1 to " << transcriptions::kMaxMeshIntervals;
+    if (transcription->pseudospectral()) {
+      out << ", --points " << transcription->minimum_degree() << " to "
+          << transcription->maximum_degree() << " per interval";
+    }
+    out << ")\n";
   }
   out << "solvers:\n";
   for (const auto& name : solvers::SolverNames()) out << "  " << name << "\n";
@@ -277,7 +296,7 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
         }
       }
     } catch (const InvalidInput& e) {
-      err << "error: " << e.what() << "\n";
+      err << "error: " << CommandLineMessage(e) << "\n";
       return kExitBadInput;
     } catch (const OutputError& e) {
       err << "error: " << EscapeControlCharacters(e.what()) << "\n";

@@ -2,7 +2,6 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/core/number_text.h"
-#include "ocplab/transcriptions/registry.h"
 
 namespace ocplab::cli {
 namespace {
@@ -89,45 +88,6 @@ std::vector<std::string> NameListOption(const ParsedArguments& arguments, const 
     if (name.empty()) throw InvalidInput(option, *text, "comma-separated names, none empty");
   }
   return names;
-}
-
-std::string NodeRangesText() {
-  std::string local, pseudospectral;
-  for (const auto& transcription : transcriptions::AllTranscriptions()) {
-    std::string& group = transcription->minimum_degree() > 0 ? pseudospectral : local;
-    group += (group.empty() ? "" : ", ") + std::string(transcription->name());
-    if (transcription->minimum_degree() > 0) {
-      group += " [" + std::to_string(transcription->min_nodes()) + ", " +
-               std::to_string(transcription->max_nodes()) + "]";
-    }
-  }
-  return "intervals of " + local + ": [1, " + std::to_string(transcriptions::kMaxMeshIntervals) +
-         "]; nodes per interval of " + pseudospectral;
-}
-
-int NodesOption(const ParsedArguments& arguments, const std::string& option, int fallback,
-                const transcriptions::Transcription& transcription) {
-  const std::optional<std::string> text = arguments.Value(option);
-  if (!text) return fallback;
-  const IntegerRange range{transcription.min_nodes(), transcription.max_nodes()};
-  const std::string meaning =
-      transcription.minimum_degree() > 0 ? "nodes per interval" : "intervals";
-  return static_cast<int>(
-      ParseInteger(option, *text, range.minimum, range.maximum,
-                   range.Text() + " (" + meaning + " of " + transcription.specification() + ")"));
-}
-
-int SegmentsOption(const ParsedArguments& arguments, int fallback,
-                   const transcriptions::Transcription& transcription) {
-  const std::optional<std::string> text = arguments.Value("--segments");
-  if (!text) return fallback;
-  const std::string allowed =
-      transcription.max_segments() == 1
-          ? "1 for " + transcription.specification() + " (its --nodes is the number of intervals)"
-          : IntegerRange{1, transcription.max_segments()}.Text() + " (intervals of " +
-                transcription.specification() + ")";
-  return static_cast<int>(
-      ParseInteger("--segments", *text, 1, transcription.max_segments(), allowed));
 }
 
 }  // namespace ocplab::cli

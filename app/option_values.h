@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "ocplab/app/arguments.h"
-#include "ocplab/transcriptions/transcription.h"
 
 namespace ocplab::cli {
 
@@ -51,16 +50,5 @@ std::vector<int> IntegerListOption(const ParsedArguments& arguments, const std::
 /// A comma-separated list of names ("ipopt,nlopt-slsqp"); `fallback` when not given.
 std::vector<std::string> NameListOption(const ParsedArguments& arguments, const std::string& option,
                                         const std::vector<std::string>& fallback);
-
-/// "intervals of trapezoidal, hermite-simpson, multiple-shooting: [1, 100000]; nodes per
-/// interval of lgl: [3, 1000], lgr: [1, 1000]": the --nodes every transcription accepts.
-std::string NodeRangesText();
-
-/// --nodes and --segments read for `transcription` within the ranges it accepts
-/// (Transcription::min_nodes, max_nodes, max_segments); throws InvalidInput naming the option.
-int NodesOption(const ParsedArguments& arguments, const std::string& option, int fallback,
-                const transcriptions::Transcription& transcription);
-int SegmentsOption(const ParsedArguments& arguments, int fallback,
-                   const transcriptions::Transcription& transcription);
 
 }  // namespace ocplab::cli

@@ -8,13 +8,12 @@
 #include <optional>
 
 #include "ocplab/app/exit_codes.h"
-#include "ocplab/app/multiphase_command.h"
+#include "ocplab/app/mesh_options.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/app/time_limit.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/seconds_since.h"
-#include "ocplab/solve/multiphase_report.h"
 #include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
@@ -28,9 +27,8 @@ const RealRange kVerifyToleranceRange{0.0, 1.0, true, true};
 
 /// What the watchdog writes when the command is still running at its limit.
 void WriteTimeLimitOutcome(const std::string& problem, const std::string& transcription,
-                           const std::string& solver, int nodes, int segments, double seconds,
-                           int iterations, double elapsed, bool json, std::ostream& out,
-                           std::ostream& err) {
+                           const std::string& solver, double seconds, int iterations,
+                           double elapsed, bool json, std::ostream& out, std::ostream& err) {
   const std::string message = "--max-seconds " + FormatNumber(seconds) +
                               " reached before the solve could stop (after " +
                               std::to_string(iterations) + " solver iterations)";
@@ -39,13 +37,11 @@ void WriteTimeLimitOutcome(const std::string& problem, const std::string& transc
         {"problem", problem},
         {"transcription", transcription},
         {"solver", solver},
-        {"nodes", nodes},
-        {"segments", segments},
         {"status", "time_limit"},
         {"message", message},
         {"verdict", {{"verified", false}, {"reason", message}, {"tolerance", nullptr}}},
         {"iterations", iterations},
-        {"time_s", {{"total", elapsed}}}};
+        {"time_s", {{"total", elapsed}, {"wall", elapsed}}}};
     out << object.dump(2) << "\n";
   } else {
     out << problem << " | " << transcription << " | " << solver
@@ -61,7 +57,7 @@ void WriteTimeLimitOutcome(const std::string& problem, const std::string& transc
 CommandSpec SolveCommandSpec() {
   std::string solvers;
   for (const auto& name : solvers::SolverNames()) solvers += (solvers.empty() ? "" : ", ") + name;
-  return {
+  CommandSpec spec{
       "solve",
       "transcribe and solve a problem, verify the solution and judge it",
       {{"problem", "problem name (see `ocplab list`)"}},
@@ -70,11 +66,6 @@ CommandSpec SolveCommandSpec() {
         "or one per phase separated by ',')",
         false,
         "hermite-simpson"},
-       {"--nodes", "N", NodeRangesText(), false, "100"},
-       {"--segments", "K",
-        "intervals of lgl and lgr: [1, " + std::to_string(transcriptions::kMaxMeshIntervals) +
-            "]; 1 for the local methods",
-        false, "1"},
        {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
        {"--tol", "X", "optimality tolerance, " + kToleranceRange.Text(), false, "1e-08"},
        {"--max-iter", "N", "iteration limit, " + kMaxIterRange.Text(), false, "3000"},
@@ -105,19 +96,14 @@ CommandSpec SolveCommandSpec() {
        {"--json", "", "print one JSON object instead of the summary", false, ""},
        {"--out", "DIR", "write trajectory.csv and solution.json in DIR", false, ""},
        {"--quiet", "", "no progress lines on stderr", false, ""}}};
+  const std::vector<OptionSpec> mesh = MeshSizeOptionSpecs();
+  spec.options.insert(spec.options.begin() + 1, mesh.begin(), mesh.end());
+  return spec;
 }
 
-SolveOptions ReadSolveOptions(const ParsedArguments& arguments) {
-  return ReadSolveOptions(arguments,
-                          arguments.Value("--transcription").value_or("hermite-simpson"));
-}
-
-SolveOptions ReadSolveOptions(const ParsedArguments& arguments, const std::string& method) {
+SolveOptions ReadSolveOptions(const ParsedArguments& arguments, int phases) {
   SolveOptions options;
-  options.transcription = transcriptions::MakeTranscription(method);
-  const transcriptions::Transcription& transcription = *options.transcription;
-  options.nodes = NodesOption(arguments, "--nodes", 100, transcription);
-  options.segments = SegmentsOption(arguments, 1, transcription);
+  ReadMethods(arguments, phases, options);
   const std::string solver_name = arguments.Value("--solver").value_or("ipopt");
   options.solver = solvers::MakeSolver(solver_name);
   solvers::SolverOptions& solver = options.solver_options;
@@ -151,25 +137,13 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
                     std::ostream& out, std::ostream& err, const CommandContext& context) {
   const ProblemEntry& entry = registry.Find(arguments.positionals().front());
   const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
-  // A multi-phase problem takes one method, or one per phase (the first sets the mesh checks).
-  const std::vector<std::string> methods =
-      entry.multiphase() ? PhaseMethods(specification) : std::vector<std::string>{specification};
-  SolveOptions options = ReadSolveOptions(arguments, methods.front());
+  std::shared_ptr<const MultiPhaseProblem> problem = entry.Make(arguments.Values("--set"));
+  SolveOptions options = ReadSolveOptions(arguments, problem->num_phases());
   solvers::SolverOptions& solver = options.solver_options;
   const std::string solver_name = arguments.Value("--solver").value_or("ipopt");
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
-
-  std::shared_ptr<const Problem> problem;
-  std::shared_ptr<const MultiPhaseProblem> phases;
-  MultiPhaseSolveOptions multiphase;
-  if (entry.multiphase()) {
-    phases = entry.MakeMultiPhase(arguments.Values("--set"));
-    multiphase = MultiPhaseOptions(*phases, methods, options);  // every remaining check
-  } else {
-    problem = entry.Make(arguments.Values("--set"));
-    CheckNlpFits(*problem, options);  // every remaining check, before any allocation
-  }
+  options.Validate(*problem);  // every remaining check, before any allocation
   if (out_directory) PrepareOutputDirectory("--out", *out_directory);
 
   // Every solve of the command shares the limit; the watchdog covers what cannot stop.
@@ -188,28 +162,20 @@ int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   if (context.owns_process) {
     watchdog.emplace(WatchdogDeadline(context.start, seconds), [&, iterations] {
       const double elapsed = SecondsSince(context.start);
-      WriteTimeLimitOutcome(entry.name, specification, solver_name, options.nodes, options.segments,
-                            seconds, iterations->load(), elapsed, json, out, err);
+      WriteTimeLimitOutcome(entry.name, specification, solver_name, seconds, iterations->load(),
+                            elapsed, json, out, err);
       std::_Exit(kExitSolverFailure);
     });
   }
-  // The outputs of either kind of solve.
-  const auto finish = [&](const auto& outcome) {
-    if (watchdog) watchdog->Disarm();
-    if (out_directory) WriteOutputs(outcome, *out_directory);
-    if (json) {
-      out << ToJson(outcome).dump(2) << "\n";
-    } else {
-      PrintSummary(outcome, out);
-    }
-    return ExitCodeOf(outcome.verdict());
-  };
-  if (phases) {
-    multiphase.solve.deadline = options.deadline;
-    multiphase.solve.solver_options = solver;
-    return finish(SolveMultiPhase(std::move(phases), multiphase));
+  const SolveResult outcome = Solve(std::move(problem), options);
+  if (watchdog) watchdog->Disarm();
+  if (out_directory) WriteOutputs(outcome, *out_directory);
+  if (json) {
+    out << ToJson(outcome).dump(2) << "\n";
+  } else {
+    PrintSummary(outcome, out);
   }
-  return finish(Solve(std::move(problem), options));
+  return ExitCodeOf(outcome.verdict());
 }
 
 }  // namespace ocplab::cli

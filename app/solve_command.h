@@ -16,13 +16,11 @@ namespace ocplab::cli {
 /// The grammar and help of `solve` over the problems of `registry`.
 CommandSpec SolveCommandSpec();
 
-/// The solve options that `solve`'s arguments give (transcription, mesh, solver and its
-/// options, refinement, verdict), read in the command's order; throws InvalidInput naming the
-/// first option that cannot be used.  The Python module reads its keywords through it.
-SolveOptions ReadSolveOptions(const ParsedArguments& arguments);
-
-/// The same with `method` as the transcription (a multi-phase problem's first phase method).
-SolveOptions ReadSolveOptions(const ParsedArguments& arguments, const std::string& method);
+/// The solve options that `solve`'s arguments give for a problem of `phases` phases
+/// (transcription and mesh, app/mesh_options.h; solver and its options, refinement, verdict),
+/// read in the command's order; throws InvalidInput naming the first option that cannot be
+/// used.
+SolveOptions ReadSolveOptions(const ParsedArguments& arguments, int phases = 1);
 
 /// Runs `solve`; returns the exit code (app/exit_codes.h); throws InvalidInput for bad input.
 int RunSolveCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,

@@ -9,11 +9,10 @@
 #include <sstream>
 
 #include "ocplab/app/exit_codes.h"
-#include "ocplab/app/multiphase_command.h"
+#include "ocplab/app/mesh_options.h"
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/core/error.h"
-#include "ocplab/solve/multiphase_report.h"
 #include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
@@ -37,41 +36,37 @@ std::string Cell(double value, bool scientific, int digits) {
 CommandSpec ValidateCommandSpec() {
   std::string solvers;
   for (const auto& name : solvers::SolverNames()) solvers += (solvers.empty() ? "" : ", ") + name;
-  return {"validate",
-          "solve every problem with a known optimum, beside it, with the verdict",
-          {},
-          {{"--problems", "A,B",
-            "only these problems with a reference (default: every one, multi-phase problems "
-            "with the method and mesh size in every phase)",
-            false, "all"},
-           {"--transcription", "NAME", "transcription", false, "hermite-simpson"},
-           {"--nodes", "N", NodeRangesText(), false, "100"},
-           {"--segments", "K", "intervals of lgl and lgr", false, "1"},
-           {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
-           {"--json", "", "print one JSON object instead of the table", false, ""},
-           {"--out", "DIR", "write each solution and the table in DIR", false, ""},
-           {"--quiet", "", "no progress lines on stderr", false, ""}}};
+  CommandSpec spec{"validate",
+                   "solve every problem with a known optimum, beside it, with the verdict",
+                   {},
+                   {{"--problems", "A,B",
+                     "only these problems with a reference (default: every one, multi-phase "
+                     "problems with the method and mesh size in every phase)",
+                     false, "all"},
+                    {"--transcription", "NAME", "transcription", false, "hermite-simpson"},
+                    {"--solver", "NAME", "NLP solver: " + solvers, false, "ipopt"},
+                    {"--json", "", "print one JSON object instead of the table", false, ""},
+                    {"--out", "DIR", "write each solution and the table in DIR", false, ""},
+                    {"--quiet", "", "no progress lines on stderr", false, ""}}};
+  const std::vector<OptionSpec> mesh = MeshSizeOptionSpecs();
+  spec.options.insert(spec.options.begin() + 2, mesh.begin(), mesh.end());
+  return spec;
 }
 
 int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
                        std::ostream& out, std::ostream& err, const CommandContext& context) {
   SolveOptions options;
   const std::string specification = arguments.Value("--transcription").value_or("hermite-simpson");
-  options.transcription = transcriptions::MakeTranscription(specification);
-  options.nodes = NodesOption(arguments, "--nodes", 100, *options.transcription);
-  options.segments = SegmentsOption(arguments, 1, *options.transcription);
+  ReadMethods(arguments, 1, options);
   const std::string solver = arguments.Value("--solver").value_or("ipopt");
   options.solver = solvers::MakeSolver(solver);
   const bool json = arguments.Has("--json");
   const std::optional<std::string> out_directory = arguments.Value("--out");
-  options.Validate();
-  // Only the problems with a reference, each built with its defaults, checked before solving;
-  // a multi-phase problem with the method and mesh size in every phase.
+  // Only the problems with a reference, each built with its defaults and checked before
+  // solving; a multi-phase problem with the method and mesh size in every phase.
   struct Entry {
     std::string name;
-    std::shared_ptr<const Problem> problem;
-    std::shared_ptr<const MultiPhaseProblem> phases;
-    MultiPhaseSolveOptions multiphase;
+    std::shared_ptr<const MultiPhaseProblem> problem;
   };
   const std::vector<std::string> selected = NameListOption(arguments, "--problems", {});
   for (const std::string& name : selected) registry.Find(name);  // unknown names refused
@@ -80,23 +75,13 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
     if (!selected.empty() && std::find(selected.begin(), selected.end(), entry.name) == selected.end()) {
       continue;
     }
-    if (entry.multiphase()) {
-      std::shared_ptr<const MultiPhaseProblem> phases = entry.MakeMultiPhase();
-      if (!phases->reference && !selected.empty()) {
-        throw InvalidInput("--problems", entry.name, "problems with a reference");
-      }
-      if (!phases->reference) continue;
-      MultiPhaseSolveOptions multiphase = MultiPhaseOptions(*phases, {specification}, options);
-      problems.push_back({entry.name, nullptr, std::move(phases), std::move(multiphase)});
-      continue;
-    }
-    std::shared_ptr<const Problem> problem = entry.Make();
-    if (!problem->setup().reference && !selected.empty()) {
+    std::shared_ptr<const MultiPhaseProblem> problem = entry.Make();
+    if (!problem->reference && !selected.empty()) {
       throw InvalidInput("--problems", entry.name, "problems with a reference");
     }
-    if (!problem->setup().reference) continue;  // nothing to validate against
-    CheckNlpFits(*problem, options);
-    problems.push_back({entry.name, std::move(problem), nullptr, {}});
+    if (!problem->reference) continue;  // nothing to validate against
+    options.Validate(*problem);
+    problems.push_back({entry.name, std::move(problem)});
   }
   if (out_directory) PrepareOutputDirectory("--out", *out_directory);
 
@@ -116,24 +101,13 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
     Reference reference;
     const std::string directory =
         out_directory ? (std::filesystem::path(*out_directory) / name).string() : std::string();
-    if (entry.phases) {
-      entry.multiphase.solve.solver_options.progress = options.solver_options.progress;
-      const MultiPhaseSolveResult outcome = SolveMultiPhase(entry.phases, entry.multiphase);
-      row = ToJson(outcome);
-      if (out_directory) WriteOutputs(outcome, directory);
-      verdict = outcome.verdict();
-      objective = outcome.objective();
-      state_error = outcome.verification().max_relative_state_error;
-      reference = *outcome.problem().reference;
-    } else {
-      const SolveResult outcome = Solve(entry.problem, options);
-      row = ToJson(outcome);
-      if (out_directory) WriteOutputs(outcome, directory);
-      verdict = outcome.verdict();
-      objective = outcome.objective();
-      state_error = outcome.verification().max_relative_state_error;
-      reference = *outcome.problem().setup().reference;
-    }
+    const SolveResult outcome = Solve(entry.problem, options);
+    row = ToJson(outcome);
+    if (out_directory) WriteOutputs(outcome, directory);
+    verdict = outcome.verdict();
+    objective = outcome.objective();
+    state_error = outcome.verification().max_relative_state_error;
+    reference = *outcome.problem().reference;
     rows.push_back(row);
     code = WorseExitCode(code, ExitCodeOf(verdict));
     const nlohmann::json& relative =
@@ -149,10 +123,10 @@ int RunValidateCommand(const ProblemRegistry& registry, const ParsedArguments& a
   if (json) {
     out << all.dump(2) << "\n";
   } else {
-    out << "Validation problems, " << specification << " with " << options.nodes
-        << (options.transcription->minimum_degree() > 0
-                ? " nodes x " + std::to_string(options.segments) + " intervals"
-                : " intervals")
+    const transcriptions::Mesh mesh = options.Phase(0).mesh;
+    out << "Validation problems, " << specification << " with " << mesh.intervals()
+        << " intervals"
+        << (mesh.degrees.empty() ? "" : " x " + std::to_string(mesh.degrees.front()) + " nodes")
         << ", " << solver << ", verification tolerance " << FormatNumber(options.verdict.tolerance)
         << ":\n\n"
         << table.str();

@@ -17,8 +17,6 @@
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/parameters.h"
-#include "ocplab/solve/multiphase_report.h"
-#include "ocplab/solve/multiphase_solve.h"
 #include "ocplab/solve/output_directory.h"
 #include "ocplab/solve/report_fields.h"
 #include "ocplab/solve/solve.h"
@@ -77,8 +75,11 @@ BenchCell RunCell(const BenchRequest& request, const ProblemEntry& problem,
   cell.nodes = nodes;
   SolveOptions solve;
   solve.transcription = transcriptions::MakeTranscription(transcription_name);
-  solve.nodes = nodes;
-  solve.segments = request.segments;
+  // The cell's size: the intervals of a local method, the points per interval of a
+  // pseudospectral one (on request.segments intervals).
+  const bool pseudospectral = solve.transcription->pseudospectral();
+  solve.intervals = pseudospectral ? request.segments : nodes;
+  solve.points_per_interval = pseudospectral ? nodes : 0;
   solve.solver = solvers::MakeSolver(solver_name);
   solve.solver_options = request.options;
   solve.feasibility_warm_start = request.warm_start == "ceres";
@@ -90,19 +91,10 @@ BenchCell RunCell(const BenchRequest& request, const ProblemEntry& problem,
   for (int r = 0; r <= request.repeats; ++r) {  // r = 0: the untimed warm-up
     nlohmann::json run;
     try {
-      solvers::SolverResult result;
-      if (problem.multiphase()) {  // every phase with the cell's method and mesh size
-        MultiPhaseSolveOptions multiphase;
-        multiphase.solve = solve;
-        const MultiPhaseSolveResult outcome =
-            SolveMultiPhase(problem.MakeMultiPhase(request.assignments), multiphase);
-        run = ToJson(outcome);
-        result = outcome.solver_result();
-      } else {
-        const SolveResult outcome = Solve(problem.Make(request.assignments), solve);
-        run = ToJson(outcome);
-        result = outcome.solver_result();
-      }
+      // A multi-phase problem: every phase with the cell's method and mesh size.
+      const SolveResult outcome = Solve(problem.Make(request.assignments), solve);
+      run = ToJson(outcome);
+      const solvers::SolverResult& result = outcome.solver_result();
       if (result.status == solvers::SolverStatus::kInvalidProblem) {
         cell.refused = true;
         cell.reason = result.message;
@@ -659,9 +651,7 @@ void WriteBenchReport(const ProblemRegistry& registry, const BenchRequest& reque
   for (const auto& problem : request.problems) {
     out << "\n## " << problem << "\n\n";
     const ProblemEntry& entry = registry.Find(problem);
-    const std::optional<Reference> reference =
-        entry.multiphase() ? entry.MakeMultiPhase(request.assignments)->reference
-                           : entry.Make(request.assignments)->setup().reference;
+    const std::optional<Reference> reference = entry.Make(request.assignments)->reference;
     if (reference) {
       out << "Reference J* = " << std::setprecision(12) << reference->objective << " ("
           << reference->source << ").\n\n";

@@ -59,12 +59,12 @@ void SweepRequest::Validate(const ProblemRegistry& registry) const {
       values.SetAssignment(assignment);
     }
   }
-  options.Validate();
+  options.Validate(*entry.Make(assignments));
 }
 
 SweepRow SweepCase(const ProblemRegistry& registry, const SweepRequest& request,
                    const std::vector<std::string>& assignments) {
-  const std::shared_ptr<const Problem> problem =
+  const std::shared_ptr<const MultiPhaseProblem> problem =
       registry.Find(request.problem).Make(AllAssignments(request, assignments));
   SweepRow row;
   nlohmann::json setting = nlohmann::json::object();
@@ -79,8 +79,7 @@ SweepRow SweepCase(const ProblemRegistry& registry, const SweepRequest& request,
 
 void CheckSweepFits(const ProblemRegistry& registry, const SweepRequest& request) {
   for (const auto& assignments : request.Cases()) {
-    CheckNlpFits(*registry.Find(request.problem).Make(AllAssignments(request, assignments)),
-                 request.options);
+    request.options.Validate(*registry.Find(request.problem).Make(AllAssignments(request, assignments)));
   }
 }
 

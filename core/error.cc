@@ -8,7 +8,9 @@ InvalidInput::InvalidInput(const std::string& field, const std::string& value,
                            const std::string& allowed)
     : std::invalid_argument(EscapeControlCharacters(field + ": invalid value '" + value +
                                                     "' (allowed: " + allowed + ")")),
-      field_(field) {}
+      field_(field),
+      value_(value),
+      allowed_(allowed) {}
 
 void FailAssertion(const char* condition, const char* file, int line) {
   throw InternalError(std::string("internal error: ") + condition + " failed at " + file + ":" +

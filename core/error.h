@@ -15,11 +15,16 @@ namespace ocplab {
 /// the offending value and the allowed values or range.
 class InvalidInput : public std::invalid_argument {
  public:
+  /// `field` names what the caller set: a C++ member of an options struct
+  /// ("SolverOptions::tolerance"), "parameter NAME" for a problem parameter, or the name a
+  /// client gave it (the command line's "--nodes"), which then says it in its own words.
   InvalidInput(const std::string& field, const std::string& value, const std::string& allowed);
   const std::string& field() const { return field_; }
+  const std::string& value() const { return value_; }
+  const std::string& allowed() const { return allowed_; }
 
  private:
-  std::string field_;
+  std::string field_, value_, allowed_;
 };
 
 /// Thrown when results cannot be written (a full disk, a closed stream).

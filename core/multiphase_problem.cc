@@ -391,4 +391,15 @@ void MultiPhaseProblem::Validate() const {
   }
 }
 
+std::shared_ptr<const MultiPhaseProblem> OnePhaseProblem(std::shared_ptr<const Problem> phase) {
+  if (!phase) throw InvalidInput("problem", "none", "a problem");
+  auto problem = std::make_shared<MultiPhaseProblem>();
+  problem->SetIdentity(phase->name(), phase->parameters());
+  problem->reference = phase->setup().reference;
+  problem->objective_scale = phase->setup().scales.objective;
+  const std::string name = phase->name();
+  problem->AddPhase(name, std::move(phase));
+  return problem;
+}
+
 }  // namespace ocplab

@@ -20,7 +20,10 @@
 // phases of different sizes, a jump component or a static index out of range, bounds of the
 // wrong size and a linkage or event whose declared sizes disagree with its phases are refused
 // with InvalidInput naming the item, the value and what is allowed.  The transcription is
-// transcriptions/multiphase_program.h, the solve solve/multiphase_solve.h.
+// transcriptions/multiphase_program.h, the solve solve/solve.h.
+//
+// A single-phase problem is the case K = 1 with no couplings (OnePhaseProblem): every solve,
+// single- or multi-phase, takes this one road.
 #pragma once
 
 #include <functional>
@@ -221,6 +224,11 @@ class MultiPhaseProblem {
   std::vector<LinkageRecord> linkages_;
   std::vector<JumpRecord> jumps_;
 };
+
+/// The problem of the single phase `phase`, named and parameterised as it is, with its
+/// reference and its objective scale (so that the NLP is the phase's own); the phase's derived
+/// values stay the phase's (PhaseSolution::derived).
+std::shared_ptr<const MultiPhaseProblem> OnePhaseProblem(std::shared_ptr<const Problem> phase);
 
 /// What a user writes for a multi-phase problem: a class whose `Setup()` assembles the phases
 /// and their couplings, with optional Parameters() and a constructor from validated values

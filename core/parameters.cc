@@ -86,11 +86,11 @@ void ParameterValues::Set(const std::string& name, const std::string& text) {
   if (index < 0) {
     std::string allowed;
     for (const auto& spec : specs_) allowed += (allowed.empty() ? "" : ", ") + spec.name;
-    throw InvalidInput("--set", name, allowed.empty() ? "this problem has no parameters"
-                                                      : "one of: " + allowed);
+    throw InvalidInput("parameter", name, allowed.empty() ? "this problem has no parameters"
+                                                          : "one of: " + allowed);
   }
   const ParameterSpec& spec = specs_[index];
-  const std::string field = "--set " + name;
+  const std::string field = "parameter " + name;
   if (spec.is_choice()) {
     for (const auto& choice : spec.choices) {
       if (choice == text) {
@@ -107,10 +107,20 @@ void ParameterValues::Set(const std::string& name, const std::string& text) {
   set_[index] = 1;
 }
 
+void ParameterValues::Set(const std::string& name, double value) {
+  const int index = IndexOf(name);
+  if (index < 0) Set(name, FormatNumber(value));  // refused with the names allowed
+  if (specs_[index].is_choice() || !specs_[index].Accepts(value)) {
+    throw InvalidInput("parameter " + name, FormatNumber(value), specs_[index].AllowedText());
+  }
+  numbers_[index] = value;
+  set_[index] = 1;
+}
+
 void ParameterValues::SetAssignment(const std::string& assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) {
-    throw InvalidInput("--set", assignment, "NAME=VALUE");
+    throw InvalidInput("parameter", assignment, "NAME=VALUE");
   }
   Set(assignment.substr(0, equals), assignment.substr(equals + 1));
 }

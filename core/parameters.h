@@ -46,10 +46,14 @@ class ParameterValues {
  public:
   explicit ParameterValues(std::vector<ParameterSpec> specs);
 
-  /// Parses `text` for parameter `name`; throws InvalidInput naming the field "--set name",
-  /// the text and the allowed range or names when either is unknown, malformed or out of range.
+  /// Parses `text` for parameter `name` (a number, or one of a choice's names:
+  /// Set("solar", "max")); throws InvalidInput naming the field "parameter NAME", the text and
+  /// the allowed range or names when either is unknown, malformed or out of range.
   void Set(const std::string& name, const std::string& text);
-  /// Parses "name=value".
+  /// Sets the number parameter `name` to `value` (Set("l", 0.1)); the same checks (an
+  /// integral parameter takes an integral value, a choice no number).
+  void Set(const std::string& name, double value);
+  /// Parses "name=value" (the text form).
   void SetAssignment(const std::string& assignment);
 
   double Real(const std::string& name) const;

@@ -17,15 +17,15 @@ ParameterValues Assigned(const std::vector<ParameterSpec>& specs,
 
 }  // namespace
 
-std::unique_ptr<Problem> ProblemEntry::Make(const std::vector<std::string>& assignments) const {
-  if (!make) throw InvalidInput("problem", name, "a single-phase problem (this one has phases)");
-  return make(Assigned(parameters, assignments));
+std::shared_ptr<const MultiPhaseProblem> ProblemEntry::Make(
+    const std::vector<std::string>& assignments) const {
+  if (make_multiphase) return make_multiphase(Assigned(parameters, assignments));
+  return OnePhaseProblem(make(Assigned(parameters, assignments)));
 }
 
-std::shared_ptr<const MultiPhaseProblem> ProblemEntry::MakeMultiPhase(
-    const std::vector<std::string>& assignments) const {
-  if (!make_multiphase) throw InvalidInput("problem", name, "a multi-phase problem");
-  return make_multiphase(Assigned(parameters, assignments));
+std::unique_ptr<Problem> ProblemEntry::MakePhase(const std::vector<std::string>& assignments) const {
+  if (!make) throw InvalidInput("problem", name, "a single-phase problem (this one has phases)");
+  return make(Assigned(parameters, assignments));
 }
 
 void ProblemRegistry::Add(ProblemEntry entry) {

@@ -31,14 +31,15 @@ struct ProblemEntry {
   std::function<std::shared_ptr<const MultiPhaseProblem>(const ParameterValues&)> make_multiphase;
 
   bool multiphase() const { return static_cast<bool>(make_multiphase); }
-  /// The problem with its defaults changed by "name=value" assignments; throws InvalidInput
-  /// (field "--set NAME") for an unknown parameter or a value out of range, and (field
-  /// "problem") for a multi-phase entry.
-  std::unique_ptr<Problem> Make(const std::vector<std::string>& assignments = {}) const;
-  /// The same for a multi-phase entry (validated); throws InvalidInput (field "problem") for
-  /// a single-phase one.
-  std::shared_ptr<const MultiPhaseProblem> MakeMultiPhase(
+  /// The problem with its defaults changed by "name=value" assignments, validated; a
+  /// single-phase entry as its one-phase problem (OnePhaseProblem, core/multiphase_problem.h).
+  /// Throws InvalidInput (field "parameter NAME") for an unknown parameter or a value out of
+  /// range.
+  std::shared_ptr<const MultiPhaseProblem> Make(
       const std::vector<std::string>& assignments = {}) const;
+  /// The phase of a single-phase entry, for work on the phase itself (transcribing it
+  /// directly); throws InvalidInput (field "problem") for a multi-phase entry.
+  std::unique_ptr<Problem> MakePhase(const std::vector<std::string>& assignments = {}) const;
 };
 
 /// The entry of model M: its Parameters() (none when absent) and a factory that constructs

@@ -14,7 +14,7 @@ int main() {
   const examples::Lander lander(values);
 
   ocplab::SolveOptions options;
-  options.nodes = 20;  // Hermite-Simpson intervals, refined until the estimate is below 1e-7
+  options.intervals = 20;  // Hermite-Simpson, refined until the estimate is below 1e-7
   options.refinement = ocplab::MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
   const ocplab::SolveResult result = ocplab::Solve(lander, options, "lander");
@@ -27,8 +27,8 @@ int main() {
   const examples::HangingChain chain(chain_values);
   ocplab::SolveOptions lgl;
   lgl.transcription = ocplab::transcriptions::MakeTranscription("lgl");
-  lgl.nodes = 8;
-  lgl.segments = 10;
+  lgl.intervals = 10;
+  lgl.points_per_interval = 8;
   const ocplab::SolveResult hanging = ocplab::Solve(chain, lgl, "chain");
   std::printf("hanging chain: %s, J = %.9f (exact %.9f), state error %.2e\n",
               std::string(ocplab::solvers::ToString(hanging.status())).c_str(),

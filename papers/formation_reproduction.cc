@@ -20,7 +20,7 @@
 #include "ocplab/problems/formation/impulse_quartic.h"
 #include "ocplab/problems/formation/scenario_one.h"
 #include "ocplab/problems/formation/scenario_two.h"
-#include "ocplab/solve/multiphase_solve.h"
+#include "ocplab/solve/solve.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
@@ -119,13 +119,13 @@ MultiPhaseImpulse SolveImpulseMultiPhase(double alpha, double beta, bool free_im
   const formation::ImpulseMultiPhase model(problem_options);
   auto problem = std::make_shared<MultiPhaseProblem>(model.Setup());
   problem->SetIdentity("formation-impulse", ParameterValues({}));
-  MultiPhaseSolveOptions options;
-  options.solve.transcription = transcriptions::MakeTranscription("lgr");
-  options.solve.solver_options.tolerance = 1e-10;
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription("lgr");
+  options.solver_options.tolerance = 1e-10;
   // The coast after lasts 0.25 orbits, or up to 1.05 with a free impulse time.
-  options.phases = {{.nodes = 8, .segments = 16},
-                    {.nodes = 8, .segments = free_impulse_time ? 12 : 2}};
-  const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+  options.phases = {{.intervals = 16, .points_per_interval = 8},
+                    {.intervals = free_impulse_time ? 12 : 2, .points_per_interval = 8}};
+  const SolveResult result = Solve(problem, options);
   MultiPhaseImpulse impulse;
   impulse.alpha = alpha;
   impulse.beta = beta;

@@ -15,7 +15,7 @@
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/geo/cowell_propagation.h"
 #include "ocplab/problems/geo/ns_targeting_multiphase.h"
-#include "ocplab/solve/multiphase_solve.h"
+#include "ocplab/solve/solve.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
@@ -212,12 +212,12 @@ problems::geo::MftSolver MakeMultiPhaseMftSolver(std::shared_ptr<MftAgreement> a
     const geo::MftMultiPhase mft(nlp.target());
     auto problem = std::make_shared<MultiPhaseProblem>(mft.Setup());
     problem->SetIdentity("mft", ParameterValues({}));
-    MultiPhaseSolveOptions options;
-    options.solve.transcription = transcriptions::MakeTranscription("trapezoidal");
-    options.solve.mesh = transcriptions::Mesh{mft.MeshBreaks(), {}};
-    options.solve.solver_options.tolerance = 1e-10;
-    options.solve.solver_options.constraint_tolerance = 1e-10;
-    const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+    SolveOptions options;
+    options.transcription = transcriptions::MakeTranscription("trapezoidal");
+    options.mesh = transcriptions::Mesh{mft.MeshBreaks(), {}};
+    options.solver_options.tolerance = 1e-10;
+    options.solver_options.constraint_tolerance = 1e-10;
+    const SolveResult result = Solve(problem, options);
     const bool solved = solvers::IsSuccess(result.status()) &&
                         result.solver_result().max_constraint_violation <= 1e-6;
     if (agreement) {
@@ -240,15 +240,15 @@ problems::geo::NsBurnSolver MakeNsBurnSolver() {
     const geo::NsBurnWindow window(cycle);
     auto problem = std::make_shared<MultiPhaseProblem>(window.Setup());
     problem->SetIdentity("ns-burn-window", ParameterValues({}));
-    MultiPhaseSolveOptions options;
-    options.solve.transcription = transcriptions::MakeTranscription("trapezoidal");
-    options.solve.solver_options.tolerance = 1e-10;
+    SolveOptions options;
+    options.transcription = transcriptions::MakeTranscription("trapezoidal");
+    options.solver_options.tolerance = 1e-10;
     if (cycle.parts == 2) {
-      options.phases = {{.nodes = 8}, {.nodes = 4}, {.nodes = 112}};
+      options.phases = {{.intervals = 8}, {.intervals = 4}, {.intervals = 112}};
     } else {
-      options.phases = {{.nodes = 8}, {.nodes = 112}};
+      options.phases = {{.intervals = 8}, {.intervals = 112}};
     }
-    const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+    const SolveResult result = Solve(problem, options);
     if (!solvers::IsSuccess(result.status()) ||
         !(result.solver_result().max_constraint_violation <= 1e-6)) {
       return std::nullopt;

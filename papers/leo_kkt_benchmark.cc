@@ -71,8 +71,8 @@ int Run(int repeats) {
     const double revolutions = problems::LeoAltitude(values).RevolutionsPerCycle();
     SolveOptions options;
     options.transcription = transcriptions::MakeTranscription(c.transcription);
-    options.nodes = c.nodes;
-    options.segments = static_cast<int>(std::ceil(revolutions * c.per_revolution));
+    options.intervals = static_cast<int>(std::ceil(revolutions * c.per_revolution));
+    options.points_per_interval = c.nodes;
     std::vector<double> per_iteration, evaluation_per_iteration, factorisation;
     solvers::KktFactorisation kkt;
     SolveResult last;
@@ -102,7 +102,7 @@ int Run(int repeats) {
     std::snprintf(line, sizeof line,
                   "| %s %d x %d, %.2f d | %d | %d | %d | %d | %lld | %.4f | %.5f | %d (%s) | "
                   "%.5f | %.5f | %.2f | %.2f | %.2f |\n",
-                  c.transcription.c_str(), options.segments, c.nodes, c.period_days,
+                  c.transcription.c_str(), options.intervals, c.nodes, c.period_days,
                   last.nlp().num_variables(), last.nlp().num_constraints(), kkt.dimension,
                   kkt.matrix_nonzeros, kkt.factor_entries, kkt.analysis_seconds, factor,
                   solved.iterations, std::string(solvers::ToString(last.status())).c_str(), ipopt,

@@ -226,15 +226,15 @@ LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoM
   options.solver_options.progress = leo_options.solver_progress;
   options.verdict.tolerance = leo_options.verification_tolerance;
   const bool full = problem == "leo-altitude";
-  const bool pseudospectral = options.transcription->minimum_degree() > 0;
+  const bool pseudospectral = options.transcription->pseudospectral();
   int intervals = full ? 4 : 20;
   if (full && c.strategy == "cycle") {
     intervals = static_cast<int>(std::ceil(model.RevolutionsPerCycle() * method.per_revolution));
   }
   // The averaged state moves on the cycle time scale; the baseline is the exact circular
   // orbit (states constant or linear in t): both take the small meshes above.
-  options.nodes = pseudospectral ? method.nodes : intervals;
-  options.segments = pseudospectral ? intervals : 1;
+  options.intervals = intervals;
+  options.points_per_interval = pseudospectral ? method.nodes : 0;
   const auto start = std::chrono::steady_clock::now();
   const SolveResult outcome = Solve(PaperProblems().Find(problem).Make(assignments), options);
   const solvers::SolverResult& solved = outcome.solver_result();
@@ -244,8 +244,8 @@ LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoM
   result.transcription = method.transcription;
   result.status = std::string(solvers::ToString(solved.status));
   result.iterations = solved.iterations;
-  result.segments = options.segments;
-  result.nodes = options.nodes;
+  result.segments = pseudospectral ? intervals : 1;
+  result.nodes = pseudospectral ? method.nodes : intervals;
   result.variables = outcome.nlp().num_variables();
   result.constraints = outcome.nlp().num_constraints();
   result.solver_seconds = solved.times.total;

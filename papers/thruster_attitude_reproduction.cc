@@ -93,16 +93,17 @@ struct RecoveryRun {
   std::vector<std::array<double, 8>> samples;
 };
 
-/// The recovery by `transcription` on `nodes` x `segments`, refined until the estimated mesh
-/// error is below `mesh_tolerance` when that is set.
-RecoveryRun SolveRecovery(const std::string& transcription, int nodes, int segments,
+/// The recovery by `transcription` on `intervals` intervals (of `points` points each for a
+/// pseudospectral method), refined until the estimated mesh error is below `mesh_tolerance`
+/// when that is set.
+RecoveryRun SolveRecovery(const std::string& transcription, int intervals, int points,
                           std::optional<double> mesh_tolerance,
                           const attitude::ThrusterSet& thrusters, double isp,
                           const bench::PaperRunOptions& run_options) {
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(transcription);
-  options.nodes = nodes;
-  options.segments = segments;
+  options.intervals = intervals;
+  options.points_per_interval = points;
   options.solver_options.progress = run_options.solver_progress;
   if (mesh_tolerance) {
     options.refinement = MeshRefinementOptions{};
@@ -117,7 +118,7 @@ RecoveryRun SolveRecovery(const std::string& transcription, int nodes, int segme
   run.verified = outcome.verdict().verified;
   run.verdict = outcome.verdict().reason;
   run.mesh = std::to_string(outcome.mesh().intervals()) + " intervals" +
-             (outcome.mesh().degrees.empty() ? "" : " x " + std::to_string(nodes) + " nodes");
+             (outcome.mesh().degrees.empty() ? "" : " x " + std::to_string(points) + " nodes");
   if (mesh_tolerance) run.mesh += ", refined to " + FormatNumber(*mesh_tolerance);
   run.iterations = outcome.total_iterations();
   run.verification = outcome.verification();
@@ -320,8 +321,8 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
   // solves it again as a cross-check (text only): its degree-4 control polynomial through the
   // bang-bang firing overshoots the thrust bounds between nodes and is not verified.
   const std::vector<RecoveryRun> recoveries = {
-      SolveRecovery("hermite-simpson", 100, 1, 1e-7, thrusters, loop.specific_impulse_s, options),
-      SolveRecovery("lgr", 5, 20, std::nullopt, thrusters, loop.specific_impulse_s, options)};
+      SolveRecovery("hermite-simpson", 100, 0, 1e-7, thrusters, loop.specific_impulse_s, options),
+      SolveRecovery("lgr", 20, 5, std::nullopt, thrusters, loop.specific_impulse_s, options)};
   for (const auto& rec : recoveries) {
     if (options.progress) {
       *options.progress << "  recovery " << rec.transcription << ": " << rec.status << ", tf "

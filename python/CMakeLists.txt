@@ -37,7 +37,7 @@ set(package_dir ${PROJECT_BINARY_DIR}/python/ocplab)
 pybind11_add_module(ocplab_python NO_EXTRAS module.cc)  # no LTO: a quicker link
 set_target_properties(ocplab_python PROPERTIES OUTPUT_NAME _ocplab
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-target_link_libraries(ocplab_python PRIVATE ocplab::cli ocplab::papers)
+target_link_libraries(ocplab_python PRIVATE ocplab::papers ocplab::problems)
 ocplab_compile_options(ocplab_python)
 configure_file(ocplab/__init__.py ${package_dir}/__init__.py COPYONLY)
 

@@ -1,15 +1,15 @@
-// ocplab._ocplab: the library API for Python (python/ocplab/__init__.py wraps it).
+// ocplab._ocplab: the library's own API for Python (python/ocplab/__init__.py wraps it).
 //
-// Problems come from the same catalogue as the `ocplab` program: the validation problems,
-// every problem registered with ocplab::RegisterProblem (also by a shared library loaded
-// later, load_library), and the papers' problems.  Options arrive as the words of
-// `ocplab solve` ("--nodes=20") and are read by the command line's own readers
-// (app/solve_command.h), so that bad input raises ValueError with the command line's one-line
-// message; every solve runs with the GIL released, one at a time (Ipopt with MUMPS is not
-// thread-safe: two solves at once crash inside MUMPS), so that other Python threads run
-// meanwhile and a second thread's solve waits for the first.  Results are the JSON objects of the
-// command line turned into Python values (doubles unchanged) and the trajectory as NumPy
-// arrays.
+// The types are the library's: SolveOptions (with PhaseOptions per phase), the Result of
+// ocplab::Solve with its Verdict, its phases and their Trajectory (NumPy arrays), and the
+// catalogue of problems (ProblemInfo).  Problems come from the same catalogue as the `ocplab`
+// program: the validation problems, every problem registered with ocplab::RegisterProblem
+// (also by a shared library loaded later, load_library), and the papers' problems.  Bad input
+// raises ValueError with the library's one-line message, which names the field (the C++
+// member, e.g. SolverOptions::tolerance) before any work; a solver failure is a status.  Every
+// solve runs with the GIL released, one at a time (Ipopt with MUMPS is not thread-safe: two
+// solves at once crash inside MUMPS), so that other Python threads run meanwhile and a second
+// thread's solve waits for the first.
 #include <dlfcn.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -24,15 +24,13 @@
 #include <string>
 #include <vector>
 
-#include "ocplab/app/arguments.h"
-#include "ocplab/app/cli.h"
-#include "ocplab/app/solve_command.h"
 #include "ocplab/benchmarks/bench_matrix.h"
 #include "ocplab/benchmarks/paper_reproduction.h"
 #include "ocplab/benchmarks/sweep.h"
 #include "ocplab/core/error.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/papers/paper_registry.h"
+#include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
@@ -43,12 +41,15 @@ namespace py = pybind11;
 namespace ocplab::python {
 namespace {
 
-/// The `ocplab` program's catalogue, built at each call so that problems registered by a
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// The `ocplab` program's problems, built at each call so that problems registered by a
 /// library loaded since are included.
-CliCatalogue Catalogue() {
-  CliCatalogue catalogue = DefaultCatalogue(papers::PaperProblems());
-  catalogue.papers = papers::Papers();
-  return catalogue;
+ProblemRegistry Catalogue() {
+  ProblemRegistry registry = problems::ValidationProblems();
+  registry.Add(RegisteredProblems());
+  registry.Add(papers::PaperProblems());
+  return registry;
 }
 
 /// Held (with the GIL released) by every call that solves.
@@ -95,79 +96,129 @@ py::object ToPython(const nlohmann::json& value) {
   }
 }
 
-/// `words` (options of `ocplab solve`) parsed for `problem`.
-cli::ParsedArguments ParseSolveWords(const std::string& problem,
-                                     const std::vector<std::string>& words) {
-  std::vector<std::string> all{problem};
-  all.insert(all.end(), words.begin(), words.end());
-  return cli::ParseArguments(cli::SolveCommandSpec(), all);
+/// The "name=value" assignments of a dict of parameter values (given as text by the package).
+std::vector<std::string> Assignments(const std::vector<std::pair<std::string, std::string>>& params) {
+  std::vector<std::string> assignments;
+  for (const auto& [name, value] : params) assignments.push_back(name + "=" + value);
+  return assignments;
 }
 
-/// A solve's outcome (shared, so that copies in Python are cheap).
-class PyResult {
+/// A solve's outcome, shared by the Python objects that view it.
+using SharedResult = std::shared_ptr<const SolveResult>;
+
+/// One phase's trajectory: the nodes as arrays and the method's interpolation.
+class PyTrajectory {
  public:
-  explicit PyResult(SolveResult result)
-      : result_(std::make_shared<SolveResult>(std::move(result))) {}
+  PyTrajectory(SharedResult result, int phase) : result_(std::move(result)), phase_(phase) {}
 
-  py::object Json() const { return ToPython(ToJson(*result_)); }
-  const SolveResult& result() const { return *result_; }
+  const Trajectory& trajectory() const { return result_->trajectory(phase_); }
+  const PhaseSetup& setup() const { return result_->problem().phase(phase_).setup(); }
+  py::object Costates() const {
+    const Eigen::MatrixXd& costates = trajectory().nodes.costates;
+    if (costates.rows() == 0) return py::none();
+    return py::cast(RowMajor(costates));
+  }
 
-  /// State and control at `times` by the method's interpolation: arrays (n, nx) and (n, nu).
-  py::tuple Interpolate(const py::array_t<double, py::array::c_style | py::array::forcecast>&
-                            times) const {
+  /// State and control at `times`: arrays (n, nx) and (n, nu).
+  py::tuple Interpolate(
+      const py::array_t<double, py::array::c_style | py::array::forcecast>& times) const {
     if (times.ndim() != 1) throw InvalidInput("t", std::to_string(times.ndim()) + "-d", "1-d times");
-    const Trajectory& trajectory = result_->trajectory();
+    const Trajectory& path = trajectory();
     const auto n = static_cast<Eigen::Index>(times.shape(0));
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x(
-        n, trajectory.state.dimension());
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> u(
-        n, trajectory.control.dimension());
+    RowMajor x(n, path.state.dimension()), u(n, path.control.dimension());
     const double* t = times.data();
     {
       py::gil_scoped_release release;
       for (Eigen::Index i = 0; i < n; ++i) {
-        trajectory.State(t[i], std::span<double>(x.row(i).data(), x.cols()));
-        trajectory.Control(t[i], std::span<double>(u.row(i).data(), u.cols()));
+        path.State(t[i], std::span<double>(x.row(i).data(), x.cols()));
+        path.Control(t[i], std::span<double>(u.row(i).data(), u.cols()));
       }
     }
     return py::make_tuple(x, u);
   }
 
  private:
-  std::shared_ptr<const SolveResult> result_;
+  SharedResult result_;
+  int phase_;
 };
 
-PyResult SolveWords(const std::string& problem_name, const std::vector<std::string>& words) {
-  const CliCatalogue catalogue = Catalogue();
-  const ProblemEntry& entry = catalogue.problems.Find(problem_name);
-  const cli::ParsedArguments arguments = ParseSolveWords(entry.name, words);
-  SolveOptions options = cli::ReadSolveOptions(arguments);
-  std::shared_ptr<const Problem> problem = entry.Make(arguments.Values("--set"));
-  CheckNlpFits(*problem, options);
+/// A solve's outcome with its JSON (ocplab solve --json) made once.
+class PyResult {
+ public:
+  explicit PyResult(SolveResult result)
+      : result_(std::make_shared<SolveResult>(std::move(result))), json_(ToJson(*result_)) {}
+
+  const SolveResult& result() const { return *result_; }
+  const SharedResult& shared() const { return result_; }
+  /// The JSON field `name` as Python values; None where the JSON has none.
+  py::object Field(const char* name) const {
+    return json_.contains(name) ? ToPython(json_.at(name)) : py::none();
+  }
+  py::object Json() const { return ToPython(json_); }
+  PyTrajectory Trajectory(int phase) const {
+    if (phase < 0 || phase >= result_->num_phases()) {
+      throw InvalidInput("phase", std::to_string(phase),
+                         "an index in [0, " + std::to_string(result_->num_phases() - 1) + "]");
+    }
+    return PyTrajectory(result_, phase);
+  }
+
+ private:
+  SharedResult result_;
+  nlohmann::json json_;
+};
+
+/// One phase of a result.
+class PyPhase {
+ public:
+  PyPhase(SharedResult result, int phase) : result_(std::move(result)), phase_(phase) {}
+  const PhaseSolution& solution() const { return result_->phase(phase_); }
+  PyTrajectory Trajectory() const { return PyTrajectory(result_, phase_); }
+  py::object Verification() const {
+    return ToPython(ToJson(*result_)["phases"][phase_]["verification"]);
+  }
+
+ private:
+  SharedResult result_;
+  int phase_;
+};
+
+/// The problem `name` of the catalogue with `params`.
+std::shared_ptr<const MultiPhaseProblem> MakeProblem(
+    const ProblemRegistry& registry, const std::string& name,
+    const std::vector<std::pair<std::string, std::string>>& params) {
+  return registry.Find(name).Make(Assignments(params));
+}
+
+PyResult SolveProblem(const std::string& name,
+                      const std::vector<std::pair<std::string, std::string>>& params,
+                      SolveOptions options) {
+  const std::shared_ptr<const MultiPhaseProblem> problem = MakeProblem(Catalogue(), name, params);
+  options.Validate(*problem);
   const SolveLock lock;
   // max_seconds bounds the solve from its turn on, as --max-seconds bounds the command.
   options.deadline = std::chrono::steady_clock::now() +
                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                          std::chrono::duration<double>(options.solver_options.max_seconds));
-  return PyResult(Solve(std::move(problem), options));
+  return PyResult(Solve(problem, options));
 }
 
 py::list SweepRows(const std::string& problem,
                    const std::vector<std::pair<std::string, std::vector<std::string>>>& grid,
                    const std::vector<std::vector<std::string>>& cases,
-                   const std::vector<std::string>& words) {
-  const CliCatalogue catalogue = Catalogue();
+                   const std::vector<std::pair<std::string, std::string>>& params,
+                   const SolveOptions& options) {
+  const ProblemRegistry registry = Catalogue();
   bench::SweepRequest request;
-  request.problem = catalogue.problems.Find(problem).name;
+  request.problem = registry.Find(problem).name;
   for (const auto& [parameter, values] : grid) request.grid.push_back({parameter, values});
   request.cases = cases;
-  const cli::ParsedArguments arguments = ParseSolveWords(request.problem, words);
-  request.assignments = arguments.Values("--set");
-  request.options = cli::ReadSolveOptions(arguments);
+  request.assignments = Assignments(params);
+  request.options = options;
   std::vector<bench::SweepRow> rows;
   {
     const SolveLock lock;
-    rows = bench::Sweep(request, catalogue.problems);
+    rows = bench::Sweep(request, registry);
   }
   py::list list;
   for (const auto& row : rows) list.append(ToPython(row));
@@ -177,8 +228,10 @@ py::list SweepRows(const std::string& problem,
 py::list BenchRows(const std::vector<std::string>& problems,
                    const std::vector<std::string>& transcriptions,
                    const std::vector<std::string>& solvers, const std::vector<int>& nodes,
-                   int segments, int repeats, const std::vector<std::string>& words) {
-  const CliCatalogue catalogue = Catalogue();
+                   int segments, int repeats,
+                   const std::vector<std::pair<std::string, std::string>>& params,
+                   const SolveOptions& options) {
+  const ProblemRegistry registry = Catalogue();
   bench::BenchRequest request;
   request.problems = problems;
   request.transcriptions = transcriptions;
@@ -186,16 +239,14 @@ py::list BenchRows(const std::vector<std::string>& problems,
   request.nodes = nodes;
   request.segments = segments;
   request.repeats = repeats;
-  const cli::ParsedArguments arguments = ParseSolveWords("bench", words);
-  request.assignments = arguments.Values("--set");
-  const SolveOptions options = cli::ReadSolveOptions(arguments);
+  request.assignments = Assignments(params);
   request.options = options.solver_options;
   request.warm_start = options.feasibility_warm_start ? "ceres" : "";
   std::vector<bench::BenchCell> cells;
   {
     const SolveLock lock;
     std::ostream no_progress(nullptr);
-    cells = bench::RunBenchMatrix(catalogue.problems, request, no_progress);
+    cells = bench::RunBenchMatrix(registry, request, no_progress);
   }
   py::list list;
   for (const bench::BenchCell& cell : cells) {
@@ -219,10 +270,10 @@ py::list BenchRows(const std::vector<std::string>& problems,
 }
 
 py::list ReproduceRows(const std::string& paper) {
-  const CliCatalogue catalogue = Catalogue();
   std::vector<const bench::PaperEntry*> selected;
+  const std::vector<bench::PaperEntry> papers = papers::Papers();
   std::string allowed = "all";
-  for (const auto& entry : catalogue.papers) {
+  for (const auto& entry : papers) {
     if (paper == "all" || paper == entry.name) selected.push_back(&entry);
     allowed += ", " + entry.name;
   }
@@ -242,11 +293,21 @@ py::list ReproduceRows(const std::string& paper) {
   return list;
 }
 
-py::list Problems() {
-  py::list list;
-  const CliCatalogue catalogue = Catalogue();
-  for (const ProblemEntry& entry : catalogue.problems.entries()) {
-    py::list parameters;
+/// A problem of the catalogue as Python sees it.
+struct ProblemInfo {
+  std::string name, description;
+  py::list parameters;
+  std::vector<std::string> phases;
+  std::optional<double> reference;
+};
+
+std::vector<ProblemInfo> Problems() {
+  std::vector<ProblemInfo> list;
+  const ProblemRegistry registry = Catalogue();
+  for (const ProblemEntry& entry : registry.entries()) {
+    ProblemInfo problem;
+    problem.name = entry.name;
+    problem.description = entry.description;
     for (const ParameterSpec& spec : entry.parameters) {
       py::dict parameter;
       parameter["name"] = spec.name;
@@ -261,13 +322,12 @@ py::list Problems() {
         parameter["maximum"] = spec.maximum;
       }
       parameter["allowed"] = spec.AllowedText();
-      parameters.append(parameter);
+      problem.parameters.append(parameter);
     }
-    py::dict problem;
-    problem["name"] = entry.name;
-    problem["description"] = entry.description;
-    problem["parameters"] = parameters;
-    list.append(problem);
+    const std::shared_ptr<const MultiPhaseProblem> built = entry.Make();
+    for (int k = 0; k < built->num_phases(); ++k) problem.phases.push_back(built->phase_name(k));
+    if (built->reference) problem.reference = built->reference->objective;
+    list.push_back(std::move(problem));
   }
   return list;
 }
@@ -278,9 +338,12 @@ py::list Transcriptions() {
     py::dict item;
     item["name"] = std::string(transcription->name());
     item["description"] = std::string(transcription->description());
-    item["min_nodes"] = transcription->min_nodes();
-    item["max_nodes"] = transcription->max_nodes();
-    item["max_segments"] = transcription->max_segments();
+    item["pseudospectral"] = transcription->pseudospectral();
+    item["max_intervals"] = transcriptions::kMaxMeshIntervals;
+    if (transcription->pseudospectral()) {
+      item["min_points"] = transcription->minimum_degree();
+      item["max_points"] = transcription->maximum_degree();
+    }
     list.append(item);
   }
   return list;
@@ -302,6 +365,238 @@ void LoadLibrary(const std::string& path) {
   }
 }
 
+std::string Specification(const std::shared_ptr<const transcriptions::Transcription>& method) {
+  return method ? method->specification() : std::string();
+}
+
+/// The optional refinement, created with its defaults when a field of it is set.
+MeshRefinementOptions& Refinement(SolveOptions& options) {
+  if (!options.refinement) options.refinement = MeshRefinementOptions{};
+  return *options.refinement;
+}
+
+void BindOptions(py::module_& module) {
+  py::class_<PhaseSolveOptions>(module, "PhaseOptions",
+                                "One phase's own method and mesh (SolveOptions.phases); unset "
+                                "fields take the common ones.")
+      .def(py::init<>())
+      .def_property(
+          "transcription", [](const PhaseSolveOptions& o) { return Specification(o.transcription); },
+          [](PhaseSolveOptions& o, const std::string& name) {
+            o.transcription = name.empty() ? nullptr : transcriptions::MakeTranscription(name);
+          },
+          "The phase's method ('' for the common one).")
+      .def_readwrite("intervals", &PhaseSolveOptions::intervals, "0: the common intervals.")
+      .def_readwrite("points_per_interval", &PhaseSolveOptions::points_per_interval,
+                     "0: the common points per interval.")
+      .def("__repr__", [](const PhaseSolveOptions& o) {
+        return "<ocplab.PhaseOptions transcription='" + Specification(o.transcription) +
+               "' intervals=" + std::to_string(o.intervals) +
+               " points_per_interval=" + std::to_string(o.points_per_interval) + ">";
+      });
+
+  py::class_<SolveOptions>(module, "SolveOptions",
+                           "What a solve is asked to do (solve/solve_options.h): the method and "
+                           "its mesh, the solver and its options, mesh refinement, the verdict.")
+      .def(py::init<>())
+      .def("__copy__", [](const SolveOptions& o) { return SolveOptions(o); })
+      .def_property(
+          "transcription", [](const SolveOptions& o) { return Specification(o.transcription); },
+          [](SolveOptions& o, const std::string& name) {
+            o.transcription = transcriptions::MakeTranscription(name);
+          },
+          "The method of every phase, e.g. 'lgr' or 'multiple-shooting:substeps=4'.")
+      .def_readwrite("intervals", &SolveOptions::intervals,
+                     "Mesh intervals; 0: the method's default (100 local, 1 pseudospectral).")
+      .def_readwrite("points_per_interval", &SolveOptions::points_per_interval,
+                     "Collocation points per interval of lgl and lgr; 0: 100.")
+      .def_readwrite("phases", &SolveOptions::phases,
+                     "Empty, or one PhaseOptions per phase of a multi-phase problem.")
+      .def_property(
+          "solver", [](const SolveOptions& o) { return std::string(o.solver->name()); },
+          [](SolveOptions& o, const std::string& name) { o.solver = solvers::MakeSolver(name); },
+          "The NLP solver, e.g. 'ipopt' or 'nlopt-slsqp'.")
+      .def_property(
+          "tolerance", [](const SolveOptions& o) { return o.solver_options.tolerance; },
+          [](SolveOptions& o, double v) { o.solver_options.tolerance = v; },
+          "Optimality tolerance of the solver, in (0, 1).")
+      .def_property(
+          "max_iterations", [](const SolveOptions& o) { return o.solver_options.max_iterations; },
+          [](SolveOptions& o, int v) { o.solver_options.max_iterations = v; },
+          "The solver's iteration limit.")
+      .def_property(
+          "max_seconds", [](const SolveOptions& o) { return o.solver_options.max_seconds; },
+          [](SolveOptions& o, double v) { o.solver_options.max_seconds = v; },
+          "Time limit of the whole solve [s].")
+      .def_property(
+          "hessian",
+          [](const SolveOptions& o) {
+            return std::string(o.solver_options.exact_hessian ? "exact" : "limited-memory");
+          },
+          [](SolveOptions& o, const std::string& kind) {
+            if (kind != "exact" && kind != "limited-memory") {
+              throw InvalidInput("SolverOptions::exact_hessian", kind,
+                                 "'exact' or 'limited-memory'");
+            }
+            o.solver_options.exact_hessian = kind == "exact";
+          },
+          "'exact' or 'limited-memory' (quasi-Newton).")
+      .def_property(
+          "verbosity", [](const SolveOptions& o) { return o.solver_options.verbosity; },
+          [](SolveOptions& o, int v) { o.solver_options.verbosity = v; },
+          "The solver's log level on stderr, 0 to 12.")
+      .def_property(
+          "solver_options",
+          [](const SolveOptions& o) {
+            std::vector<std::pair<std::string, std::string>> pairs;
+            for (const auto& option : o.solver_options.specific) pairs.emplace_back(option.name, option.value);
+            return pairs;
+          },
+          [](SolveOptions& o, const std::vector<std::pair<std::string, std::string>>& pairs) {
+            o.solver_options.specific.clear();
+            for (const auto& [name, value] : pairs) o.solver_options.specific.push_back({name, value});
+          },
+          "Options of the solver's own as (name, value) text pairs, applied after ocplab's.")
+      .def_readwrite("feasibility_warm_start", &SolveOptions::feasibility_warm_start,
+                     "Start the solver at a feasible point found by Ceres.")
+      .def_property(
+          "mesh_tolerance",
+          [](const SolveOptions& o) -> std::optional<double> {
+            if (!o.refinement) return std::nullopt;
+            return o.refinement->tolerance;
+          },
+          [](SolveOptions& o, std::optional<double> v) {
+            if (!v) {
+              o.refinement.reset();
+            } else {
+              Refinement(o).tolerance = *v;
+            }
+          },
+          "Refine the mesh until the estimated error is below it (None: no refinement).")
+      .def_property(
+          "mesh_iterations",
+          [](const SolveOptions& o) {
+            return o.refinement ? o.refinement->max_iterations : MeshRefinementOptions{}.max_iterations;
+          },
+          [](SolveOptions& o, int v) { Refinement(o).max_iterations = v; },
+          "Most mesh refinements (setting it turns refinement on).")
+      .def_property(
+          "verify_tolerance", [](const SolveOptions& o) { return o.verdict.tolerance; },
+          [](SolveOptions& o, double v) { o.verdict.tolerance = v; },
+          "The verdict's tolerance (relative state error, violations).")
+      .def_property(
+          "accept_acceptable", [](const SolveOptions& o) { return o.verdict.accept_acceptable; },
+          [](SolveOptions& o, bool v) { o.verdict.accept_acceptable = v; },
+          "Count Ipopt's acceptable stop as converged when the solution verifies.")
+      .def_readwrite("memory_limit_bytes", &SolveOptions::memory_limit_bytes,
+                     "Most memory an NLP may need by its size estimate; 0: the machine's.")
+      .def("__repr__", [](const SolveOptions& o) {
+        return "<ocplab.SolveOptions " + Specification(o.transcription) + " intervals=" +
+               std::to_string(o.intervals) + " points_per_interval=" +
+               std::to_string(o.points_per_interval) + " solver=" + std::string(o.solver->name()) +
+               ">";
+      });
+}
+
+void BindResults(py::module_& module) {
+  py::class_<Verdict>(module, "Verdict", "Whether the solution is verified, and why.")
+      .def_readonly("verified", &Verdict::verified)
+      .def_readonly("reason", &Verdict::reason)
+      .def_readonly("tolerance", &Verdict::tolerance)
+      .def_readonly("converged", &Verdict::converged,
+                    "The solver's status counts as converged under the options.")
+      .def("__repr__", [](const Verdict& v) {
+        return std::string("<ocplab.Verdict ") + (v.verified ? "verified" : "unverified") + ": " +
+               v.reason + ">";
+      });
+
+  py::class_<PyTrajectory>(module, "Trajectory",
+                           "One phase's solution: the nodes as NumPy arrays and the method's "
+                           "interpolation between them.")
+      .def_property_readonly("t",
+                             [](const PyTrajectory& p) {
+                               const std::vector<double>& t = p.trajectory().nodes.times;
+                               return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
+                                   t.data(), static_cast<Eigen::Index>(t.size())));
+                             },
+                             "Times of the nodes (n,).")
+      .def_property_readonly("x", [](const PyTrajectory& p) { return RowMajor(p.trajectory().nodes.states); },
+                             "States at the nodes (n, nx).")
+      .def_property_readonly("u", [](const PyTrajectory& p) { return RowMajor(p.trajectory().nodes.controls); },
+                             "Controls at the nodes (n, nu).")
+      .def_property_readonly("costates", &PyTrajectory::Costates,
+                             "Costate estimates at the nodes (n, nx), NaN where the method has "
+                             "none, or None.")
+      .def_property_readonly("state_names", [](const PyTrajectory& p) { return p.setup().state_names; })
+      .def_property_readonly("control_names", [](const PyTrajectory& p) { return p.setup().control_names; })
+      .def_property_readonly("t0", [](const PyTrajectory& p) { return p.trajectory().t0; })
+      .def_property_readonly("tf", [](const PyTrajectory& p) { return p.trajectory().tf; })
+      .def_property_readonly("parameters", [](const PyTrajectory& p) { return p.trajectory().parameters; })
+      .def("interpolate", &PyTrajectory::Interpolate, py::arg("t"),
+           "State and control at the times t (1-d): arrays (n, nx) and (n, nu).");
+
+  py::class_<PyPhase>(module, "Phase", "One phase of a solution.")
+      .def_property_readonly("name", [](const PyPhase& p) { return p.solution().name; })
+      .def_property_readonly("transcription", [](const PyPhase& p) { return p.solution().transcription; })
+      .def_property_readonly("intervals", [](const PyPhase& p) { return p.solution().mesh.intervals(); })
+      .def_property_readonly("degrees", [](const PyPhase& p) { return p.solution().mesh.degrees; },
+                             "Points per interval (pseudospectral methods), else empty.")
+      .def_property_readonly("breaks", [](const PyPhase& p) { return p.solution().mesh.breaks; },
+                             "The mesh's breaks in [0, 1].")
+      .def_property_readonly("interval_errors", [](const PyPhase& p) { return p.solution().interval_errors; },
+                             "With refinement: each interval's error estimate.")
+      .def_property_readonly("derived", [](const PyPhase& p) {
+        py::dict derived;
+        for (const auto& d : p.solution().derived) derived[py::str(d.name)] = d.value;
+        return derived;
+      })
+      .def_property_readonly("trajectory", &PyPhase::Trajectory)
+      .def_property_readonly("verification", &PyPhase::Verification,
+                             "The phase's re-propagation, as in the JSON's phases[k].");
+
+  py::class_<PyResult>(module, "Result",
+                       "A solve's outcome (solve/solve_result.h); its JSON fields are those of "
+                       "`ocplab solve --json`.")
+      .def_property_readonly("json", &PyResult::Json, "The object of `ocplab solve --json`.")
+      .def_property_readonly("problem", [](const PyResult& r) { return r.result().problem().name(); })
+      .def_property_readonly("status",
+                             [](const PyResult& r) { return std::string(solvers::ToString(r.result().status())); },
+                             "The solver's status: converged, acceptable, iteration_limit, ...")
+      .def_property_readonly("message", [](const PyResult& r) { return r.result().solver_result().message; })
+      .def_property_readonly("objective", [](const PyResult& r) { return r.result().objective(); },
+                             "The objective in the problem's units.")
+      .def_property_readonly("scaled_objective",
+                             [](const PyResult& r) { return r.result().scaled_objective(); },
+                             "The objective the solver minimised (divided by the objective scale).")
+      .def_property_readonly("iterations", [](const PyResult& r) { return r.result().total_iterations(); },
+                             "Solver iterations of every solve (with refinement, the loop's sum).")
+      .def_property_readonly("verdict", [](const PyResult& r) { return r.result().verdict(); })
+      .def_property_readonly("verified", [](const PyResult& r) { return r.result().verdict().verified; })
+      .def_property_readonly("reference", [](const PyResult& r) { return r.Field("reference"); })
+      .def_property_readonly("kkt_factorisations", [](const PyResult& r) { return r.Field("kkt_factorisations"); })
+      .def_property_readonly("verification", [](const PyResult& r) { return r.Field("verification"); },
+                             "The whole solution's re-propagation, as in the JSON.")
+      .def_property_readonly("derived", [](const PyResult& r) { return r.Field("derived"); })
+      .def_property_readonly("parameters", [](const PyResult& r) { return r.Field("parameters"); })
+      .def_property_readonly("time", [](const PyResult& r) { return r.Field("time_s"); },
+                             "Seconds: total, setup, evaluation, solver, verification, wall.")
+      .def_property_readonly("nlp", [](const PyResult& r) { return r.Field("nlp"); })
+      .def_property_readonly("linkages", [](const PyResult& r) { return r.Field("linkages"); })
+      .def_property_readonly("jumps", [](const PyResult& r) { return r.Field("jumps"); })
+      .def_property_readonly("statics", [](const PyResult& r) { return r.Field("statics"); })
+      .def_property_readonly("mesh_history", [](const PyResult& r) { return r.Field("mesh_history"); },
+                             "With refinement: every solve of the loop; else None.")
+      .def_property_readonly("globals", [](const PyResult& r) { return r.result().globals(); },
+                             "Static parameters and jump components, in the problem's order.")
+      .def_property_readonly("phases", [](const PyResult& r) {
+        std::vector<PyPhase> phases;
+        for (int k = 0; k < r.result().num_phases(); ++k) phases.emplace_back(r.shared(), k);
+        return phases;
+      })
+      .def("trajectory", &PyResult::Trajectory, py::arg("phase") = 0,
+           "Phase `phase`'s trajectory (the only one of a one-phase problem).");
+}
+
 }  // namespace
 }  // namespace ocplab::python
 
@@ -315,33 +610,27 @@ PYBIND11_MODULE(_ocplab, module) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
-  py::class_<PyResult>(module, "Result")
-      .def("json", &PyResult::Json, "The object of `ocplab solve --json` as Python values.")
-      .def("interpolate", &PyResult::Interpolate, py::arg("t"),
-           "State and control at the times t by the method's interpolation.")
-      .def_property_readonly(
-          "t", [](const PyResult& r) { return r.result().trajectory().nodes.times; })
-      .def_property_readonly("x",
-                             [](const PyResult& r) { return r.result().trajectory().nodes.states; })
-      .def_property_readonly(
-          "u", [](const PyResult& r) { return r.result().trajectory().nodes.controls; })
-      .def_property_readonly(
-          "costates", [](const PyResult& r) { return r.result().trajectory().nodes.costates; })
-      .def_property_readonly(
-          "state_names", [](const PyResult& r) { return r.result().problem().setup().state_names; })
-      .def_property_readonly(
-          "control_names",
-          [](const PyResult& r) { return r.result().problem().setup().control_names; });
+  BindOptions(module);
+  BindResults(module);
+  py::class_<ProblemInfo>(module, "ProblemInfo", "A problem of the catalogue.")
+      .def_readonly("name", &ProblemInfo::name)
+      .def_readonly("description", &ProblemInfo::description)
+      .def_readonly("parameters", &ProblemInfo::parameters,
+                    "Each parameter: name, description, unit, default, range or choices, allowed.")
+      .def_readonly("phases", &ProblemInfo::phases, "The phases' names (one for a single phase).")
+      .def_property_readonly("multiphase", [](const ProblemInfo& p) { return p.phases.size() > 1; })
+      .def_readonly("reference", &ProblemInfo::reference, "The published optimum, or None.")
+      .def("__repr__", [](const ProblemInfo& p) { return "<ocplab.ProblemInfo " + p.name + ">"; });
   module.def("problems", &Problems);
   module.def("transcriptions", &Transcriptions);
   module.def("solvers", &ocplab::solvers::SolverNames);
   module.def("papers", &PaperNames);
-  module.def("solve", &SolveWords, py::arg("problem"), py::arg("words"));
+  module.def("solve", &SolveProblem, py::arg("problem"), py::arg("params"), py::arg("options"));
   module.def("sweep", &SweepRows, py::arg("problem"), py::arg("grid"), py::arg("cases"),
-             py::arg("words"));
+             py::arg("params"), py::arg("options"));
   module.def("bench", &BenchRows, py::arg("problems"), py::arg("transcriptions"),
              py::arg("solvers"), py::arg("nodes"), py::arg("segments"), py::arg("repeats"),
-             py::arg("words"));
+             py::arg("params"), py::arg("options"));
   module.def("reproduce", &ReproduceRows, py::arg("paper"));
   module.def("load_library", &LoadLibrary, py::arg("path"));
 }

@@ -5,7 +5,6 @@
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "ocplab/core/error.h"
@@ -21,22 +20,23 @@ constexpr int kInfinityInt = std::numeric_limits<int>::max();
 }  // namespace
 
 void MeshRefinementOptions::Validate() const {
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    throw InvalidInput("--mesh-tol", FormatNumber(tolerance), "a finite number > 0");
+  if (!(tolerance > 0.0 && tolerance < 1.0)) {
+    throw InvalidInput("MeshRefinementOptions::tolerance", FormatNumber(tolerance),
+                       "a number in (0, 1)");
   }
   if (max_iterations < 1 || max_iterations > 100) {
-    throw InvalidInput("--mesh-iterations", std::to_string(max_iterations),
+    throw InvalidInput("MeshRefinementOptions::max_iterations", std::to_string(max_iterations),
                        "an integer in [1, 100]");
   }
-  if (max_split < 2) throw InvalidInput("max_split", std::to_string(max_split), "an integer >= 2");
+  if (max_split < 2) throw InvalidInput("MeshRefinementOptions::max_split", std::to_string(max_split), "an integer >= 2");
   if (min_degree < 1) {
-    throw InvalidInput("min_degree", std::to_string(min_degree), "an integer >= 1");
+    throw InvalidInput("MeshRefinementOptions::min_degree", std::to_string(min_degree), "an integer >= 1");
   }
   if (max_degree < min_degree) {
-    throw InvalidInput("max_degree", std::to_string(max_degree), "an integer >= min_degree");
+    throw InvalidInput("MeshRefinementOptions::max_degree", std::to_string(max_degree), "an integer >= min_degree");
   }
   if (max_intervals < 1) {
-    throw InvalidInput("max_intervals", std::to_string(max_intervals), "an integer >= 1");
+    throw InvalidInput("MeshRefinementOptions::max_intervals", std::to_string(max_intervals), "an integer >= 1");
   }
 }
 
@@ -157,15 +157,6 @@ transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
     }
   }
   return refined;
-}
-
-std::string KeptSolveNote(int kept, int last, bool verified, double verification_error) {
-  if (kept == last) return "";
-  char error[32];
-  std::snprintf(error, sizeof error, "%.3g", verification_error);
-  return "; kept the solution of mesh " + std::to_string(kept) +
-         (verified ? ", the last verified one"
-                   : ", the least verification error (" + std::string(error) + ")");
 }
 
 }  // namespace ocplab

@@ -1,5 +1,6 @@
 // A-posteriori error estimate per mesh interval and the mesh update of one refinement step.
 // The loop that re-solves is ocplab::Solve (solve/solve.h): transcriptions never name solvers.
+// Every phase of a problem is estimated and refined on its own.
 //
 // Estimate (after Patterson, Hager and Rao, "A ph mesh refinement method for optimal control",
 // Optim. Control Appl. Meth. 36 (2015), eqs. 24-27, with the quadrature of the dynamics
@@ -43,7 +44,7 @@
 
 namespace ocplab {
 
-/// Options of the refinement loop (`--mesh-tol`, `--mesh-iterations`).
+/// Options of the refinement loop.
 struct MeshRefinementOptions {
   double tolerance = 1e-6;  ///< Stop when max_k e_k < tolerance (lowered while unverified).
   int max_iterations = 8;   ///< Mesh updates (re-solves) after the first solve.
@@ -52,8 +53,8 @@ struct MeshRefinementOptions {
   int max_degree = 12;      ///< Most nodes of a pseudospectral interval (N_max).
   int max_intervals = 5000; ///< No update beyond this many intervals (the loop stops).
 
-  /// Throws InvalidInput naming the first field out of range ("--mesh-tol",
-  /// "--mesh-iterations", ...).
+  /// Throws InvalidInput naming the first field out of range
+  /// ("MeshRefinementOptions::tolerance", ...).
   void Validate() const;
 };
 
@@ -79,20 +80,17 @@ transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
 /// One solve of the refinement loop, as reported in `mesh_history`.
 struct MeshIteration {
   int iteration = 0;  ///< 0: the request's mesh.
-  int intervals = 0;
-  int nodes = 0;      ///< Nodes of the transcription (Trajectory::nodes.times).
-  double estimated_error = 0.0;  ///< max_k e_k on this mesh.
-  double objective = 0.0;
+  int intervals = 0;  ///< Of every phase together.
+  int nodes = 0;      ///< Nodes of the transcriptions (Trajectory::nodes.times), every phase.
+  double estimated_error = 0.0;  ///< max_k e_k over every phase's mesh.
+  std::vector<int> phase_intervals;         ///< Per phase.
+  std::vector<double> phase_estimated_errors;  ///< Per phase, max_k e_k.
+  double objective = 0.0;  ///< In the problem's units.
   std::string status;
   int solver_iterations = 0;
-  double verification_error = 0.0;  ///< VerificationReport::max_relative_state_error.
+  double verification_error = 0.0;  ///< The verification's max_relative_state_error.
   bool verified = false;            ///< Verdict::verified.
-  double seconds = 0.0;  ///< Transcription, solve and estimate.
+  double seconds = 0.0;  ///< Transcription, solve, verification and estimate.
 };
-
-/// The end of the refinement note when the loop keeps the solve of mesh `kept` rather than
-/// the last (`last`): "; kept the solution of mesh K, the last verified one" (`verified`) or
-/// "..., the least verification error (E)"; empty when kept == last.
-std::string KeptSolveNote(int kept, int last, bool verified, double verification_error);
 
 }  // namespace ocplab

@@ -43,15 +43,6 @@ nlohmann::json WarmStartJson(const std::optional<solvers::SolverResult>& warm_st
           {"time_s", warm_start->times.total}};
 }
 
-nlohmann::json TimesJson(double transcription, double warm_start,
-                         const solvers::SolverTimes& solver, double verification) {
-  return {{"total", transcription + warm_start + solver.total},
-          {"setup", transcription + warm_start + solver.setup},
-          {"evaluation", solver.evaluation},
-          {"solver", solver.solver},
-          {"verification", verification}};
-}
-
 nlohmann::json NlpJson(const Nlp& nlp) {
   return {{"variables", nlp.num_variables()},
           {"constraints", nlp.num_constraints()},
@@ -104,16 +95,16 @@ void WriteSolutionFiles(const std::string& directory,
                         const nlohmann::json& solution) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
-  if (error) throw InvalidInput("--out", directory, "a directory that can be created");
+  if (error) throw InvalidInput("directory", directory, "a directory that can be created");
   std::ofstream csv(std::filesystem::path(directory) / "trajectory.csv");
-  if (!csv) throw InvalidInput("--out", directory, "a writable directory");
+  if (!csv) throw InvalidInput("directory", directory, "a writable directory");
   csv << std::setprecision(15);
   write_csv(csv);
   std::ofstream json(std::filesystem::path(directory) / "solution.json");
   json << solution.dump(2) << "\n";
   csv.flush();
   json.flush();
-  if (!csv || !json) throw OutputError("--out " + directory + ": writing the files failed");
+  if (!csv || !json) throw OutputError(directory + ": writing the files failed");
 }
 
 }  // namespace ocplab::report

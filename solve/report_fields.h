@@ -1,7 +1,7 @@
-// The fields the reports of single- and multi-phase solves share (solve/solve_report.h,
-// solve/multiphase_report.h): numbers in JSON, the objective beside its reference, the warm
-// start, the split of the time, the NLP's size, the verdict, the parameters, the derived
-// values, and the two files of `--out`.
+// The fields of a solve's report (solve/solve_report.h) that other reports use too (the bench
+// matrix, the sweep, the paper reproductions): numbers in JSON, the objective beside its
+// reference, the warm start, the NLP's size, the verdict, the parameters, the derived values,
+// and the two files of `--out`.
 #pragma once
 
 #include <functional>
@@ -39,11 +39,6 @@ nlohmann::json SolverOptionsJson(const std::vector<solvers::SolverOption>& optio
 /// or null.
 nlohmann::json WarmStartJson(const std::optional<solvers::SolverResult>& warm_start);
 
-/// {total, setup, evaluation, solver, verification}: total and setup count the building of
-/// the NLP and the warm start.
-nlohmann::json TimesJson(double transcription, double warm_start,
-                         const solvers::SolverTimes& solver, double verification);
-
 /// {variables, constraints, jacobian_nonzeros, hessian_nonzeros}.
 nlohmann::json NlpJson(const Nlp& nlp);
 
@@ -62,8 +57,8 @@ void PrintObjective(std::ostream& out, double objective, bool minimised,
                     std::string_view solver, const std::optional<Reference>& reference);
 
 /// Creates DIRECTORY and writes DIRECTORY/trajectory.csv by `write_csv` and
-/// DIRECTORY/solution.json; throws InvalidInput (field "--out") when it cannot be created or
-/// written, OutputError when writing fails.
+/// DIRECTORY/solution.json; throws InvalidInput (field "directory") when it cannot be created
+/// or written, OutputError when writing fails.
 void WriteSolutionFiles(const std::string& directory,
                         const std::function<void(std::ostream&)>& write_csv,
                         const nlohmann::json& solution);

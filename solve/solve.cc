@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -13,7 +14,6 @@
 
 #include "ocplab/core/error.h"
 #include "ocplab/core/seconds_since.h"
-#include "ocplab/solve/kept_solve.h"
 #include "ocplab/solve/solver_defaults.h"
 #include "ocplab/solve/warm_start.h"
 #include "ocplab/solve/trajectory_guess.h"
@@ -35,7 +35,7 @@ double AvailableMemoryBytes() {
 
 /// Largest violation of the constraints and variable bounds of `nlp` at x, in the problem's
 /// units (NaN when the NLP cannot be evaluated there).
-double ProblemUnitsViolation(const transcriptions::TranscribedNlp& nlp,
+double ProblemUnitsViolation(const transcriptions::MultiPhaseProgram& nlp,
                              const Eigen::VectorXd& x) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (x.size() != nlp.num_variables()) return nan;
@@ -61,27 +61,132 @@ std::string Brief(double value) {
   return buffer;
 }
 
+/// "lgr, 8 intervals of up to 4 nodes" or "3 phases, 120 intervals in all".
+std::string DescribeMeshes(const std::vector<transcriptions::PhaseTranscription>& phases) {
+  if (phases.size() == 1) {
+    const transcriptions::Mesh& mesh = phases.front().mesh;
+    std::string text = phases.front().transcription->specification() + ", " +
+                       std::to_string(mesh.intervals()) + " intervals";
+    if (!mesh.degrees.empty()) {
+      text += " of up to " +
+              std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
+              " nodes";
+    }
+    return text;
+  }
+  int intervals = 0;
+  for (const auto& phase : phases) intervals += phase.mesh.intervals();
+  return std::to_string(phases.size()) + " phases, " + std::to_string(intervals) +
+         " intervals in all";
+}
+
+/// The end of the refinement note when the loop keeps the solve of mesh `kept` rather than
+/// the last (`last`); empty when kept == last.
+std::string KeptSolveNote(int kept, int last, bool verified, double verification_error) {
+  if (kept == last) return "";
+  return "; kept the solution of mesh " + std::to_string(kept) +
+         (verified ? ", the last verified one"
+                   : ", the least verification error (" + Brief(verification_error) + ")");
+}
+
+/// Why the loop stops after the solve of mesh `iteration`, or "" when it goes on to refine.
+std::string RefinementStop(int iteration, bool converged, const std::string& status,
+                           bool below_tolerance, bool past_deadline,
+                           const MeshRefinementOptions& options) {
+  if (!converged) return "mesh " + std::to_string(iteration) + " did not converge (" + status + ")";
+  if (below_tolerance) return "the estimated error is below the mesh tolerance";
+  if (iteration >= options.max_iterations) {
+    return "the most mesh iterations (" + std::to_string(options.max_iterations) + ") are done";
+  }
+  if (past_deadline) return "the time limit ended the refinement";
+  return "";
+}
+
 }  // namespace
 
 SolveOptions::SolveOptions()
     : transcription(std::make_shared<transcriptions::HermiteSimpson>()),
       solver(std::make_shared<solvers::IpoptSolver>()) {}
 
-transcriptions::Mesh SolveOptions::InitialMesh() const {
-  return mesh ? *mesh : transcription->DefaultMesh(nodes, segments);
+transcriptions::PhaseTranscription SolveOptions::Phase(int k) const {
+  const PhaseSolveOptions own = phases.empty() ? PhaseSolveOptions{} : phases.at(k);
+  transcriptions::PhaseTranscription phase;
+  phase.transcription = own.transcription ? own.transcription : transcription;
+  const bool own_mesh_size = own.transcription || own.intervals > 0 || own.points_per_interval > 0;
+  if (own.mesh) {
+    phase.mesh = *own.mesh;
+  } else if (!own_mesh_size && mesh) {
+    phase.mesh = *mesh;
+  } else {
+    // The common points per interval apply to the pseudospectral phases only.
+    const bool pseudospectral = phase.transcription->minimum_degree() > 0;
+    const int points = own.points_per_interval > 0 ? own.points_per_interval
+                       : pseudospectral            ? points_per_interval
+                                                   : 0;
+    phase.mesh = phase.transcription->UniformMesh(own.intervals > 0 ? own.intervals : intervals,
+                                                  points);
+  }
+  return phase;
 }
 
-void SolveOptions::Validate() const {
-  if (!transcription) throw InvalidInput("transcription", "none", "a transcription");
-  if (!solver) throw InvalidInput("solver", "none", "a solver");
-  InitialMesh().Validate(transcription->minimum_degree(), transcription->maximum_degree());
-  if (guess && !guess->at) throw InvalidInput("guess", "missing", "a function of time");
+const std::optional<InitialGuess>& SolveOptions::PhaseGuess(int k) const {
+  if (!phases.empty() && phases.at(k).guess) return phases.at(k).guess;
+  return guess;
+}
+
+void SolveOptions::Validate(const MultiPhaseProblem& problem) const {
+  problem.Validate();
+  if (!transcription) throw InvalidInput("SolveOptions::transcription", "none", "a transcription");
+  if (!solver) throw InvalidInput("SolveOptions::solver", "none", "a solver");
+  const int count = problem.num_phases();
+  if (!phases.empty() && static_cast<int>(phases.size()) != count) {
+    throw InvalidInput("SolveOptions::phases", std::to_string(phases.size()) + " entries",
+                       "none or " + std::to_string(count) + ", one per phase of " +
+                           problem.name());
+  }
+  if (intervals < 0 || points_per_interval < 0) {
+    throw InvalidInput("SolveOptions::intervals and points_per_interval",
+                       std::to_string(intervals) + " and " + std::to_string(points_per_interval),
+                       "integers >= 0 (0: the method's default)");
+  }
+  for (const PhaseSolveOptions& phase : phases) {
+    if (phase.intervals < 0 || phase.points_per_interval < 0) {
+      throw InvalidInput("PhaseSolveOptions::intervals and points_per_interval",
+                         std::to_string(phase.intervals) + " and " +
+                             std::to_string(phase.points_per_interval),
+                         "integers >= 0 (0: the common value)");
+    }
+  }
+  if (guess && count > 1) {
+    throw InvalidInput("SolveOptions::guess", "one guess",
+                       "a guess per phase (SolveOptions::phases[k].guess) for the " +
+                           std::to_string(count) + " phases of " + problem.name());
+  }
+  std::vector<transcriptions::PhaseTranscription> first;
+  bool pseudospectral = false;
+  for (int k = 0; k < count; ++k) {
+    first.push_back(Phase(k));
+    const transcriptions::Transcription& method = *first.back().transcription;
+    pseudospectral = pseudospectral || method.minimum_degree() > 0;
+    first.back().mesh.Validate(method.minimum_degree(), method.maximum_degree());
+    const std::optional<InitialGuess>& own = PhaseGuess(k);
+    if (own && !own->at) {
+      throw InvalidInput("SolveOptions::guess", "missing", "a function of time");
+    }
+  }
+  if (points_per_interval > 0 && !pseudospectral) {
+    throw InvalidInput("SolveOptions::points_per_interval", std::to_string(points_per_interval),
+                       "0: no phase has a pseudospectral method (a local method's mesh is "
+                       "`intervals` intervals)");
+  }
   solver->ValidateOptions(solver_options);
   if (refinement) refinement->Validate();
   verdict.Validate();
   if (!(memory_limit_bytes >= 0.0)) {
-    throw InvalidInput("memory_limit_bytes", FormatNumber(memory_limit_bytes), ">= 0");
+    throw InvalidInput("SolveOptions::memory_limit_bytes", FormatNumber(memory_limit_bytes),
+                       ">= 0");
   }
+  CheckMeshesFit(problem, *this, first);
 }
 
 void CheckSizeFits(const transcriptions::NlpSizeEstimate& size, const SolveOptions& options,
@@ -95,55 +200,84 @@ void CheckSizeFits(const transcriptions::NlpSizeEstimate& size, const SolveOptio
   }
 }
 
-void CheckMeshFits(const Problem& problem, const SolveOptions& options,
-                   const transcriptions::Mesh& mesh) {
-  std::string value = options.transcription->specification() + ", " +
-                      std::to_string(mesh.intervals()) + " intervals";
-  if (!mesh.degrees.empty()) {
-    value += " of up to " +
-             std::to_string(*std::max_element(mesh.degrees.begin(), mesh.degrees.end())) +
-             " nodes";
+void CheckMeshesFit(const MultiPhaseProblem& problem, const SolveOptions& options,
+                    const std::vector<transcriptions::PhaseTranscription>& phases) {
+  // The sum of the phases' estimates (the linkage, event and jump rows, a few per junction,
+  // left out).
+  transcriptions::NlpSizeEstimate sum;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const transcriptions::NlpSizeEstimate phase =
+        phases[k].transcription->EstimateSize(problem.phase(k).dimensions(), phases[k].mesh);
+    sum.variables += phase.variables;
+    sum.constraints += phase.constraints;
+    sum.jacobian_nonzeros += phase.jacobian_nonzeros;
+    sum.hessian_nonzeros += phase.hessian_nonzeros;
+    sum.factor_bytes += phase.factor_bytes;
   }
-  CheckSizeFits(options.transcription->EstimateSize(problem.dimensions(), mesh), options, value);
+  CheckSizeFits(sum, options, DescribeMeshes(phases));
 }
 
-void CheckNlpFits(const Problem& problem, const SolveOptions& options) {
-  options.Validate();
-  CheckMeshFits(problem, options, options.InitialMesh());
+std::vector<double> SolveResult::Jump(int j) const {
+  const JumpRecord& record = problem_->jumps()[j];
+  const auto first = globals_.begin() + record.first_global;
+  return std::vector<double>(first, first + record.jump.components.size());
 }
 
-/// The loop of Solve, filling SolveResults (whose members it may set).
+/// Where a re-solve starts: the previous solve's trajectories and global variables.
+struct WarmStart {
+  std::vector<InitialGuess> guesses;
+  std::vector<double> globals;
+};
+
+/// The loop of Solve, filling SolveResults (whose members it may set).  Refinement never makes
+/// a solution worse: the kept solve is the latest verified one, else the converged one with
+/// the least verification error, else (nothing converged) the last one.
 class SolveRun {
  public:
-  SolveRun(std::shared_ptr<const Problem> problem, const SolveOptions& options)
+  SolveRun(std::shared_ptr<const MultiPhaseProblem> problem, const SolveOptions& options)
       : problem_(std::move(problem)), options_(options) {}
 
   SolveResult Run() && {
-    transcriptions::Mesh mesh = options_.InitialMesh();
+    const MultiPhaseProblem& problem = *problem_;
+    std::vector<transcriptions::PhaseTranscription> phases;
+    for (int k = 0; k < problem.num_phases(); ++k) phases.push_back(options_.Phase(k));
     const auto loop_start = std::chrono::steady_clock::now();
-    KeptSolve<SolveResult> kept_solve;  // solve/kept_solve.h
-    std::optional<Trajectory> previous;  // the last solve's, which starts the next one
+    std::optional<WarmStart> previous;  // the last solve's, which starts the next one
     std::vector<MeshIteration> history;
+    SolveTimes times;
     int total_iterations = 0;
     std::string note;
     for (int iteration = 0;; ++iteration) {
       const auto start = std::chrono::steady_clock::now();
-      SolveResult attempt = SolveOnMesh(mesh, previous ? &*previous : nullptr);
+      SolveResult attempt = SolveOn(phases, previous ? &*previous : nullptr);
       total_iterations += attempt.solver_result_.iterations;
+      Add(times, attempt.times_);
       if (!options_.refinement) {
         attempt.total_iterations_ = total_iterations;
+        attempt.times_.wall = SecondsSince(loop_start);
         return attempt;
       }
       const MeshRefinementOptions& refinement = *options_.refinement;
-      attempt.interval_errors_ = EstimateIntervalErrors(*problem_, attempt.trajectory_, mesh);
+      const auto estimate_start = std::chrono::steady_clock::now();
       attempt.kept_iteration_ = iteration;
       MeshIteration step;
       step.iteration = iteration;
-      step.intervals = mesh.intervals();
-      step.nodes = static_cast<int>(attempt.trajectory_.nodes.times.size());
-      step.estimated_error =
-          *std::max_element(attempt.interval_errors_.begin(), attempt.interval_errors_.end());
-      step.objective = attempt.solver_result_.objective;
+      std::vector<std::vector<double>> interval_errors;
+      for (int k = 0; k < problem.num_phases(); ++k) {
+        PhaseSolution& phase = attempt.phases_[k];
+        phase.interval_errors =
+            EstimateIntervalErrors(problem.phase(k), phase.trajectory, phases[k].mesh);
+        interval_errors.push_back(phase.interval_errors);
+        step.phase_intervals.push_back(phases[k].mesh.intervals());
+        step.phase_estimated_errors.push_back(
+            *std::max_element(phase.interval_errors.begin(), phase.interval_errors.end()));
+        step.intervals += phases[k].mesh.intervals();
+        step.nodes += static_cast<int>(phase.trajectory.nodes.times.size());
+      }
+      times.verification += SecondsSince(estimate_start);
+      step.estimated_error = *std::max_element(step.phase_estimated_errors.begin(),
+                                               step.phase_estimated_errors.end());
+      step.objective = attempt.objective();
       step.status = std::string(solvers::ToString(attempt.solver_result_.status));
       step.solver_iterations = attempt.solver_result_.iterations;
       step.verification_error = attempt.verification_.max_relative_state_error;
@@ -151,53 +285,99 @@ class SolveRun {
       step.seconds = SecondsSince(start);
       history.push_back(step);
       const bool converged = attempt.verdict_.converged;
-      previous = attempt.trajectory_;
-      const std::vector<double> interval_errors = attempt.interval_errors_;
-      kept_solve.Offer(std::move(attempt), step.verified, converged, step.verification_error);
-      const MeshRefinementOptions step_refinement = StepRefinement(
-          refinement, step.estimated_error, step.verification_error, options_.verdict.tolerance);
+      const MeshRefinementOptions step_refinement =
+          StepRefinement(refinement, step.estimated_error, step.verification_error,
+                         options_.verdict.tolerance);
+      previous.emplace();
+      for (const PhaseSolution& phase : attempt.phases_) {
+        previous->guesses.push_back(GuessFrom(phase.trajectory));
+      }
+      previous->globals = attempt.globals_;
+      Offer(std::move(attempt), step.verified, converged, step.verification_error);
+      const bool past_deadline =
+          options_.deadline && std::chrono::steady_clock::now() > *options_.deadline;
       note = RefinementStop(iteration, converged, step.status,
-                            step.estimated_error < step_refinement.tolerance, PastDeadline(),
+                            step.estimated_error < step_refinement.tolerance, past_deadline,
                             refinement);
       if (!note.empty()) break;
-      transcriptions::Mesh next = RefineMesh(mesh, interval_errors,
-                                             options_.transcription->order(), step_refinement);
-      if (next.intervals() > refinement.max_intervals) {
+      std::vector<transcriptions::PhaseTranscription> next = phases;
+      bool too_large = false;
+      for (int k = 0; k < problem.num_phases(); ++k) {
+        if (step.phase_estimated_errors[k] < step_refinement.tolerance) continue;
+        next[k].mesh = RefineMesh(phases[k].mesh, interval_errors[k],
+                                  phases[k].transcription->order(), step_refinement);
+        too_large = too_large || next[k].mesh.intervals() > refinement.max_intervals;
+      }
+      if (too_large) {
         note = "the next mesh would exceed " + std::to_string(refinement.max_intervals) +
-               " intervals";
+               " intervals" + (problem.num_phases() > 1 ? " in a phase" : "");
         break;
       }
-      mesh = std::move(next);
+      phases = std::move(next);
     }
-    return std::move(kept_solve).Take(std::move(history), total_iterations, note,
-                                      SecondsSince(loop_start));
+    SolveResult result = std::move(verified_ ? *verified_ : closest_ ? *closest_ : *failed_);
+    const MeshIteration& kept = history[result.kept_iteration_];
+    result.refinement_note_ = note + KeptSolveNote(kept.iteration, history.back().iteration,
+                                                   kept.verified, kept.verification_error);
+    result.mesh_history_ = std::move(history);
+    result.total_iterations_ = total_iterations;
+    result.times_ = times;
+    result.times_.wall = SecondsSince(loop_start);
+    return result;
   }
 
  private:
-  bool PastDeadline() const {
-    return options_.deadline && std::chrono::steady_clock::now() > *options_.deadline;
+  static void Add(SolveTimes& sum, const SolveTimes& one) {
+    sum.total += one.total;
+    sum.setup += one.setup;
+    sum.evaluation += one.evaluation;
+    sum.solver += one.solver;
+    sum.verification += one.verification;
   }
 
-  /// Transcribes on `mesh` (started from `previous` when not null), solves, recovers,
-  /// verifies and judges.
-  SolveResult SolveOnMesh(const transcriptions::Mesh& mesh, const Trajectory* previous) {
-    CheckMeshFits(*problem_, options_, mesh);
+  /// Offers the solve of one mesh by the rules of the class comment.
+  void Offer(SolveResult attempt, bool verified, bool converged, double verification_error) {
+    if (verified) {
+      verified_ = std::move(attempt);
+    } else if (converged && (!closest_ || verification_error < closest_error_)) {
+      closest_ = std::move(attempt);
+      closest_error_ = verification_error;
+    } else if (!converged) {
+      failed_ = std::move(attempt);
+    }  // else a converged, unverified solve no closer than `closest_`: not kept
+  }
+
+  /// Transcribes every phase (started from `previous`, the last solve, when not null, else from
+  /// the options' guesses), solves, recovers, verifies and judges.
+  SolveResult SolveOn(const std::vector<transcriptions::PhaseTranscription>& phases,
+                      const WarmStart* previous) {
+    const MultiPhaseProblem& problem = *problem_;
+    CheckMeshesFit(problem, options_, phases);
     SolveResult result;
     result.problem_ = problem_;
     result.options_ = options_;
     const auto start = std::chrono::steady_clock::now();
-    result.nlp_ = options_.transcription->Transcribe(*problem_, mesh);
+    result.nlp_ = std::make_unique<transcriptions::MultiPhaseProgram>(problem, phases);
     if (previous) {
-      result.nlp_->StartFrom(GuessFrom(*previous));
-    } else if (options_.guess) {
-      result.nlp_->StartFrom(*options_.guess);
+      result.nlp_->StartFrom(previous->guesses, previous->globals);
+    } else {
+      bool guessed = false;
+      std::vector<InitialGuess> guesses;
+      for (int k = 0; k < problem.num_phases(); ++k) {
+        const std::optional<InitialGuess>& own = options_.PhaseGuess(k);
+        guessed = guessed || own.has_value();
+        guesses.push_back(own ? *own : problem.phase(k).setup().guess);
+      }
+      if (guessed) {
+        result.nlp_->StartFrom(guesses, result.nlp_->Globals(AsSpan(result.nlp_->initial_point())));
+      }
     }
-    result.mesh_ = mesh;
-    result.times_.transcription = SecondsSince(start);
+    double setup = SecondsSince(start);
 
-    // The family defaults first, then the user's options (a later entry wins).
+    // The family defaults first, then the user's options (a later entry wins); the solver
+    // and the warm start share what is left of the deadline.
     solvers::SolverOptions solver_options = options_.solver_options;
-    solver_options.specific = DefaultSolverOptions(*options_.transcription, mesh, *options_.solver);
+    solver_options.specific = DefaultSolverOptions(phases, *options_.solver);
     solver_options.specific.insert(solver_options.specific.end(),
                                    options_.solver_options.specific.begin(),
                                    options_.solver_options.specific.end());
@@ -208,45 +388,69 @@ class SolveRun {
                                    .count();
       solver_options.max_seconds = std::min(solver_options.max_seconds, remaining);
     }
-    if (!(solver_options.max_seconds > 0.0)) {
-      result.solver_result_.status = solvers::SolverStatus::kTimeLimit;
-      result.solver_result_.message = "the time limit passed before the solver started";
-      result.solver_result_.x = result.nlp_->initial_point();
-    } else {
-      if (options_.feasibility_warm_start) {
-        result.warm_start_ = FeasibilityWarmStart(*result.nlp_, solver_options);
-        result.times_.warm_start = result.warm_start_->times.total;
-      }
-      if (solver_options.max_seconds > 0.0) {
-        result.solver_result_ = options_.solver->Solve(*result.nlp_, solver_options);
-      } else {
-        result.solver_result_.status = solvers::SolverStatus::kTimeLimit;
-        result.solver_result_.message = "the time limit passed during the warm start";
-        result.solver_result_.x = result.nlp_->initial_point();
-      }
+    if (options_.feasibility_warm_start && solver_options.max_seconds > 0.0) {
+      result.warm_start_ = FeasibilityWarmStart(*result.nlp_, solver_options);
+      setup += result.warm_start_->times.total;
     }
+    if (solver_options.max_seconds > 0.0) {
+      result.solver_result_ = options_.solver->Solve(*result.nlp_, solver_options);
+    } else {
+      result.solver_result_.status = solvers::SolverStatus::kTimeLimit;
+      result.solver_result_.message =
+          result.warm_start_ ? "the time limit passed during the warm start"
+                             : "the time limit passed before the solver started";
+      result.solver_result_.x = result.nlp_->initial_point();
+    }
+    const solvers::SolverTimes& solver_times = result.solver_result_.times;
+    result.times_.total = setup + solver_times.total;
+    result.times_.setup = setup + solver_times.setup;
+    result.times_.evaluation = solver_times.evaluation;
+    result.times_.solver = solver_times.solver;
+
     const auto verify_start = std::chrono::steady_clock::now();
-    result.violation_problem_units_ = ProblemUnitsViolation(*result.nlp_, result.solver_result_.x);
-    result.trajectory_ = result.nlp_->Recover(
-        AsSpan(result.solver_result_.x), AsSpan(result.solver_result_.constraint_multipliers));
+    const solvers::SolverResult& solved = result.solver_result_;
+    result.violation_problem_units_ = ProblemUnitsViolation(*result.nlp_, solved.x);
+    const std::vector<Trajectory> trajectories =
+        result.nlp_->Recover(AsSpan(solved.x), AsSpan(solved.constraint_multipliers));
+    result.globals_ = result.nlp_->Globals(AsSpan(solved.x));
+    for (int k = 0; k < problem.num_phases(); ++k) {
+      PhaseSolution phase;
+      phase.name = problem.phase_name(k);
+      phase.transcription = phases[k].transcription->specification();
+      phase.mesh = phases[k].mesh;
+      phase.trajectory = trajectories[k];
+      phase.derived = problem.phase(k).Derived(trajectories[k]);
+      phase.variables = result.nlp_->phase(k).num_variables();
+      phase.constraints = result.nlp_->phase(k).num_constraints();
+      result.phases_.push_back(std::move(phase));
+    }
     VerificationOptions verification = options_.verification;
     if (options_.deadline) verification.deadline = options_.deadline;
-    result.verification_ = Verify(*problem_, result.trajectory_, verification);
+    result.verification_ = VerifySolution(problem, trajectories, result.globals_, verification);
+    if (problem.derived) result.derived_ = problem.derived(trajectories, result.globals_);
+    for (const PhaseSolution& phase : result.phases_) {
+      result.derived_.insert(result.derived_.end(), phase.derived.begin(), phase.derived.end());
+    }
     result.verdict_ =
         JudgeSolution(result.solver_result_.status, result.verification_, options_.verdict);
-    result.derived_ = problem_->Derived(result.trajectory_);
     result.times_.verification = SecondsSince(verify_start);
     return result;
   }
 
-  std::shared_ptr<const Problem> problem_;
+  std::shared_ptr<const MultiPhaseProblem> problem_;
   SolveOptions options_;
+  std::optional<SolveResult> verified_, closest_, failed_;
+  double closest_error_ = 0.0;
 };
 
-SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options) {
+SolveResult Solve(std::shared_ptr<const MultiPhaseProblem> problem, const SolveOptions& options) {
   if (!problem) throw InvalidInput("problem", "none", "a problem");
-  options.Validate();
+  options.Validate(*problem);
   return SolveRun(std::move(problem), options).Run();
+}
+
+SolveResult Solve(std::shared_ptr<const Problem> problem, const SolveOptions& options) {
+  return Solve(OnePhaseProblem(std::move(problem)), options);
 }
 
 }  // namespace ocplab

@@ -1,42 +1,64 @@
-// What a solve is asked to do: the transcription and its mesh, the NLP solver and its
-// options, mesh refinement and the verification.  Every choice is a typed object with a
-// default, so a library call needs none of the command line's names (which map onto these
-// through transcriptions::MakeTranscription and solvers::MakeSolver).
+// What a solve is asked to do: the transcription and its mesh (one for every phase, or one per
+// phase), the NLP solver and its options, mesh refinement and the verification.  Every choice
+// is a typed object with a default, so a library call needs none of the command line's names
+// (which map onto these through transcriptions::MakeTranscription and solvers::MakeSolver).
+// The same options hold for every problem, one phase or many.
+//
+// The mesh of a phase: `mesh` when set, else the method's uniform mesh of `intervals`
+// intervals (of `points_per_interval` collocation points each for a pseudospectral method);
+// 0 takes the method's default (transcriptions/transcription.h, UniformMesh).
 #pragma once
 
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <vector>
 
+#include "ocplab/core/multiphase_problem.h"
 #include "ocplab/core/verification.h"
 #include "ocplab/solve/mesh_refinement.h"
 #include "ocplab/solve/verdict.h"
 #include "ocplab/solvers/solver.h"
 #include "ocplab/transcriptions/mesh.h"
+#include "ocplab/transcriptions/multiphase_program.h"
 #include "ocplab/transcriptions/transcription.h"
 
 namespace ocplab {
 
+/// One phase's own method, mesh and guess; unset fields take SolveOptions' common ones.
+struct PhaseSolveOptions {
+  std::shared_ptr<const transcriptions::Transcription> transcription{};  ///< Null: the common one.
+  int intervals = 0;            ///< 0: the common `intervals`.
+  int points_per_interval = 0;  ///< 0: the common `points_per_interval`.
+  std::optional<transcriptions::Mesh> mesh{};  ///< Set: this mesh.
+  std::optional<InitialGuess> guess{};         ///< Set: the phase starts here.
+};
+
 struct SolveOptions {
   SolveOptions();
 
-  /// The method; default Hermite-Simpson.
+  /// The method of every phase; default Hermite-Simpson.
   std::shared_ptr<const transcriptions::Transcription> transcription;
-  /// Intervals of a local method, or nodes per interval of a pseudospectral one.
-  int nodes = 100;
-  /// Intervals of a pseudospectral method (1 for a local method).
-  int segments = 1;
-  /// Set: this mesh instead of the uniform one of `nodes` and `segments`.
+  /// Mesh intervals; 0: the method's default (100 for a local method, 1 for a pseudospectral
+  /// one).
+  int intervals = 0;
+  /// Collocation points per interval of a pseudospectral method (a local method takes 0);
+  /// 0: the method's default (100).
+  int points_per_interval = 0;
+  /// Set: this mesh for every phase instead of the uniform one above.
   std::optional<transcriptions::Mesh> mesh;
-  /// Set: the first solve starts here instead of at the problem's guess (a warm start, e.g.
-  /// GuessFrom the solution of a neighbouring problem).
+  /// Set: a one-phase problem's first solve starts here instead of at the problem's guess (a
+  /// warm start, e.g. GuessFrom the solution of a neighbouring problem); a problem of several
+  /// phases takes PhaseSolveOptions::guess.
   std::optional<InitialGuess> guess;
+  /// Empty, or one entry per phase that overrides the method, mesh and guess above.
+  std::vector<PhaseSolveOptions> phases;
 
   /// The NLP solver; default Ipopt.
   std::shared_ptr<const solvers::Solver> solver;
   solvers::SolverOptions solver_options;
-  /// True: first find a feasible point with Ceres (solvers::CeresSolver, feasibility mode)
-  /// and start `solver` there.
+  /// True: first find a feasible point with Ceres (solvers::CeresFeasibilitySolver) and start
+  /// `solver` there.
   bool feasibility_warm_start = false;
 
   /// Set: refine the mesh from the one above, each solve started from the previous one.
@@ -54,12 +76,16 @@ struct SolveOptions {
   /// process's address-space limit when that is lower.
   double memory_limit_bytes = 0.0;
 
-  /// The mesh of the first solve: `mesh`, or the transcription's uniform mesh.
-  transcriptions::Mesh InitialMesh() const;
-  /// Throws InvalidInput naming the first field that cannot be used (a null transcription or
-  /// solver, a mesh the transcription rejects, solver, refinement or verdict options out of
-  /// range).
-  void Validate() const;
+  /// Phase k's method and first mesh.
+  transcriptions::PhaseTranscription Phase(int k) const;
+  /// Phase k's first guess, if any.
+  const std::optional<InitialGuess>& PhaseGuess(int k) const;
+  /// Throws InvalidInput naming the first field that cannot be used for `problem`: a null
+  /// transcription or solver, `phases` with neither 0 nor one entry per phase, a guess for a
+  /// problem of several phases, a mesh a phase's method rejects, solver, refinement or verdict
+  /// options out of range, then (field "mesh") an NLP that would not fit in memory
+  /// (CheckSizeFits, solve/solve.h).
+  void Validate(const MultiPhaseProblem& problem) const;
 };
 
 }  // namespace ocplab

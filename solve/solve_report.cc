@@ -1,5 +1,7 @@
 #include "ocplab/solve/solve_report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 
 #include "ocplab/solve/report_fields.h"
@@ -7,6 +9,63 @@
 namespace ocplab {
 
 using report::Number;
+
+namespace {
+
+/// The phases' specifications, one if they agree, else joined by ','.
+std::string Transcriptions(const SolveResult& outcome) {
+  std::string joined;
+  bool same = true;
+  for (const PhaseSolution& phase : outcome.phases()) {
+    same = same && phase.transcription == outcome.phases().front().transcription;
+    joined += (joined.empty() ? "" : ",") + phase.transcription;
+  }
+  return same ? outcome.phases().front().transcription : joined;
+}
+
+double Norm(const std::vector<double>& v) {
+  double squared = 0.0;
+  for (double x : v) squared += x * x;
+  return std::sqrt(squared);
+}
+
+/// Phase 0's first mesh as the request gave it: intervals and points per interval.
+std::pair<int, int> RequestedMesh(const SolveResult& outcome) {
+  const transcriptions::Mesh mesh = outcome.options().Phase(0).mesh;
+  return {mesh.intervals(), mesh.degrees.empty() ? 0 : mesh.degrees.front()};
+}
+
+/// Whether the problem has more than a single phase on its own.
+bool Coupled(const MultiPhaseProblem& problem) {
+  return problem.num_phases() > 1 || !problem.terms().empty() || !problem.globals().empty();
+}
+
+nlohmann::json PhaseVerificationJson(const VerificationReport& check) {
+  return {{"max_relative_state_error", Number(check.max_relative_state_error)},
+          {"state_errors", StateErrorsJson(check)},
+          {"complete", check.complete},
+          {"max_path_violation", Number(check.max_path_violation)},
+          {"max_interpolation_overshoot", Number(check.max_interpolation_overshoot)},
+          {"max_boundary_violation", Number(check.max_boundary_violation)},
+          {"samples", check.samples}};
+}
+
+nlohmann::json MeshIterationJson(const MeshIteration& step) {
+  return {{"iteration", step.iteration},
+          {"intervals", step.intervals},
+          {"nodes", step.nodes},
+          {"estimated_error", Number(step.estimated_error)},
+          {"phase_intervals", step.phase_intervals},
+          {"phase_estimated_errors", step.phase_estimated_errors},
+          {"objective", Number(step.objective)},
+          {"status", step.status},
+          {"solver_iterations", step.solver_iterations},
+          {"verification_error", Number(step.verification_error)},
+          {"verified", step.verified},
+          {"time_s", step.seconds}};
+}
+
+}  // namespace
 
 nlohmann::json StateErrorsJson(const VerificationReport& report) {
   nlohmann::json state_errors = nlohmann::json::array();
@@ -22,54 +81,120 @@ nlohmann::json StateErrorsJson(const VerificationReport& report) {
 
 nlohmann::json ToJson(const SolveResult& outcome) {
   const solvers::SolverResult& result = outcome.solver_result();
-  const PhaseSetup& setup = outcome.problem().setup();
+  const MultiPhaseProblem& problem = outcome.problem();
+  const SolveOptions& options = outcome.options();
+  const auto [intervals, points] = RequestedMesh(outcome);
   nlohmann::json json;
-  json["problem"] = outcome.problem().name();
-  json["transcription"] = outcome.options().transcription->specification();
-  json["solver"] = std::string(outcome.options().solver->name());
-  json["nodes"] = outcome.options().nodes;
-  json["segments"] = outcome.options().segments;
+  json["problem"] = problem.name();
+  json["transcription"] = Transcriptions(outcome);
+  json["solver"] = std::string(options.solver->name());
+  json["intervals"] = intervals;
+  json["points_per_interval"] = points;
+  json["nodes"] = points > 0 ? points : intervals;  // the old names
+  json["segments"] = points > 0 ? intervals : 1;
   // What ran: an NLP without a Hessian (multiple shooting) is solved quasi-Newton.
-  json["hessian"] = outcome.options().solver_options.exact_hessian && outcome.nlp().has_hessian()
+  json["hessian"] = options.solver_options.exact_hessian && outcome.nlp().has_hessian()
                         ? "exact"
                         : "limited-memory";
   json["status"] = std::string(solvers::ToString(result.status));
   json["message"] = result.message;
   json["verdict"] = report::VerdictJson(outcome.verdict());
-  json["objective"] = Number(result.objective);
+  json["objective"] = Number(outcome.objective());
+  json["scaled_objective"] = Number(outcome.scaled_objective());
   json["objective_minimised"] = outcome.objective_minimised();
   json["reference"] =
-      report::ReferenceJson(setup.reference, result.objective, outcome.objective_minimised());
+      report::ReferenceJson(problem.reference, outcome.objective(), outcome.objective_minimised());
   json["solver_options"] = report::SolverOptionsJson(outcome.solver_options().specific);
   json["iterations"] = outcome.total_iterations();
   json["kkt_factorisations"] = report::CountJson(result.kkt_factorisations);
   json["warm_start"] = report::WarmStartJson(outcome.warm_start_result());
-  json["time_s"] = report::TimesJson(outcome.times().transcription, outcome.times().warm_start,
-                                     result.times, outcome.times().verification);
+  const SolveTimes& times = outcome.times();
+  json["time_s"] = {{"total", times.total},           {"setup", times.setup},
+                    {"evaluation", times.evaluation}, {"solver", times.solver},
+                    {"verification", times.verification}, {"wall", times.wall}};
   json["nlp"] = report::NlpJson(outcome.nlp());
   json["max_constraint_violation_scaled"] = Number(result.max_constraint_violation);
   json["max_constraint_violation_problem_units"] = Number(outcome.max_violation_problem_units());
-  const VerificationReport& v = outcome.verification();
-  const nlohmann::json state_errors = StateErrorsJson(v);
+
+  const SolutionVerification& v = outcome.verification();
+  const std::vector<std::string>& last_states =
+      problem.phase(problem.num_phases() - 1).setup().state_names;
   nlohmann::json propagated = nlohmann::json::object();
-  for (size_t i = 0; i < v.propagated_final_state.size() && i < setup.state_names.size(); ++i) {
-    propagated[setup.state_names[i]] = Number(v.propagated_final_state[i]);
+  for (size_t i = 0; i < v.propagated_final_state.size() && i < last_states.size(); ++i) {
+    propagated[last_states[i]] = Number(v.propagated_final_state[i]);
   }
   json["verification"] = {{"integrator", v.integrator},
                           {"max_relative_state_error", Number(v.max_relative_state_error)},
                           {"worst_state", v.state_errors.empty()
                                               ? nlohmann::json(nullptr)
                                               : nlohmann::json(v.state_errors[v.worst_state].name)},
-                          {"state_errors", state_errors},
+                          {"worst", v.worst},
+                          {"state_errors", StateErrorsJson(v)},
                           {"max_path_violation", Number(v.max_path_violation)},
                           {"max_interpolation_overshoot", Number(v.max_interpolation_overshoot)},
                           {"max_boundary_violation", Number(v.max_boundary_violation)},
+                          {"max_event_violation", Number(v.max_event_violation)},
                           {"propagated_final_state", propagated},
                           {"complete", v.complete},
                           {"samples", v.samples}};
-  json["parameters"] = report::ParametersJson(outcome.problem().parameters());
+  json["parameters"] = report::ParametersJson(problem.parameters());
   json["derived"] = report::DerivedJson(outcome.derived());
-  // Only with refinement (--mesh-tol): the final mesh and every solve of the loop.
+
+  nlohmann::json phases = nlohmann::json::array();
+  for (int k = 0; k < outcome.num_phases(); ++k) {
+    const PhaseSolution& phase = outcome.phase(k);
+    nlohmann::json entry = {
+        {"name", phase.name},
+        {"transcription", phase.transcription},
+        {"intervals", phase.mesh.intervals()},
+        {"degrees", phase.mesh.degrees},
+        {"nodes", phase.trajectory.nodes.times.size()},
+        {"t0", Number(phase.trajectory.t0)},
+        {"tf", Number(phase.trajectory.tf)},
+        {"nlp", {{"variables", phase.variables}, {"constraints", phase.constraints}}},
+        {"verification", PhaseVerificationJson(v.phases[k])},
+        {"derived", report::DerivedJson(phase.derived)}};
+    entry["estimated_error"] =
+        phase.interval_errors.empty()
+            ? nlohmann::json(nullptr)
+            : Number(*std::max_element(phase.interval_errors.begin(), phase.interval_errors.end()));
+    phases.push_back(entry);
+  }
+  json["phases"] = phases;
+  nlohmann::json linkages = nlohmann::json::array();
+  for (size_t l = 0; l < problem.linkages().size(); ++l) {
+    const LinkageRecord& record = problem.linkages()[l];
+    linkages.push_back({{"name", record.name},
+                        {"from", record.from >= 0 ? nlohmann::json(problem.phase_name(record.from))
+                                                  : nlohmann::json(nullptr)},
+                        {"to", problem.phase_name(record.to)},
+                        {"junction_error", Number(v.linkages[l].junction_error)},
+                        {"violation", Number(v.linkages[l].violation)}});
+  }
+  json["linkages"] = linkages;
+  nlohmann::json jumps = nlohmann::json::array();
+  for (size_t j = 0; j < problem.jumps().size(); ++j) {
+    const JumpRecord& record = problem.jumps()[j];
+    const std::vector<double> value = outcome.Jump(static_cast<int>(j));
+    nlohmann::json components = nlohmann::json::array();
+    for (int c = 0; c < static_cast<int>(record.jump.components.size()); ++c) {
+      components.push_back(problem.globals()[record.first_global + c].name);
+    }
+    jumps.push_back({{"name", record.jump.name},
+                     {"linkage", problem.linkages()[record.linkage].name},
+                     {"components", components},
+                     {"value", value},
+                     {"norm", Number(Norm(value))}});
+  }
+  json["jumps"] = jumps;
+  nlohmann::json statics = nlohmann::json::object();
+  for (size_t s = 0; s < problem.statics().size(); ++s) {
+    statics[problem.globals()[problem.statics()[s]].name] =
+        Number(outcome.Static(static_cast<int>(s)));
+  }
+  json["statics"] = statics;
+
+  // Only with refinement: the kept mesh and every solve of the loop.
   if (!outcome.mesh_history().empty()) {
     const MeshIteration& last = outcome.mesh_history().back();
     const MeshIteration& kept = outcome.mesh_history()[outcome.kept_iteration()];
@@ -78,23 +203,14 @@ nlohmann::json ToJson(const SolveResult& outcome) {
                     {"intervals", kept.intervals},
                     {"nodes", kept.nodes},
                     {"estimated_error", Number(kept.estimated_error)},
-                    {"tolerance", outcome.options().refinement->tolerance},
-                    {"converged", kept.estimated_error < outcome.options().refinement->tolerance},
+                    {"tolerance", options.refinement->tolerance},
+                    {"converged", kept.estimated_error < options.refinement->tolerance},
                     {"solver_iterations", kept.solver_iterations},
                     {"note", outcome.refinement_note()},
-                    {"total_s", outcome.times().refinement}};
+                    {"total_s", times.wall}};
     nlohmann::json history = nlohmann::json::array();
     for (const MeshIteration& step : outcome.mesh_history()) {
-      history.push_back({{"iteration", step.iteration},
-                         {"intervals", step.intervals},
-                         {"nodes", step.nodes},
-                         {"estimated_error", Number(step.estimated_error)},
-                         {"objective", Number(step.objective)},
-                         {"status", step.status},
-                         {"solver_iterations", step.solver_iterations},
-                         {"verification_error", Number(step.verification_error)},
-                         {"verified", step.verified},
-                         {"time_s", step.seconds}});
+      history.push_back(MeshIterationJson(step));
     }
     json["mesh_history"] = history;
   }
@@ -103,24 +219,61 @@ nlohmann::json ToJson(const SolveResult& outcome) {
 
 void PrintSummary(const SolveResult& outcome, std::ostream& out) {
   const solvers::SolverResult& result = outcome.solver_result();
-  const PhaseSetup& setup = outcome.problem().setup();
-  out << std::setprecision(10);
-  const transcriptions::Mesh& mesh = outcome.mesh();
-  out << outcome.problem().name() << " | " << outcome.options().transcription->specification() << ", "
-      << mesh.intervals() << " intervals";
-  if (!mesh.degrees.empty() && outcome.mesh_history().empty()) {
-    out << " x " << outcome.options().nodes << " nodes";
+  const MultiPhaseProblem& problem = outcome.problem();
+  const SolutionVerification& v = outcome.verification();
+  out << std::setprecision(10) << problem.name() << " | ";
+  if (problem.num_phases() == 1) {
+    const transcriptions::Mesh& mesh = outcome.mesh();
+    out << outcome.phase(0).transcription << ", " << mesh.intervals() << " intervals";
+    if (!mesh.degrees.empty()) {
+      const auto [least, most] = std::minmax_element(mesh.degrees.begin(), mesh.degrees.end());
+      out << " x " << *least;
+      if (*most != *least) out << " to " << *most;
+      out << " nodes";
+    }
+  } else {
+    out << problem.num_phases() << " phases";
   }
   out << " | " << outcome.options().solver->name() << "\n";
   out << "  verdict     " << (outcome.verdict().verified ? "verified: " : "UNVERIFIED: ")
       << outcome.verdict().reason << "\n";
-  out << "  status      " << solvers::ToString(result.status) << " after "
-      << outcome.total_iterations() << " iterations"
-      << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
-  report::PrintObjective(out, result.objective, outcome.objective_minimised(),
-                         outcome.options().solver->name(), setup.reference);
+  out << "  status      " << solvers::ToString(result.status) << " after " << result.iterations
+      << " iterations";
+  if (!outcome.mesh_history().empty()) {
+    out << " (" << outcome.total_iterations() << " over " << outcome.mesh_history().size()
+        << " meshes)";
+  }
+  out << (result.message.empty() ? "" : " (" + result.message + ")") << "\n";
+  report::PrintObjective(out, outcome.objective(), outcome.objective_minimised(),
+                         outcome.options().solver->name(), problem.reference);
+  if (Coupled(problem)) {
+    for (int k = 0; k < outcome.num_phases(); ++k) {
+      const PhaseSolution& phase = outcome.phase(k);
+      out << (k == 0 ? "  phases      " : "              ") << phase.name << ": "
+          << phase.transcription << ", " << phase.mesh.intervals() << " intervals, t in ["
+          << std::setprecision(8) << phase.trajectory.t0 << ", " << phase.trajectory.tf
+          << "], state error " << std::setprecision(3) << v.phases[k].max_relative_state_error
+          << "\n";
+    }
+    for (size_t l = 0; l < problem.linkages().size(); ++l) {
+      out << (l == 0 ? "  linkages    " : "              ") << problem.linkages()[l].name
+          << ": junction error " << std::setprecision(3) << v.linkages[l].junction_error
+          << ", violation " << v.linkages[l].violation << "\n";
+    }
+    for (size_t j = 0; j < problem.jumps().size(); ++j) {
+      const std::vector<double> value = outcome.Jump(static_cast<int>(j));
+      out << (j == 0 ? "  jumps       " : "              ") << problem.jumps()[j].jump.name
+          << " = (" << std::setprecision(10);
+      for (size_t c = 0; c < value.size(); ++c) out << (c == 0 ? "" : ", ") << value[c];
+      out << "), norm " << Norm(value) << "\n";
+    }
+    for (size_t s = 0; s < problem.statics().size(); ++s) {
+      out << (s == 0 ? "  statics     " : "              ")
+          << problem.globals()[problem.statics()[s]].name << " = " << std::setprecision(10)
+          << outcome.Static(static_cast<int>(s)) << "\n";
+    }
+  }
   out << std::setprecision(3);
-  const VerificationReport& v = outcome.verification();
   out << "  verified    state error " << v.max_relative_state_error;
   if (!v.state_errors.empty()) {
     const StateError& worst = v.state_errors[v.worst_state];
@@ -133,25 +286,23 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
       << outcome.nlp().num_constraints() << " constraints, max violation "
       << result.max_constraint_violation << " (scaled), "
       << outcome.max_violation_problem_units() << " (problem units)\n";
-  const double warm_seconds = outcome.times().warm_start;
   if (outcome.warm_start_result()) {
-    out << "  warm start  ceres: "
-        << solvers::ToString(outcome.warm_start_result()->status) << " after "
-        << outcome.warm_start_result()->iterations << " iterations, violation "
-        << outcome.warm_start_result()->max_constraint_violation << ", " << warm_seconds << " s\n";
+    const solvers::SolverResult& warm = *outcome.warm_start_result();
+    out << "  warm start  ceres: " << solvers::ToString(warm.status) << " after "
+        << warm.iterations << " iterations, violation " << warm.max_constraint_violation << ", "
+        << warm.times.total << " s\n";
   }
-  out << "  time        " << outcome.times().transcription + warm_seconds + result.times.total
-      << " s (setup " << outcome.times().transcription + warm_seconds + result.times.setup
-      << ", evaluation "
-      << result.times.evaluation << ", solver " << result.times.solver << ")\n";
+  const SolveTimes& times = outcome.times();
+  out << "  time        " << times.total << " s (setup " << times.setup << ", evaluation "
+      << times.evaluation << ", solver " << times.solver << "), verification "
+      << times.verification << " s\n";
   if (!outcome.mesh_history().empty()) {
     const MeshIteration& last = outcome.mesh_history().back();
     const MeshIteration& kept = outcome.mesh_history()[outcome.kept_iteration()];
     out << "  mesh        " << last.iteration << " refinements, kept mesh " << kept.iteration
         << ": " << kept.intervals << " intervals, " << kept.nodes << " nodes, estimated error "
         << kept.estimated_error << " (tolerance " << outcome.options().refinement->tolerance
-        << "), " << outcome.times().refinement << " s in all; " << outcome.refinement_note()
-        << "\n";
+        << "), " << times.wall << " s in all; " << outcome.refinement_note() << "\n";
   }
   for (const auto& d : outcome.derived()) {
     out << "  " << d.name << " = " << std::setprecision(10) << d.value << "\n";
@@ -159,23 +310,51 @@ void PrintSummary(const SolveResult& outcome, std::ostream& out) {
 }
 
 void WriteOutputs(const SolveResult& outcome, const std::string& directory) {
-  const PhaseSetup& setup = outcome.problem().setup();
-  const NodeValues& nodes = outcome.trajectory().nodes;
-  const bool costates = nodes.costates.rows() > 0;
+  const MultiPhaseProblem& problem = outcome.problem();
+  const bool several = problem.num_phases() > 1;
+  // The union of the phases' columns, in order of first appearance.
+  std::vector<std::string> states, controls;
+  const auto add = [](std::vector<std::string>& names, const std::vector<std::string>& more) {
+    for (const auto& name : more) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  };
+  bool costates = false;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    add(states, problem.phase(k).setup().state_names);
+    add(controls, problem.phase(k).setup().control_names);
+    costates = costates || outcome.trajectory(k).nodes.costates.rows() > 0;
+  }
+  // A phase's value of the column `name`, empty where the phase has no such column or the
+  // value is not a number.
+  const auto cell = [](const std::vector<std::string>& own, const std::string& name,
+                       const Eigen::MatrixXd& values, size_t row, std::ostream& to) {
+    const auto found = std::find(own.begin(), own.end(), name);
+    to << ",";
+    if (found != own.end() && values.rows() > static_cast<Eigen::Index>(row)) {
+      const double value = values(row, found - own.begin());
+      if (std::isfinite(value)) to << value;
+    }
+  };
   report::WriteSolutionFiles(directory, [&](std::ostream& csv) {
-    csv << "t";
-    for (const auto& name : setup.state_names) csv << "," << name;
-    for (const auto& name : setup.control_names) csv << "," << name;
-    for (const auto& name : setup.state_names) csv << (costates ? ",lambda_" + name : "");
+    csv << (several ? "phase,t" : "t");
+    for (const auto& name : states) csv << "," << name;
+    for (const auto& name : controls) csv << "," << name;
+    for (const auto& name : states) csv << (costates ? ",lambda_" + name : "");
     csv << "\n";
-    for (size_t j = 0; j < nodes.times.size(); ++j) {
-      csv << nodes.times[j];
-      for (int i = 0; i < nodes.states.cols(); ++i) csv << "," << nodes.states(j, i);
-      for (int i = 0; i < nodes.controls.cols(); ++i) csv << "," << nodes.controls(j, i);
-      for (int i = 0; costates && i < nodes.costates.cols(); ++i) {
-        csv << "," << nodes.costates(j, i);
+    for (int k = 0; k < problem.num_phases(); ++k) {
+      const PhaseSetup& setup = problem.phase(k).setup();
+      const NodeValues& nodes = outcome.trajectory(k).nodes;
+      for (size_t j = 0; j < nodes.times.size(); ++j) {
+        if (several) csv << problem.phase_name(k) << ",";
+        csv << nodes.times[j];
+        for (const auto& name : states) cell(setup.state_names, name, nodes.states, j, csv);
+        for (const auto& name : controls) cell(setup.control_names, name, nodes.controls, j, csv);
+        for (const auto& name : states) {
+          if (costates) cell(setup.state_names, name, nodes.costates, j, csv);
+        }
+        csv << "\n";
       }
-      csv << "\n";
     }
   }, ToJson(outcome));
 }

@@ -1,5 +1,27 @@
-// How a solve is shown: the JSON object of `ocplab solve --json`, the readable summary, and
-// the trajectory CSV of `--out`; the same for every caller of ocplab::Solve.
+// How a solve is shown, for a problem of one phase or many: the JSON object of `ocplab solve
+// --json`, the readable summary, and the trajectory CSV of `--out`; the same for every caller
+// of ocplab::Solve.
+//
+// JSON: problem, transcription (the phases' specifications joined by ',' where they differ),
+// solver, intervals and points_per_interval (phase 0's first mesh; nodes and segments are
+// their old names), hessian, status, message, verdict {verified, reason, tolerance}, objective
+// (in the problem's units), scaled_objective (the solver's), objective_minimised, reference,
+// solver_options, iterations (every solve's), kkt_factorisations, warm_start, time_s (summed
+// over every solve), nlp, max_constraint_violation_scaled and _problem_units, verification
+// (the whole solution's, solve/solution_verification.h, with state_errors), parameters,
+// derived, and always
+//   phases    [{name, transcription, intervals, degrees, nodes, t0, tf, nlp {variables,
+//              constraints}, verification {max_relative_state_error, state_errors, complete,
+//              max_path_violation, max_interpolation_overshoot, max_boundary_violation,
+//              samples}, derived, estimated_error}]
+//   linkages  [{name, from (null for a start from a given state), to, junction_error, violation}]
+//   jumps     [{name, linkage, components, value, norm}]
+//   statics   {name: value}
+// and with refinement `mesh` (intervals and nodes of every phase together, the largest
+// estimate; per phase in `phases`) and `mesh_history`.  No NaN or infinity: such numbers are
+// null.  trajectory.csv: t, the states, the controls and the costates (where the method
+// estimates them) at the nodes, a value that is not a number left empty; with several phases
+// a first column `phase` and the union of the phases' columns (empty where a phase has none).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,16 +36,15 @@ namespace ocplab {
 /// error, absolute_error, time, scale.
 nlohmann::json StateErrorsJson(const VerificationReport& report);
 
-/// problem, transcription, solver, nodes, status, message, verdict, objective, reference,
-/// iterations (every solve's), time_s, nlp, max_constraint_violation_scaled and
-/// _problem_units, verification (with state_errors), parameters, derived; with refinement
-/// mesh and mesh_history.  No NaN or infinity: such numbers are null.
+/// The JSON object (header comment).
 nlohmann::json ToJson(const SolveResult& outcome);
 
-/// A few lines for a person: status, objective beside the reference, verification, times.
+/// A few lines for a person: verdict, status, objective beside the reference, the phases,
+/// linkages and jumps of a multi-phase problem, verification, times, mesh, derived values.
 void PrintSummary(const SolveResult& outcome, std::ostream& out);
 
-/// Writes DIR/trajectory.csv (t, states, controls at the nodes) and DIR/solution.json.
+/// Writes DIR/trajectory.csv and DIR/solution.json; throws InvalidInput (field "directory")
+/// when DIR cannot be written.
 void WriteOutputs(const SolveResult& outcome, const std::string& directory);
 
 }  // namespace ocplab

@@ -13,20 +13,16 @@ std::vector<solvers::SolverOption> IpoptDefaults(const char* pivot_order) {
 }  // namespace
 
 std::vector<solvers::SolverOption> DefaultSolverOptions(
-    const transcriptions::Transcription& transcription, const transcriptions::Mesh& mesh,
-    const solvers::Solver& solver) {
+    const std::vector<transcriptions::PhaseTranscription>& phases, const solvers::Solver& solver) {
   if (solver.name() != "ipopt") return {};
+  if (phases.size() != 1) return IpoptDefaults("7");  // a multi-phase NLP
   // One pseudospectral interval: dense differentiation blocks, a dense KKT matrix.
-  const bool dense = transcription.minimum_degree() > 0 && mesh.intervals() == 1;
+  const transcriptions::PhaseTranscription& phase = phases.front();
+  const bool dense = phase.transcription->minimum_degree() > 0 && phase.mesh.intervals() == 1;
   if (dense) return IpoptDefaults("7");
   std::vector<solvers::SolverOption> banded = IpoptDefaults("0");
   banded.push_back({"quality_function_max_section_steps", "24"});
   return banded;
-}
-
-std::vector<solvers::SolverOption> DefaultMultiPhaseSolverOptions(const solvers::Solver& solver) {
-  if (solver.name() != "ipopt") return {};
-  return IpoptDefaults("7");
 }
 
 }  // namespace ocplab

@@ -50,18 +50,14 @@
 #include <vector>
 
 #include "ocplab/solvers/solver.h"
-#include "ocplab/transcriptions/mesh.h"
-#include "ocplab/transcriptions/transcription.h"
+#include "ocplab/transcriptions/multiphase_program.h"
 
 namespace ocplab {
 
-/// The family defaults for `solver` on `transcription` over `mesh` (empty for a solver
-/// without options of its own).
+/// The family defaults for `solver` on the NLP of `phases` (empty for a solver without options
+/// of its own): one phase by its method and mesh (dense or banded, above), several phases as a
+/// multi-phase NLP.
 std::vector<solvers::SolverOption> DefaultSolverOptions(
-    const transcriptions::Transcription& transcription, const transcriptions::Mesh& mesh,
-    const solvers::Solver& solver);
-
-/// The family defaults for `solver` on a multi-phase NLP (transcriptions/multiphase_program.h).
-std::vector<solvers::SolverOption> DefaultMultiPhaseSolverOptions(const solvers::Solver& solver);
+    const std::vector<transcriptions::PhaseTranscription>& phases, const solvers::Solver& solver);
 
 }  // namespace ocplab

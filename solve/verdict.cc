@@ -20,7 +20,7 @@ std::string Short(double value) {
 
 void VerdictOptions::Validate() const {
   if (!(tolerance > 0.0 && tolerance < 1.0)) {
-    throw InvalidInput("--verify-tol", FormatNumber(tolerance), "a number in (0, 1)");
+    throw InvalidInput("VerdictOptions::tolerance", FormatNumber(tolerance), "a number in (0, 1)");
   }
 }
 
@@ -40,8 +40,8 @@ Verdict JudgeSolution(solvers::SolverStatus status, const VerificationReport& re
   if (!verdict.converged) {
     failures.push_back(
         status == solvers::SolverStatus::kAcceptable
-            ? "the solver stopped at an acceptable point, not converged (--accept-acceptable "
-              "takes it when it verifies)"
+            ? "the solver stopped at an acceptable point, not converged "
+              "(VerdictOptions::accept_acceptable takes it when it verifies)"
             : "the solver did not converge (" + std::string(solvers::ToString(status)) + ")");
   }
   if (!report.complete) {

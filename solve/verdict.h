@@ -24,13 +24,13 @@ namespace ocplab {
 
 inline constexpr double kDefaultVerificationTolerance = 1e-6;
 
-/// How a solve is judged (`--verify-tol`, `--accept-acceptable`).
+/// How a solve is judged.
 struct VerdictOptions {
   double tolerance = kDefaultVerificationTolerance;
   /// True: a verified point at which the solver stopped "acceptable" counts as converged.
   bool accept_acceptable = false;
 
-  /// Throws InvalidInput ("--verify-tol") unless 0 < tolerance < 1.
+  /// Throws InvalidInput (field "VerdictOptions::tolerance") unless 0 < tolerance < 1.
   void Validate() const;
 };
 

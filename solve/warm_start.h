@@ -1,4 +1,4 @@
-// The feasibility warm start (`--warm-start ceres`) of Solve and SolveMultiPhase: Ceres'
+// The feasibility warm start (SolveOptions::feasibility_warm_start) of Solve: Ceres'
 // feasible point, or its best point when it stops early, starts the final solver.
 #pragma once
 

@@ -100,13 +100,13 @@ Ipopt::RegisteredOptions& RegisteredIpoptOptions() {
 }
 
 /// Options ocplab sets from SolverOptions (use the named option instead), and options that
-/// would write files or print to stdout outside --verbose.
+/// would write files or print to stdout outside SolverOptions::verbosity.
 std::string ReservedOption(const std::string& name) {
-  if (name == "tol") return "--tol (SolverOptions::tolerance)";
-  if (name == "max_iter") return "--max-iter (SolverOptions::max_iterations)";
-  if (name == "max_cpu_time") return "--max-seconds (SolverOptions::max_seconds)";
-  if (name == "print_level") return "--verbose (SolverOptions::verbosity)";
-  if (name == "hessian_approximation") return "--hessian (SolverOptions::exact_hessian)";
+  if (name == "tol") return "SolverOptions::tolerance";
+  if (name == "max_iter") return "SolverOptions::max_iterations";
+  if (name == "max_cpu_time") return "SolverOptions::max_seconds";
+  if (name == "print_level") return "SolverOptions::verbosity";
+  if (name == "hessian_approximation") return "SolverOptions::exact_hessian";
   if (name == "output_file" || name == "file_print_level" ||
       name == "print_options_documentation" || name == "print_user_options") {
     return "nothing: ocplab writes no solver files and keeps stdout for its own output";
@@ -151,7 +151,7 @@ std::string RangeText(const Ipopt::RegisteredOption& option) {
 /// Throws InvalidInput unless `option` names an Ipopt option ocplab passes on and its value
 /// is of the option's type and within its range or list.
 void CheckIpoptOption(const SolverOption& option) {
-  const std::string field = "--solver-option";
+  const std::string field = "SolverOptions::specific";
   if (const std::string instead = ReservedOption(option.name); !instead.empty()) {
     throw InvalidInput(field, option.ToString(), "not this Ipopt option; use " + instead);
   }

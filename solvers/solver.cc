@@ -11,26 +11,27 @@ namespace ocplab::solvers {
 
 void SolverOptions::Validate() const {
   if (!(tolerance > 0.0 && tolerance < 1.0)) {
-    throw InvalidInput("tol", FormatNumber(tolerance), "a number in (0, 1)");
+    throw InvalidInput("SolverOptions::tolerance", FormatNumber(tolerance), "a number in (0, 1)");
   }
   if (!(constraint_tolerance > 0.0 && constraint_tolerance < 1.0)) {
-    throw InvalidInput("constraint-tol", FormatNumber(constraint_tolerance), "a number in (0, 1)");
+    throw InvalidInput("SolverOptions::constraint_tolerance", FormatNumber(constraint_tolerance), "a number in (0, 1)");
   }
   if (max_iterations < 1) {
-    throw InvalidInput("max-iter", std::to_string(max_iterations), "an integer >= 1");
+    throw InvalidInput("SolverOptions::max_iterations", std::to_string(max_iterations), "an integer >= 1");
   }
-  if (!(max_seconds > 0.0)) {
-    throw InvalidInput("max-seconds", FormatNumber(max_seconds), "a number > 0");
+  if (!(max_seconds > 0.0) || !std::isfinite(max_seconds)) {
+    throw InvalidInput("SolverOptions::max_seconds", FormatNumber(max_seconds),
+                       "a finite number > 0");
   }
   if (verbosity < 0 || verbosity > 12) {
-    throw InvalidInput("verbosity", std::to_string(verbosity), "an integer in [0, 12]");
+    throw InvalidInput("SolverOptions::verbosity", std::to_string(verbosity), "an integer in [0, 12]");
   }
 }
 
 SolverOption SolverOption::Parse(const std::string& assignment) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == assignment.size()) {
-    throw InvalidInput("--solver-option", assignment, "NAME=VALUE, e.g. mumps_pivot_order=5");
+    throw InvalidInput("SolverOptions::specific", assignment, "NAME=VALUE, e.g. mumps_pivot_order=5");
   }
   return {assignment.substr(0, equals), assignment.substr(equals + 1)};
 }
@@ -42,7 +43,7 @@ void Solver::ValidateOptions(const SolverOptions& options) const {
 
 void Solver::DoValidateSpecific(const std::vector<SolverOption>& specific) const {
   if (!specific.empty()) {
-    throw InvalidInput("--solver-option", specific.front().ToString(),
+    throw InvalidInput("SolverOptions::specific", specific.front().ToString(),
                        "none: solver " + std::string(name()) + " takes no options of its own");
   }
 }

@@ -26,7 +26,7 @@ struct SolverOption {
   std::string name;
   std::string value;
 
-  /// Parses "name=value"; throws InvalidInput (field "--solver-option") without a '=' or
+  /// Parses "name=value"; throws InvalidInput (field "SolverOptions::specific") without a '=' or
   /// with an empty name or value.
   static SolverOption Parse(const std::string& assignment);
   /// "name=value".

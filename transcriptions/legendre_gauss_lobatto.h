@@ -34,7 +34,7 @@
 namespace ocplab::transcriptions {
 
 /// The "lgl" transcription.  Mesh degrees are LGL points per interval (shared end points
-/// counted in both intervals); `--nodes N` is one interval of N points.
+/// counted in both intervals); UniformMesh(1, N) is one interval of N points.
 class LobattoPseudospectral final : public CollocationTranscription {
  public:
   std::string_view name() const override { return "lgl"; }

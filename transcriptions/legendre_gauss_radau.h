@@ -34,7 +34,7 @@
 namespace ocplab::transcriptions {
 
 /// The "lgr" transcription.  Mesh degrees are LGR (collocation) points per interval;
-/// `--nodes N` is one interval of N collocation points (N + 1 state nodes).
+/// UniformMesh(1, N) is one interval of N collocation points (N + 1 state nodes).
 class RadauPseudospectral final : public CollocationTranscription {
  public:
   std::string_view name() const override { return "lgr"; }

@@ -37,7 +37,7 @@ void Mesh::Validate(int minimum_degree, int maximum_degree) const {
   }
   for (int degree : degrees) {
     if (degree < minimum_degree || degree > maximum_degree) {
-      throw InvalidInput("nodes per interval", std::to_string(degree),
+      throw InvalidInput("points per interval", std::to_string(degree),
                          "an integer in [" + std::to_string(minimum_degree) + ", " +
                              std::to_string(maximum_degree) + "]");
     }

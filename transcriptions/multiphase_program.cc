@@ -66,6 +66,7 @@ MultiPhaseProgram::MultiPhaseProgram(const MultiPhaseProblem& problem,
   }
   BuildColumns();
   BuildPatterns();
+  BuildResidualForm();
 }
 
 double MultiPhaseProgram::Weight(int k) const {
@@ -90,15 +91,17 @@ void MultiPhaseProgram::BuildColumns() {
 
   variable_lower_.resize(n);
   variable_upper_.resize(n);
+  variable_scales_.resize(n);
   for (int k = 0; k < num_phases(); ++k) {
-    variable_lower_.segment(phase_column_[k], phases_[k]->num_variables()) =
-        phases_[k]->variable_lower();
-    variable_upper_.segment(phase_column_[k], phases_[k]->num_variables()) =
-        phases_[k]->variable_upper();
+    const int size = phases_[k]->num_variables();
+    variable_lower_.segment(phase_column_[k], size) = phases_[k]->variable_lower();
+    variable_upper_.segment(phase_column_[k], size) = phases_[k]->variable_upper();
+    variable_scales_.segment(phase_column_[k], size) = phases_[k]->variable_scales();
   }
   for (size_t g = 0; g < globals.size(); ++g) {
     variable_lower_[column + g] = globals[g].lower / globals[g].scale;
     variable_upper_[column + g] = globals[g].upper / globals[g].scale;
+    variable_scales_[column + g] = globals[g].scale;
   }
 
   SetInitialPointFromPhases();
@@ -173,6 +176,30 @@ void MultiPhaseProgram::BuildColumns() {
   }
   constraint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), lower.size());
   constraint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), upper.size());
+  constraint_scales_.resize(constraint_lower_.size());
+  for (int k = 0; k < num_phases(); ++k) {
+    constraint_scales_.segment(phase_row_[k], phases_[k]->num_constraints()) =
+        phases_[k]->constraint_scales();
+  }
+  for (size_t r = 0; r < row_scale_.size(); ++r) constraint_scales_[coupling_row_ + r] = row_scale_[r];
+}
+
+void MultiPhaseProgram::BuildResidualForm() {
+  const bool every_phase = std::all_of(phases_.begin(), phases_.end(),
+                                       [](const auto& phase) { return phase->num_residuals() > 0; });
+  const bool objective_terms = std::any_of(problem_.terms().begin(), problem_.terms().end(),
+                                           [](const EndpointTerm& term) { return term.objective; });
+  if (!every_phase || objective_terms) return;  // no least-squares form
+  for (int k = 0; k < num_phases(); ++k) {
+    const SparsityPattern& pattern = phases_[k]->residual_pattern();
+    phase_residual_.push_back(num_residuals_);
+    phase_residual_jacobian_.push_back(residual_pattern_.nonzeros());
+    for (int e = 0; e < pattern.nonzeros(); ++e) {
+      residual_pattern_.rows.push_back(pattern.rows[e] + num_residuals_);
+      residual_pattern_.cols.push_back(pattern.cols[e] + phase_column_[k]);
+    }
+    num_residuals_ += phases_[k]->num_residuals();
+  }
 }
 
 void MultiPhaseProgram::SetInitialPointFromPhases() {
@@ -420,6 +447,37 @@ bool MultiPhaseProgram::DoHessianValues(std::span<const double> x, double sigma,
   EmitHessian(x, sigma, lambda, work, /*structural=*/false, sink);
   sink.Finish();
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+bool MultiPhaseProgram::DoResiduals(std::span<const double> x, NlpWorkspace& base,
+                                    std::span<double> r) const {
+  auto& work = static_cast<Workspace&>(base);
+  for (int k = 0; k < num_phases(); ++k) {
+    const std::span<double> block = r.subspan(phase_residual_[k], phases_[k]->num_residuals());
+    if (!phases_[k]->Residuals(PhaseVariables(k, x), *work.phases[k], block)) return false;
+    const double root = std::sqrt(Weight(k));
+    if (root != 1.0) {
+      for (double& value : block) value *= root;
+    }
+  }
+  return true;
+}
+
+bool MultiPhaseProgram::DoResidualJacobianValues(std::span<const double> x, NlpWorkspace& base,
+                                                 std::span<double> values) const {
+  auto& work = static_cast<Workspace&>(base);
+  for (int k = 0; k < num_phases(); ++k) {
+    const std::span<double> block = values.subspan(
+        phase_residual_jacobian_[k], phases_[k]->residual_pattern().nonzeros());
+    if (!phases_[k]->ResidualJacobianValues(PhaseVariables(k, x), *work.phases[k], block)) {
+      return false;
+    }
+    const double root = std::sqrt(Weight(k));
+    if (root != 1.0) {
+      for (double& value : block) value *= root;
+    }
+  }
+  return true;
 }
 
 std::vector<Trajectory> MultiPhaseProgram::Recover(std::span<const double> x,

@@ -24,7 +24,10 @@
 // disagree), and gets no row.
 // Costates per phase: phase k's multipliers scaled by S / s_k are the multipliers of its own
 // NLP, from which its transcription estimates them.  The NLP has a Hessian when every phase's
-// has one (multiple shooting: quasi-Newton), and no least-squares form.
+// has one (multiple shooting: quasi-Newton), and a least-squares form f = 1/2 sum_k sum_i
+// (sqrt(s_k / S) r_k,i)^2 when every phase's objective has one and no term adds to the
+// objective.  A single-phase problem (core/multiphase_problem.h, OnePhaseProblem) is the case
+// K = 1 with S = s_0: its NLP is the phase's own, in the same order.
 #pragma once
 
 #include <memory>
@@ -74,6 +77,11 @@ class MultiPhaseProgram final : public Nlp {
                                   std::span<const double> multipliers = {}) const;
   /// The physical values of the global variables at x (MultiPhaseProblem::globals()).
   std::vector<double> Globals(std::span<const double> x) const;
+  /// The NLP's scaling, as TranscribedNlp's: variable c is the problem's quantity divided by
+  /// variable_scales()[c] (the phases' own, then the globals' scales) and constraint row r the
+  /// problem's row times constraint_scales()[r] (the phases' own, then the terms' row scales).
+  const Eigen::VectorXd& variable_scales() const { return variable_scales_; }
+  const Eigen::VectorXd& constraint_scales() const { return constraint_scales_; }
   /// Restarts from one guess per phase and physical global values (a warm start).
   void StartFrom(const std::vector<InitialGuess>& guesses, std::span<const double> globals);
 
@@ -95,9 +103,14 @@ class MultiPhaseProgram final : public Nlp {
                         std::span<double> values) const override;
   bool DoHessianValues(std::span<const double> x, double sigma, std::span<const double> lambda,
                        NlpWorkspace& work, std::span<double> values) const override;
+  bool DoResiduals(std::span<const double> x, NlpWorkspace& work,
+                   std::span<double> r) const override;
+  bool DoResidualJacobianValues(std::span<const double> x, NlpWorkspace& work,
+                                std::span<double> values) const override;
 
   void BuildColumns();
   void BuildPatterns();
+  void BuildResidualForm();
   void SetInitialPointFromPhases();
   /// The physical arguments of term t at x, into work.w.
   void Gather(int t, std::span<const double> x, Workspace& work) const;
@@ -121,6 +134,9 @@ class MultiPhaseProgram final : public Nlp {
   std::vector<double> row_scale_;  ///< Per row of the terms, from coupling_row_.
   int coupling_jacobian_ = 0;      ///< First Jacobian value of the terms.
   std::vector<int> coupling_jacobian_slots_, hessian_slots_;
+  Eigen::VectorXd variable_scales_, constraint_scales_;
+  /// With a least-squares form: first residual and first residual-Jacobian value per phase.
+  std::vector<int> phase_residual_, phase_residual_jacobian_;
 };
 
 }  // namespace ocplab::transcriptions

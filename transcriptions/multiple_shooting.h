@@ -165,7 +165,7 @@ class MultipleShootingProgram final : public TranscribedNlp {
   Eigen::VectorXd jacobian_factor_;
 };
 
-/// `multiple-shooting`: --nodes K uniform shooting intervals, M steps of the chosen stepper
+/// `multiple-shooting`: K uniform shooting intervals, M steps of the chosen stepper
 /// each (options from the specification, transcriptions/registry.h).
 class MultipleShooting final : public Transcription {
  public:
@@ -174,7 +174,7 @@ class MultipleShooting final : public Transcription {
   std::string_view name() const override { return "multiple-shooting"; }
   std::string_view description() const override {
     return "direct multiple shooting (Boost.Odeint, AD sensitivities), quasi-Newton Hessian, "
-           "--nodes = intervals; options multiple-shooting:stepper=rk4|rkf78:substeps=8:"
+           "one per interval; options multiple-shooting:stepper=rk4|rkf78:substeps=8:"
            "control=constant|linear (defaults rk4, 8, constant)";
   }
   std::string specification() const override;

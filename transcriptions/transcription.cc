@@ -6,13 +6,24 @@
 
 namespace ocplab::transcriptions {
 
-Mesh Transcription::DefaultMesh(int nodes, int segments) const {
-  if (minimum_degree() > 0) return Mesh::Uniform(segments, nodes);
-  if (segments != 1) {
-    throw InvalidInput("--segments", std::to_string(segments),
-                       "1 for " + std::string(name()) + " (its --nodes is the number of intervals)");
+Mesh Transcription::UniformMesh(int intervals, int points_per_interval) const {
+  if (intervals < 0) {
+    throw InvalidInput("intervals", std::to_string(intervals), "an integer >= 0 (0: the default)");
   }
-  return Mesh::Uniform(nodes);
+  if (points_per_interval < 0) {
+    throw InvalidInput("points_per_interval", std::to_string(points_per_interval),
+                       "an integer >= 0 (0: the default)");
+  }
+  if (pseudospectral()) {
+    return Mesh::Uniform(intervals > 0 ? intervals : 1,
+                         points_per_interval > 0 ? points_per_interval : kDefaultPointsPerInterval);
+  }
+  if (points_per_interval != 0) {
+    throw InvalidInput("points_per_interval", std::to_string(points_per_interval),
+                       "0 for " + std::string(name()) +
+                           ", a local method (its mesh is `intervals` intervals)");
+  }
+  return Mesh::Uniform(intervals > 0 ? intervals : kDefaultLocalIntervals);
 }
 
 std::unique_ptr<TranscribedNlp> Transcription::Transcribe(const Problem& problem,

@@ -64,12 +64,13 @@ class Transcription {
   virtual int minimum_degree() const { return 0; }
   /// Largest number of nodes per interval the method accepts (0: local method).
   virtual int maximum_degree() const { return 0; }
-  /// The `--nodes` values the method accepts: [1, kMaxMeshIntervals] intervals of a local
-  /// method, [minimum_degree, maximum_degree] nodes per interval of a pseudospectral one.
-  int min_nodes() const { return minimum_degree() > 0 ? minimum_degree() : 1; }
-  int max_nodes() const { return minimum_degree() > 0 ? maximum_degree() : kMaxMeshIntervals; }
-  /// The `--segments` values: 1 for a local method, [1, kMaxMeshIntervals] otherwise.
-  int max_segments() const { return minimum_degree() > 0 ? kMaxMeshIntervals : 1; }
+  /// Whether the method collocates a polynomial of several points on each interval (its mesh
+  /// has Mesh::degrees), as opposed to a local method with one step per interval.
+  bool pseudospectral() const { return minimum_degree() > 0; }
+  /// The default mesh: 100 intervals of a local method, 1 interval of 100 points of a
+  /// pseudospectral one.
+  static constexpr int kDefaultLocalIntervals = 100;
+  static constexpr int kDefaultPointsPerInterval = 100;
   /// The size of the NLP that Transcribe(problem, mesh) would build, by arithmetic only
   /// (transcriptions/nlp_size.h); `mesh` must be valid.
   virtual NlpSizeEstimate EstimateSize(const Dimensions& dims, const Mesh& mesh) const = 0;
@@ -77,9 +78,11 @@ class Transcription {
   /// refinement uses to size a split; 0 for a pseudospectral method, whose error falls
   /// exponentially with the number of nodes of an interval.
   virtual int order() const = 0;
-  /// The uniform mesh for `--nodes N --segments K`: N intervals for a local method (K must
-  /// be 1), K intervals of N nodes each for a pseudospectral one.  Throws InvalidInput.
-  Mesh DefaultMesh(int nodes, int segments = 1) const;
+  /// The uniform mesh of `intervals` intervals, each of `points_per_interval` collocation
+  /// points for a pseudospectral method (a local method takes 0); 0 takes the defaults above.
+  /// Throws InvalidInput (fields "intervals", "points_per_interval") for a negative count, or
+  /// points for a local method; Mesh::Validate checks the ranges.
+  Mesh UniformMesh(int intervals, int points_per_interval = 0) const;
 
   /// Validates the mesh (InvalidInput) and builds the NLP.
   std::unique_ptr<TranscribedNlp> Transcribe(const Problem& problem, const Mesh& mesh) const;

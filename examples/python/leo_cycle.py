@@ -35,16 +35,17 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=".", help="directory of the PNGs")
     parser.add_argument("--period-days", type=float, default=1.03, help="cycle length tau")
-    parser.add_argument("--nodes", type=int, default=6, help="LGR nodes per interval")
-    parser.add_argument("--segments", type=int, default=32, help="LGR intervals")
+    parser.add_argument("--points", type=int, default=6, help="LGR points per interval")
+    parser.add_argument("--intervals", type=int, default=32, help="LGR intervals")
     parser.add_argument("--altitudes", default="400,425,450,475,500",
                         help="reference altitudes of the sweep, km")
     arguments = parser.parse_args()
     os.makedirs(arguments.out, exist_ok=True)
-    mesh = {"transcription": "lgr", "nodes": arguments.nodes, "segments": arguments.segments}
+    mesh = ocplab.SolveOptions(transcription="lgr", intervals=arguments.intervals,
+                               points_per_interval=arguments.points)
     params = {"period_days": arguments.period_days}
 
-    result = ocplab.solve("leo-altitude", params=params, **mesh)
+    result = ocplab.solve("leo-altitude", params=params, options=mesh)
     print(result, "fuel per day %.6g kg" % result.derived["fuel_per_day_kg"])
     mass_kg = result.parameters["mass_kg"]
     t = numpy.linspace(result.t[0], result.t[-1], 2000)
@@ -60,13 +61,14 @@ def main():
     axes[2].plot(hours, x[:, 3] * mass_kg)
     axes[2].set_ylabel("mass [kg]")
     axes[2].set_xlabel("time [h]")
-    axes[0].set_title("leo-altitude, %s: %s" % (result.transcription, result.verdict["reason"]
-                                                if not result.verdict["verified"] else "verified"))
+    axes[0].set_title("leo-altitude, %s: %s" % (result.transcription, result.verdict.reason
+                                                if not result.verdict.verified else "verified"))
     figure.tight_layout()
     figure.savefig(os.path.join(arguments.out, "leo_cycle.png"), dpi=100)
 
     altitudes = arguments.altitudes.split(",")  # as text, read like `--set altitude_km=...`
-    rows = ocplab.sweep("leo-altitude", grid={"altitude_km": altitudes}, params=params, **mesh)
+    rows = ocplab.sweep("leo-altitude", grid={"altitude_km": altitudes}, params=params,
+                        options=mesh)
     solved = [row for row in rows if row["verdict"]["verified"]]
     for row in rows:
         print("altitude %s km: %s, fuel per day %s kg" % (
@@ -83,7 +85,7 @@ def main():
     axis.legend()
     figure.tight_layout()
     figure.savefig(os.path.join(arguments.out, "leo_sweep.png"), dpi=100)
-    return 0 if len(solved) == len(rows) and result.verdict["verified"] else 1
+    return 0 if len(solved) == len(rows) and result.verdict.verified else 1
 
 
 if __name__ == "__main__":

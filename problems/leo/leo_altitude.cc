@@ -25,11 +25,11 @@ void LeoAltitude::ThrowThrustNotAboveDrag(const ParameterValues& values) const {
     if (values.IsSet(name)) set.push_back(name);
   }
   if (values.IsSet("thrust_max_mN") || set.empty()) {
-    throw InvalidInput("--set thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
+    throw InvalidInput("parameter thrust_max_mN", FormatNumber(1e3 * thrust_max_n_),
                        "more than the drag at the reference orbit, " + drag_mn + ", of " +
                            values.Describe(set.empty() ? drag_inputs : set));
   }
-  std::string field = "--set ", value;
+  std::string field = "parameters ", value;
   for (size_t i = 0; i < set.size(); ++i) {
     if (i > 0) {
       field += ",";

@@ -1,41 +1,79 @@
-"""ocplab from Python: solve, sweep, bench and reproduce, results as Python values and NumPy.
+"""ocplab from Python: the library's solve, sweep, bench and reproduce, results as Python
+types and NumPy arrays.
 
     import ocplab
-    result = ocplab.solve("bryson-denham", transcription="lgr", nodes=10, segments=4)
-    result.status, result.objective, result.verification    # as `ocplab solve --json` gives
+    result = ocplab.solve("bryson-denham", transcription="lgr", intervals=4, points_per_interval=10)
+    result.status, result.objective, result.verdict.verified, result.verification
     x, u = result.interpolate(numpy.linspace(0.0, 1.0, 201))  # the method's interpolation
 
-Problems are C++ models (exact derivatives); Python chooses them by name and drives them.
-The keywords are the options of `ocplab solve` (``max_iter`` for ``--max-iter``), read by the
-same code, so that bad input raises ValueError with the command line's one-line message and a
-solver failure is a status.  A problem compiled into a shared library that registers it with
+    options = ocplab.SolveOptions()                          # the library's SolveOptions
+    options.transcription = "lgr"
+    options.phases = [ocplab.PhaseOptions(), ...]            # one per phase, or none
+    launch = ocplab.solve("launch-ascent", options=options)
+    launch.phases[3].trajectory.x
+
+Problems are C++ models (exact derivatives), one phase or many; Python chooses them by name
+and drives them.  solve() takes a SolveOptions, keywords that set its fields, or both; the
+older keywords of `ocplab solve` (``nodes``, ``segments``, ``tol``, ``max_iter``, ``verbose``,
+``warm_start``, ``mesh_tol``, ``verify_tol``) are read as those fields.  Bad input raises
+ValueError with the library's one-line message naming the field, before any work; a solver
+failure is a status.  A problem compiled into a shared library that registers it with
 ``ocplab::RegisterProblem`` becomes solvable once the library is loaded (load_library).
 """
 
+import copy
 import numbers
 
 import numpy
 
 from . import _ocplab
+from ._ocplab import Phase, ProblemInfo, Trajectory, Verdict
 
-__all__ = ["Result", "bench", "load_library", "papers", "problems", "reproduce", "solve",
+__all__ = ["PhaseOptions", "Phase", "ProblemInfo", "Result", "SolveOptions", "Trajectory",
+           "Verdict", "bench", "load_library", "papers", "problems", "reproduce", "solve",
            "solvers", "sweep", "transcriptions"]
 
-# Keyword -> option of `ocplab solve`.
-_OPTIONS = {
-    "transcription": "--transcription", "nodes": "--nodes", "segments": "--segments",
-    "solver": "--solver", "tol": "--tol", "max_iter": "--max-iter",
-    "max_seconds": "--max-seconds", "hessian": "--hessian", "verbose": "--verbose",
-    "warm_start": "--warm-start", "mesh_tol": "--mesh-tol",
-    "mesh_iterations": "--mesh-iterations", "verify_tol": "--verify-tol",
-}
-_FLAGS = {"accept_acceptable": "--accept-acceptable"}
+# The older keywords (those of `ocplab solve`) -> SolveOptions fields.
+_ALIASES = {"tol": "tolerance", "max_iter": "max_iterations", "verbose": "verbosity",
+            "mesh_tol": "mesh_tolerance", "verify_tol": "verify_tolerance"}
+_FIELDS = ("transcription", "intervals", "points_per_interval", "phases", "solver", "tolerance",
+           "max_iterations", "max_seconds", "hessian", "verbosity", "solver_options",
+           "feasibility_warm_start", "mesh_tolerance", "mesh_iterations", "verify_tolerance",
+           "accept_acceptable", "memory_limit_bytes")
 # The solver options that bench() takes beside its lists (those of `ocplab bench`).
-_BENCH_OPTIONS = ("tol", "max_iter", "max_seconds", "hessian", "warm_start")
+_BENCH_OPTIONS = ("tol", "tolerance", "max_iter", "max_iterations", "max_seconds", "hessian",
+                  "warm_start", "feasibility_warm_start")
+
+
+class SolveOptions(_ocplab.SolveOptions):
+    """What a solve is asked to do (solve/solve_options.h), its fields settable as keywords:
+    transcription, intervals, points_per_interval, phases (PhaseOptions, one per phase),
+    solver, tolerance, max_iterations, max_seconds, hessian, verbosity, solver_options
+    ([(name, value)]), feasibility_warm_start, mesh_tolerance, mesh_iterations,
+    verify_tolerance, accept_acceptable, memory_limit_bytes."""
+
+    def __init__(self, **fields):
+        super().__init__()
+        for name, value in fields.items():
+            if name not in _FIELDS:
+                raise TypeError("unexpected keyword argument '%s' (allowed: %s)"
+                                % (name, ", ".join(_FIELDS)))
+            setattr(self, name, value)
+
+
+class PhaseOptions(_ocplab.PhaseOptions):
+    """One phase's own method and mesh (transcription, intervals, points_per_interval); unset
+    fields take SolveOptions' common ones."""
+
+    def __init__(self, transcription="", intervals=0, points_per_interval=0):
+        super().__init__()
+        self.transcription = transcription
+        self.intervals = intervals
+        self.points_per_interval = points_per_interval
 
 
 def _text(value):
-    """A value as the command line would be given it: integers in decimal, reals in Python's
+    """A parameter value as the library reads it: integers in decimal, reals in Python's
     shortest round-trip form (the same double when read back), text unchanged."""
     if isinstance(value, bool):
         return str(value).lower()
@@ -46,24 +84,66 @@ def _text(value):
     return str(value)
 
 
-def _assignments(params):
-    return ["%s=%s" % (name, _text(value)) for name, value in (params or {}).items()]
+def _params(params):
+    return [(str(name), _text(value)) for name, value in (params or {}).items()]
 
 
-def _words(options, params=None):
-    words = []
-    for keyword, value in options.items():
-        if keyword in _FLAGS:
-            if value:
-                words.append(_FLAGS[keyword])
-        elif keyword in _OPTIONS:
-            if value is not None:
-                words.append("%s=%s" % (_OPTIONS[keyword], _text(value)))
-        else:
-            raise TypeError("unexpected keyword argument '%s' (allowed: %s)"
-                            % (keyword, ", ".join(sorted(list(_OPTIONS) + list(_FLAGS)))))
-    words += ["--set=" + assignment for assignment in _assignments(params)]
-    return words
+def _is_pseudospectral(name):
+    base = str(name).split(":")[0]
+    return any(t["name"] == base and t["pseudospectral"] for t in _ocplab.transcriptions())
+
+
+def _integer(keyword, value, least=None):
+    """`value` as an int (at least `least` when given); the library checks the ranges."""
+    integral = not isinstance(value, bool) and isinstance(value, numbers.Integral)
+    if not integral or (least is not None and value < least):
+        raise ValueError("%s: invalid value '%s' (allowed: an integer%s)"
+                         % (keyword, value, "" if least is None else " >= %d" % least))
+    return int(value)
+
+
+def _options(options=None, **keywords):
+    """A copy of `options` (or the defaults) with the keywords set."""
+    result = copy.copy(options) if options is not None else SolveOptions()
+    if not isinstance(result, _ocplab.SolveOptions):
+        raise TypeError("options must be an ocplab.SolveOptions, not %s" % type(options).__name__)
+    # The method first: the older nodes and segments mean what the method says.
+    if keywords.get("transcription") is not None:
+        result.transcription = keywords.pop("transcription")
+    else:
+        keywords.pop("transcription", None)
+    nodes, segments = keywords.pop("nodes", None), keywords.pop("segments", None)
+    if nodes is not None:
+        field = "points_per_interval" if _is_pseudospectral(result.transcription) else "intervals"
+        setattr(result, field, _integer("nodes", nodes, 1))
+    if segments is not None:
+        segments = _integer("segments", segments, 1)
+        if not _is_pseudospectral(result.transcription) and segments != 1:
+            raise ValueError("segments: invalid value '%d' (allowed: 1 for %s, a local method: "
+                             "its mesh is `intervals` intervals)" % (segments, result.transcription))
+        if _is_pseudospectral(result.transcription):
+            result.intervals = segments
+    warm_start = keywords.pop("warm_start", None)
+    if warm_start is not None:
+        if warm_start not in ("ceres", ""):
+            raise ValueError("warm_start: invalid value '%s' (allowed: ceres)" % warm_start)
+        result.feasibility_warm_start = warm_start == "ceres"
+    for keyword, value in keywords.items():
+        field = _ALIASES.get(keyword, keyword)
+        if field not in _FIELDS:
+            raise TypeError("unexpected keyword argument '%s' (allowed: %s)" % (
+                keyword, ", ".join(sorted(set(_FIELDS) | set(_ALIASES) |
+                                          {"nodes", "segments", "warm_start"}))))
+        if value is None and field != "mesh_tolerance":
+            continue
+        if field == "solver_options" and isinstance(value, dict):
+            value = [(str(name), _text(v)) for name, v in value.items()]
+        if field in ("intervals", "points_per_interval"):
+            value = _integer(keyword, value, 0)
+        elif field in ("max_iterations", "verbosity", "mesh_iterations"):
+            value = _integer(keyword, value)
+        setattr(result, field, value)
+    return result
 
 
 def _frame(rows, frame):
@@ -74,56 +154,66 @@ def _frame(rows, frame):
 
 
 class Result:
-    """One solve: the fields of `ocplab solve --json` and the trajectory as NumPy arrays.
+    """One solve (solve/solve_result.h): status, message, objective (in the problem's units),
+    scaled_objective, reference, iterations, kkt_factorisations, verdict (a Verdict), verified,
+    verification, derived, parameters, time (``time_s``), nlp, linkages, jumps, statics,
+    mesh_history, globals, phases (each a Phase with its Trajectory) and json, the object of
+    `ocplab solve --json`, whose other fields (transcription, solver, intervals, ...) are
+    attributes too.
 
-    status, message, verdict, objective, reference, iterations, kkt_factorisations, time
-    (`time_s`), nlp, verification, derived, parameters: Python values equal to the command
-    line's JSON.
-    t (n,), x (n, nx), u (n, nu): the transcription's nodes; costates (n, nx) when the
-    method estimates them, else None.
+    t (n,), x (n, nx), u (n, nu), costates (n, nx) or None, state_names, control_names and
+    interpolate() are those of the first phase (the only one of a one-phase problem);
+    trajectory(k) is phase k's.
     """
 
     def __init__(self, handle):
         self._handle = handle
-        self.json = handle.json()
-        self.t = numpy.asarray(handle.t)
-        self.x = numpy.asarray(handle.x)
-        self.u = numpy.asarray(handle.u)
-        costates = numpy.asarray(handle.costates)
-        self.costates = costates if costates.size else None
-        self.state_names = list(handle.state_names)
-        self.control_names = list(handle.control_names)
+        first = handle.trajectory(0)
+        self.t = numpy.asarray(first.t)
+        self.x = numpy.asarray(first.x)
+        self.u = numpy.asarray(first.u)
+        self.costates = first.costates
+        self.state_names = list(first.state_names)
+        self.control_names = list(first.control_names)
 
     def __getattr__(self, name):
-        fields = self.__dict__.get("json", {})
-        key = "time_s" if name == "time" else name
-        if key in fields:
-            return fields[key]
-        raise AttributeError(name)
+        handle = self.__dict__["_handle"]
+        try:
+            return getattr(handle, name)
+        except AttributeError:
+            fields = handle.json  # the other fields of the JSON: transcription, solver, ...
+            if name in fields:
+                return fields[name]
+            raise
 
-    def interpolate(self, t):
+    def trajectory(self, phase=0):
+        """Phase `phase`'s Trajectory."""
+        return self._handle.trajectory(phase)
+
+    def interpolate(self, t, phase=0):
         """State and control at the times t (a number or an array) by the method's own
         interpolation: arrays (len(t), nx) and (len(t), nu), or (nx,) and (nu,) for a number."""
         times = numpy.asarray(t, dtype=float)
-        x, u = self._handle.interpolate(numpy.atleast_1d(times).ravel())
+        x, u = self._handle.trajectory(phase).interpolate(numpy.atleast_1d(times).ravel())
         if times.ndim == 0:
             return x[0], u[0]
         return x, u
 
     def __repr__(self):
         return "<ocplab.Result %s %s objective=%r verified=%r>" % (
-            self.json["problem"], self.json["status"], self.json["objective"],
-            self.json["verdict"]["verified"])
+            self._handle.problem, self._handle.status, self._handle.objective,
+            self._handle.verified)
 
 
 def problems():
-    """Every problem: name, description, parameters (name, default, range or choices, unit,
-    description, allowed)."""
+    """Every problem as a ProblemInfo: name, description, parameters (name, default, range or
+    choices, unit, description, allowed), phases (their names), multiphase, reference."""
     return _ocplab.problems()
 
 
 def transcriptions():
-    """Every transcription: name, description and the --nodes / --segments it accepts."""
+    """Every transcription: name, description, pseudospectral, max_intervals and, for lgl and
+    lgr, min_points and max_points per interval."""
     return _ocplab.transcriptions()
 
 
@@ -137,38 +227,40 @@ def papers():
     return _ocplab.papers()
 
 
-def solve(problem, params=None, **options):
-    """Solves `problem` (a name of problems()) with parameters `params` ({name: value}) and the
-    options of `ocplab solve` as keywords: transcription, nodes, segments, solver, tol,
-    max_iter, max_seconds, hessian, verbose, warm_start, mesh_tol, mesh_iterations, verify_tol,
-    accept_acceptable.  Returns a Result; raises ValueError for bad input."""
-    return Result(_ocplab.solve(str(problem), _words(options, params)))
+def solve(problem, params=None, options=None, **keywords):
+    """Solves `problem` (a name of problems(), one phase or many) with parameters `params`
+    ({name: value}), `options` (a SolveOptions) and keywords that set its fields.  Returns a
+    Result; raises ValueError for bad input."""
+    return Result(_ocplab.solve(str(problem), _params(params), _options(options, **keywords)))
 
 
-def sweep(problem, grid=None, cases=None, params=None, frame=False, **options):
+def sweep(problem, grid=None, cases=None, params=None, frame=False, options=None, **keywords):
     """Solves `problem` once per case: the product of `grid` ({parameter: [values]}, the first
     parameter outermost) or each of `cases` ([{parameter: value}]), with `params` and the
     options of solve() for all.  Returns one dict per case: "case" (the setting, as text) and
     the fields of `ocplab solve --json`; a pandas DataFrame with frame=True."""
     axes = [(name, [_text(v) for v in values]) for name, values in (grid or {}).items()]
-    settings = [_assignments(case) for case in (cases or [])]
-    return _frame(_ocplab.sweep(str(problem), axes, settings, _words(options, params)), frame)
+    settings = [["%s=%s" % (name, _text(value)) for name, value in case.items()]
+                for case in (cases or [])]
+    return _frame(_ocplab.sweep(str(problem), axes, settings, _params(params),
+                                _options(options, **keywords)), frame)
 
 
 def bench(problems, transcriptions=("hermite-simpson",), solvers=("ipopt",), nodes=(100, 1000),
-          segments=1, repeats=7, params=None, frame=False, **options):
+          segments=1, repeats=7, params=None, frame=False, **keywords):
     """The matrix of `ocplab bench`: one dict per cell (problem, transcription, solver, nodes,
-    refused, succeeded, reason, median_time_s, runs); keywords tol, max_iter, max_seconds,
-    hessian and warm_start as in solve()."""
+    refused, succeeded, reason, median_time_s, runs); `nodes` are the mesh sizes (intervals of
+    a local method, points per interval of lgl and lgr on `segments` intervals); keywords
+    tolerance, max_iterations, max_seconds, hessian and warm_start as in solve()."""
     if isinstance(problems, str):
         problems = [problems]
-    for keyword in options:
+    for keyword in keywords:
         if keyword not in _BENCH_OPTIONS:
             raise TypeError("unexpected keyword argument '%s' (allowed: %s)"
                             % (keyword, ", ".join(_BENCH_OPTIONS)))
     return _frame(_ocplab.bench(list(problems), list(transcriptions), list(solvers),
                                 [int(n) for n in nodes], int(segments), int(repeats),
-                                _words(options, params)), frame)
+                                _params(params), _options(**keywords)), frame)
 
 
 def reproduce(paper, frame=False):

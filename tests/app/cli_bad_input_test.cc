@@ -46,14 +46,17 @@ TEST_CASE("bad input: a value out of the transcription's range is refused by the
   REQUIRE(help.code == 0);
   for (const auto& transcription : transcriptions::AllTranscriptions()) {
     INFO(transcription->name());
-    const std::string range = std::to_string(transcription->min_nodes()) + " to " +
-                              std::to_string(transcription->max_nodes());
+    const std::string points = std::to_string(transcription->minimum_degree()) + " to " +
+                               std::to_string(transcription->maximum_degree());
     CHECK(list.out.find(std::string(transcription->name()) + "  -  ") != std::string::npos);
-    CHECK(list.out.find("--nodes " + range) != std::string::npos);
-    if (transcription->minimum_degree() > 0) {
+    CHECK(list.out.find("--intervals 1 to " +
+                        std::to_string(transcriptions::kMaxMeshIntervals)) != std::string::npos);
+    if (transcription->pseudospectral()) {
+      CHECK(list.out.find("--points " + points + " per interval") != std::string::npos);
       CHECK(help.out.find(std::string(transcription->name()) + " [" +
-                          std::to_string(transcription->min_nodes()) + ", " +
-                          std::to_string(transcription->max_nodes()) + "]") != std::string::npos);
+                          std::to_string(transcription->minimum_degree()) + ", " +
+                          std::to_string(transcription->maximum_degree()) + "]") !=
+            std::string::npos);
     }
   }
 }

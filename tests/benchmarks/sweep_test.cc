@@ -21,7 +21,7 @@ using Strings = std::vector<std::string>;
 SweepRequest LqRequest() {
   SweepRequest request;
   request.problem = "lq-scalar";
-  request.options.nodes = 40;
+  request.options.intervals = 40;
   return request;
 }
 
@@ -67,7 +67,7 @@ TEST_CASE("each case is solved with the request's options and is the solve's row
   }
   // The same solve as Solve() on the same problem: the same double.
   const SolveResult single =
-      Solve(problems::ValidationProblems().Find("lq-scalar").Make({"x0=-2"}), request.options);
+      Solve(problems::ValidationProblems().Find("lq-scalar").MakePhase({"x0=-2"}), request.options);
   CHECK(rows[1]["objective"].get<double>() == single.objective());
 }
 
@@ -91,9 +91,9 @@ TEST_CASE("bad sweeps are refused with a one-line error before any solve") {
   request.grid = {{"x0", {"1"}}, {"x0", {"2"}}};
   CHECK(ErrorOf(request) == "--grid x0: invalid value 'x0' (allowed: each parameter once)");
   request.grid = {{"x0", {"1", "200"}}};
-  CHECK(ErrorOf(request).rfind("--set x0: invalid value '200'", 0) == 0);
+  CHECK(ErrorOf(request).rfind("parameter x0: invalid value '200'", 0) == 0);
   request.grid = {{"x9", {"1"}}};
-  CHECK(ErrorOf(request) == "--set: invalid value 'x9' (allowed: one of: x0)");
+  CHECK(ErrorOf(request) == "parameter: invalid value 'x9' (allowed: one of: x0)");
   request.grid.clear();
   request.cases = {{}};
   CHECK(ErrorOf(request) == "--cases: invalid value '' (allowed: one or more NAME=VALUE)");
@@ -104,7 +104,7 @@ TEST_CASE("bad sweeps are refused with a one-line error before any solve") {
   request.problem = "nope";
   CHECK(ErrorOf(request).rfind("problem: invalid value 'nope'", 0) == 0);
   request.problem = "lq-scalar";
-  request.options.nodes = 0;
+  request.options.intervals = -1;
   CHECK_THROWS_AS(Sweep(request, problems::ValidationProblems()), InvalidInput);
 }
 

@@ -143,10 +143,10 @@ TEST_CASE("Every registered problem's derivatives vanish outside its traced patt
   std::vector<std::pair<std::string, std::shared_ptr<const Problem>>> problems;
   for (const auto& entry : registry.entries()) {
     if (!entry.multiphase()) {
-      problems.emplace_back(entry.name, entry.Make());
+      problems.emplace_back(entry.name, std::shared_ptr<const Problem>(entry.MakePhase()));
       continue;
     }
-    const std::shared_ptr<const MultiPhaseProblem> phases = entry.MakeMultiPhase();
+    const std::shared_ptr<const MultiPhaseProblem> phases = entry.Make();
     for (int k = 0; k < phases->num_phases(); ++k) {
       problems.emplace_back(entry.name + " phase " + std::to_string(k),
                             std::shared_ptr<const Problem>(phases, &phases->phase(k)));

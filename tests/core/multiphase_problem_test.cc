@@ -261,16 +261,24 @@ TEST_CASE("multiphase_problem: the registry builds multi-phase entries and tells
   const ProblemRegistry registry = problems::ValidationProblems();
   const ProblemEntry& three = registry.Find("bryson-denham-3-phase");
   REQUIRE(three.multiphase());
-  const auto problem = three.MakeMultiPhase({"l=0.1"});
+  const auto problem = three.Make({"l=0.1"});
   CHECK(problem->name() == "bryson-denham-3-phase");
   CHECK(problem->num_phases() == 3);
   CHECK(problem->phase_name(1) == "boundary-arc");
   // 4/(9 l), Bryson and Ho (1975), sec. 3.11.
   CHECK(problem->reference->objective == Approx(4.0 / 0.9));
-  RequireNames(Refusal([&] { three.Make(); }), {"problem", "bryson-denham-3-phase"});
-  RequireNames(Refusal([&] { registry.Find("bryson-denham").MakeMultiPhase(); }),
-               {"problem", "bryson-denham", "multi-phase"});
-  RequireNames(Refusal([&] { three.MakeMultiPhase({"l=0.5"}); }), {"--set l", "0.5"});
+  RequireNames(Refusal([&] { three.MakePhase(); }), {"problem", "bryson-denham-3-phase"});
+  // A single-phase entry is its one-phase problem: its name, parameters, reference and
+  // objective scale.
+  const auto single = registry.Find("bryson-denham").Make({"l=0.1"});
+  CHECK(single->num_phases() == 1);
+  CHECK(single->name() == "bryson-denham");
+  CHECK(single->phase_name(0) == "bryson-denham");
+  CHECK(single->parameters().Real("l") == 0.1);
+  CHECK(single->reference->objective == Approx(4.0 / 0.9));
+  CHECK(single->objective_scale == single->phase(0).setup().scales.objective);
+  CHECK(single->terms().empty());
+  RequireNames(Refusal([&] { three.Make({"l=0.5"}); }), {"parameter l", "0.5"});
 }
 
 }  // namespace ocplab

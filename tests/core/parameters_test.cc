@@ -74,18 +74,18 @@ TEST_CASE("Set accepts valid values, including the range ends") {
   CHECK(values.Text(2) == "max");
 }
 
-TEST_CASE("Set with an unknown name names --set and lists the allowed names") {
+TEST_CASE("Set with an unknown name names the field parameter and lists the allowed names") {
   ParameterValues values(Specs());
   const std::string message = MessageOf([&] { values.Set("L", "0.5"); });
-  CHECK_THAT(message, Contains("--set") && Contains("'L'") && Contains("l, n, model"));
+  CHECK_THAT(message, Contains("parameter: ") && Contains("'L'") && Contains("l, n, model"));
   try {
     values.Set("length", "0.5");
   } catch (const InvalidInput& error) {
-    CHECK(error.field() == "--set");
+    CHECK(error.field() == "parameter");
   }
   ParameterValues none({});
   CHECK_THAT(MessageOf([&] { none.Set("l", "1"); }),
-             Contains("--set") && Contains("this problem has no parameters"));
+             Contains("parameter: ") && Contains("this problem has no parameters"));
 }
 
 TEST_CASE("Set out of range names the field, the value and the range") {
@@ -93,11 +93,11 @@ TEST_CASE("Set out of range names the field, the value and the range") {
   for (const std::string text : {"2", "-0.5", "0.00999", "1.0000001"}) {
     CAPTURE(text);
     const std::string message = MessageOf([&] { values.Set("l", text); });
-    CHECK_THAT(message, Contains("--set l") && Contains("'" + text + "'") &&
+    CHECK_THAT(message, Contains("parameter l:") && Contains("'" + text + "'") &&
                             Contains("[0.01, 1]") && Contains("(m)"));
   }
   CHECK_THAT(MessageOf([&] { values.Set("n", "101"); }),
-             Contains("--set n") && Contains("'101'") && Contains("an integer in [1, 100]"));
+             Contains("parameter n:") && Contains("'101'") && Contains("an integer in [1, 100]"));
   CHECK_THAT(MessageOf([&] { values.Set("n", "0"); }), Contains("[1, 100]"));
   // A rejected value leaves the previous one.
   CHECK(values.Real("l") == 1.0 / 9.0);
@@ -111,7 +111,7 @@ TEST_CASE("Set rejects malformed numbers") {
                                  "0.5 ", "0,5"}) {
     CAPTURE(text);
     const std::string message = MessageOf([&] { values.Set("l", text); });
-    CHECK_THAT(message, Contains("--set l") && Contains("'" + text + "'") &&
+    CHECK_THAT(message, Contains("parameter l:") && Contains("'" + text + "'") &&
                             Contains("a number in [0.01, 1]"));
     CHECK(values.Real("l") == 1.0 / 9.0);
   }
@@ -120,7 +120,7 @@ TEST_CASE("Set rejects malformed numbers") {
 TEST_CASE("An integer parameter rejects a fractional value") {
   ParameterValues values(Specs());
   CHECK_THAT(MessageOf([&] { values.Set("n", "2.5"); }),
-             Contains("--set n") && Contains("'2.5'") && Contains("an integer in [1, 100]"));
+             Contains("parameter n:") && Contains("'2.5'") && Contains("an integer in [1, 100]"));
   CHECK(values.Integer("n") == 10);
 }
 
@@ -131,7 +131,7 @@ TEST_CASE("A choice parameter accepts exactly its names") {
   for (const std::string text : {"median", "MAX", "", "1"}) {
     CAPTURE(text);
     const std::string message = MessageOf([&] { values.Set("model", text); });
-    CHECK_THAT(message, Contains("--set model") && Contains("'" + text + "'") &&
+    CHECK_THAT(message, Contains("parameter model:") && Contains("'" + text + "'") &&
                             Contains("max") && Contains("mean") && Contains("min"));
   }
   CHECK(values.Choice("model") == "min");
@@ -144,9 +144,9 @@ TEST_CASE("SetAssignment parses name=value") {
   values.SetAssignment("model=max");
   CHECK(values.Choice("model") == "max");
   CHECK_THAT(MessageOf([&] { values.SetAssignment("l"); }),
-             Contains("--set") && Contains("'l'") && Contains("NAME=VALUE"));
+             Contains("parameter: ") && Contains("'l'") && Contains("NAME=VALUE"));
   CHECK_THAT(MessageOf([&] { values.SetAssignment("=0.5"); }), Contains("NAME=VALUE"));
-  CHECK_THAT(MessageOf([&] { values.SetAssignment("l="); }), Contains("--set l") && Contains("''"));
+  CHECK_THAT(MessageOf([&] { values.SetAssignment("l="); }), Contains("parameter l:") && Contains("''"));
   CHECK_THAT(MessageOf([&] { values.SetAssignment("l=0.5=3"); }), Contains("'0.5=3'"));
   CHECK_THAT(MessageOf([&] { values.SetAssignment("x=1"); }), Contains("l, n, model"));
   CHECK(values.Real("l") == 0.25);

@@ -105,7 +105,7 @@ TEST_CASE("README: the GEO node rule's N/S cost over the year") {
 
 TEST_CASE("README: the minimum-time attitude recovery, verified", "[long]") {
   SolveOptions options;
-  options.nodes = 100;
+  options.intervals = 100;
   options.refinement = MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
   const SolveResult recovery = Solve(MakeRegisteredProblem("thruster-attitude-recovery"), options);

@@ -9,12 +9,12 @@ import ocplab
 
 
 def test_a_loaded_library_adds_its_problem():
-    assert "python-test-lander" not in {p["name"] for p in ocplab.problems()}
+    assert "python-test-lander" not in {p.name for p in ocplab.problems()}
     with pytest.raises(ValueError, match="^problem: invalid value 'python-test-lander'"):
         ocplab.solve("python-test-lander")
     ocplab.load_library(os.environ["OCPLAB_TEST_LIBRARY"])
-    names = {p["name"]: p for p in ocplab.problems()}
-    assert [p["name"] for p in names["python-test-lander"]["parameters"]] == ["h0", "v_max"]
+    names = {p.name: p for p in ocplab.problems()}
+    assert [p["name"] for p in names["python-test-lander"].parameters] == ["h0", "v_max"]
     # examples/lander.h: tf* = h0 / v_max + v_max = 2.5 for h0 = 1, v_max = 0.5; the solve
     # of tests/install/check_examples.cmake (Hermite-Simpson, refined from 20 intervals to
     # 1e-7) meets it within 1e-6.

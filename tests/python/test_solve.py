@@ -1,5 +1,6 @@
 """Solves from Python against `ocplab solve --json`: the same numbers to the last digit, the
-trajectory's arrays and its interpolation."""
+library's types (SolveOptions, Result, Verdict, Phase, Trajectory, ProblemInfo), one phase or
+many, the trajectory's arrays and its interpolation."""
 
 import json
 import math
@@ -19,9 +20,21 @@ EXACT_FIELDS = ["problem", "transcription", "solver", "nodes", "segments", "stat
 
 @pytest.mark.parametrize("problem, words, options", [
     ("lq-scalar", ["--nodes", "40"], {"nodes": 40}),
+    ("lq-scalar", ["--intervals", "40"], {"intervals": 40}),
     ("bryson-denham", ["--transcription", "lgr", "--nodes", "8", "--segments", "4",
                        "--set", "l=0.2"],
      {"transcription": "lgr", "nodes": 8, "segments": 4, "params": {"l": 0.2}}),
+    ("bryson-denham", ["--transcription", "lgr", "--points", "8", "--intervals", "4",
+                       "--set", "l=0.2"],
+     {"options": ocplab.SolveOptions(transcription="lgr", points_per_interval=8, intervals=4),
+      "params": {"l": 0.2}}),
+    ("bryson-denham-3-phase", ["--transcription", "lgr,hermite-simpson,lgr", "--nodes", "4"],
+     {"options": ocplab.SolveOptions(
+         transcription="lgr",
+         phases=[ocplab.PhaseOptions("lgr", 0, 4), ocplab.PhaseOptions("hermite-simpson", 4),
+                 ocplab.PhaseOptions("lgr", 0, 4)])}),
+    ("launch-ascent", ["--transcription", "lgr", "--points", "8", "--intervals", "2"],
+     {"transcription": "lgr", "points_per_interval": 8, "intervals": 2}),
 ])
 def test_objective_and_verification_equal_the_cli_json(cli_json, problem, words, options):
     expected = cli_json(problem, *words)
@@ -32,8 +45,13 @@ def test_objective_and_verification_equal_the_cli_json(cli_json, problem, words,
     # The values as attributes, bit for bit the CLI's (float equality is exact).
     assert result.objective == expected["objective"]
     assert result.verification == expected["verification"]
-    assert result.status == "converged" and result.verdict["verified"] is True
+    assert result.status == "converged" and result.verdict.verified is True
+    assert result.verdict.reason == expected["verdict"]["reason"]
     assert set(result.time) == set(expected["time_s"])
+    assert [phase.name for phase in result.phases] == [p["name"] for p in expected["phases"]]
+    for phase, reported in zip(result.phases, expected["phases"]):
+        assert phase.trajectory.t.shape == (reported["nodes"],)
+        assert phase.verification == reported["verification"]
 
 
 def test_lq_scalar_objective_is_the_analytic_optimum():
@@ -77,7 +95,7 @@ def test_interpolate_reproduces_the_nodes_and_is_vectorised():
 def test_solver_failure_is_a_status_not_an_exception():
     result = ocplab.solve("bryson-denham", nodes=40, max_iter=1)
     assert result.status == "iteration_limit"
-    assert result.verdict["verified"] is False
+    assert result.verdict.verified is False
     assert result.iterations == 1
     # The command line says the same with exit code 1.
     code, out, _ = run_program("solve", "bryson-denham", "--nodes", "40", "--max-iter", "1",
@@ -86,14 +104,23 @@ def test_solver_failure_is_a_status_not_an_exception():
 
 
 def test_catalogue_lists_problems_transcriptions_and_solvers():
-    problems = {problem["name"]: problem for problem in ocplab.problems()}
-    assert {"lq-scalar", "bryson-denham", "leo-altitude"} <= set(problems)
-    (x0,) = problems["lq-scalar"]["parameters"]
+    problems = {problem.name: problem for problem in ocplab.problems()}
+    assert {"lq-scalar", "bryson-denham", "leo-altitude", "launch-ascent"} <= set(problems)
+    (x0,) = problems["lq-scalar"].parameters
     assert (x0["name"], x0["default"], x0["minimum"], x0["maximum"]) == ("x0", 1.0, -100.0, 100.0)
-    solar = {p["name"]: p for p in problems["leo-altitude"]["parameters"]}["solar"]
+    solar = {p["name"]: p for p in problems["leo-altitude"].parameters}["solar"]
     assert solar["choices"] == ["max", "mean", "min"] and solar["default"] == "max"
-    assert {"hermite-simpson", "trapezoidal", "lgl", "lgr", "multiple-shooting"} <= {
-        t["name"] for t in ocplab.transcriptions()}
+    # The catalogue says which problems have phases, and their references.
+    assert problems["launch-ascent"].multiphase
+    assert problems["launch-ascent"].phases == ["boosters-6", "boosters-3", "first-stage",
+                                                "second-stage"]
+    assert problems["launch-ascent"].reference == -7529.71
+    assert not problems["bryson-denham"].multiphase and problems["bryson-denham"].reference == 4.0
+    assert problems["leo-altitude"].reference is None
+    transcriptions = {t["name"]: t for t in ocplab.transcriptions()}
+    assert {"hermite-simpson", "trapezoidal", "lgl", "lgr", "multiple-shooting"} <= set(transcriptions)
+    assert transcriptions["lgl"]["pseudospectral"] and transcriptions["lgl"]["min_points"] == 3
+    assert not transcriptions["trapezoidal"]["pseudospectral"]
     assert "ipopt" in ocplab.solvers()
     assert "leo-altitude" in ocplab.papers()
 
@@ -152,4 +179,31 @@ def test_solves_from_two_threads_take_turns():
 def test_max_seconds_ends_a_solve_with_the_status_time_limit():
     # Bryson-Denham with 3000 intervals needs about 2 s here; 0.2 s stops it.
     result = ocplab.solve("bryson-denham", nodes=3000, max_seconds=0.2)
-    assert result.status == "time_limit" and result.verdict["verified"] is False
+    assert result.status == "time_limit" and result.verdict.verified is False
+
+
+def test_options_are_the_library_type_and_keywords_set_a_copy():
+    options = ocplab.SolveOptions(transcription="lgr", intervals=4, points_per_interval=6,
+                                  tolerance=1e-10)
+    result = ocplab.solve("bryson-denham", options=options, mesh_tolerance=1e-7)
+    assert options.mesh_tolerance is None  # the keyword set a copy
+    assert result.mesh_history and result.verdict.verified
+    # Bryson and Ho (1975), sec. 3.11: J* = 4/(9 l) = 4 for l = 1/9; refined LGR meets it
+    # to 1e-6 (benchmarks/results/refinement_accuracy.md: 8.4e-8 from 4 x 5).
+    assert result.objective == pytest.approx(4.0, rel=1e-6)
+    assert result.iterations >= result.mesh_history[-1]["solver_iterations"]
+
+
+def test_a_multi_phase_problem_has_its_phases_linkages_and_globals():
+    # The two-impulse transfer is Hohmann's (problems/validation/two_impulse_transfer.h):
+    # dv1 + dv2 = 0.284457050 for r2 = 2; LGR 4 x 10 per phase, tolerance 1e-10.
+    result = ocplab.solve("two-impulse-transfer", transcription="lgr", intervals=4,
+                          points_per_interval=10, tolerance=1e-10)
+    assert result.verdict.verified
+    assert result.objective == pytest.approx(0.2844570504, rel=1e-8)
+    assert [phase.name for phase in result.phases] == ["initial-orbit", "transfer", "final-orbit"]
+    assert len(result.linkages) == 2 and len(result.globals) == 4
+    transfer = result.trajectory(1)
+    assert transfer.t0 == result.phases[0].trajectory.tf
+    x, u = transfer.interpolate(numpy.array([transfer.t0, transfer.tf]))
+    numpy.testing.assert_allclose(x, transfer.x[[0, -1]], atol=1e-12)

@@ -16,17 +16,18 @@ using ocplab::MeshRefinementOptions;
 
 double Max(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
-/// The options for `transcription` with `nodes` (and `segments`).
-ocplab::SolveOptions Options(const std::string& transcription, int nodes, int segments = 1) {
+/// The options for `transcription` on `intervals` intervals (of `points` points each for a
+/// pseudospectral method).
+ocplab::SolveOptions Options(const std::string& transcription, int intervals, int points = 0) {
   ocplab::SolveOptions options;
   options.transcription = ocplab::transcriptions::MakeTranscription(transcription);
-  options.nodes = nodes;
-  options.segments = segments;
+  options.intervals = intervals;
+  options.points_per_interval = points;
   return options;
 }
 
 ocplab::SolveResult Solve(const std::string& problem, const ocplab::SolveOptions& options) {
-  return ocplab::Solve(ocplab::problems::ValidationProblems().Find(problem).Make(), options);
+  return ocplab::Solve(ocplab::problems::ValidationProblems().Find(problem).MakePhase(), options);
 }
 
 int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
@@ -36,10 +37,10 @@ int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::os
 }  // namespace
 
 TEST_CASE("mesh refinement: the estimate is tiny on an exact solution, large on a coarse one") {
-  const auto exact = Solve("lq-scalar", Options("lgr", 16));
+  const auto exact = Solve("lq-scalar", Options("lgr", 1, 16));
   REQUIRE(ocplab::solvers::IsSuccess(exact.status()));
   const auto fine =
-      ocplab::EstimateIntervalErrors(exact.problem(), exact.trajectory(), exact.mesh());
+      ocplab::EstimateIntervalErrors(exact.problem().phase(0), exact.trajectory(), exact.mesh());
   REQUIRE(fine.size() == 1);
   CHECK(Max(fine) < 1e-8);
 
@@ -48,7 +49,7 @@ TEST_CASE("mesh refinement: the estimate is tiny on an exact solution, large on 
   // intervals: measured 1.6e-5.
   const auto coarse = Solve("bryson-denham", Options("hermite-simpson", 10));
   const auto rough =
-      ocplab::EstimateIntervalErrors(coarse.problem(), coarse.trajectory(), coarse.mesh());
+      ocplab::EstimateIntervalErrors(coarse.problem().phase(0), coarse.trajectory(), coarse.mesh());
   REQUIRE(rough.size() == 10);
   CHECK(Max(rough) > 1e-5);
 }
@@ -101,7 +102,7 @@ TEST_CASE("mesh refinement: a failed verification lowers the tolerance by the er
 
 TEST_CASE("mesh refinement: bryson-denham with lgr from one interval of 100 nodes sees its "
           "junctions") {
-  ocplab::SolveOptions options = Options("lgr", 100);
+  ocplab::SolveOptions options = Options("lgr", 1, 100);
   options.refinement = MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
   const auto outcome = Solve("bryson-denham", options);
@@ -119,7 +120,7 @@ TEST_CASE("mesh refinement: bryson-denham with lgr from one interval of 100 node
 }
 
 TEST_CASE("mesh refinement: orbit-raising with lgr from 4 intervals of 5 nodes to 1e-7") {
-  ocplab::SolveOptions options = Options("lgr", 5, 4);
+  ocplab::SolveOptions options = Options("lgr", 4, 5);
   options.refinement = MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
   const auto outcome = Solve("orbit-raising", options);
@@ -159,7 +160,7 @@ TEST_CASE("mesh refinement: bryson-denham with hermite-simpson from 10 intervals
 }
 
 TEST_CASE("mesh refinement: goddard with lgr, 4 intervals of 10 nodes, to 1e-7") {
-  ocplab::SolveOptions options = Options("lgr", 10, 4);
+  ocplab::SolveOptions options = Options("lgr", 4, 10);
   options.refinement = MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
   // Measured: 13 updates to 14 intervals, 89 nodes, then the estimate (7.4e-8) and the
@@ -229,7 +230,7 @@ TEST_CASE("mesh refinement: a step that fails does not replace the solution it s
   // Goddard on 20 Hermite-Simpson intervals converges in 29 iterations; the refined mesh
   // (44 intervals) needs 46, more than the limit of 35.  The result is the first mesh's solve,
   // and the note says why.
-  ocplab::SolveOptions options = Options("hermite-simpson", 20, 1);
+  ocplab::SolveOptions options = Options("hermite-simpson", 20);
   options.refinement = MeshRefinementOptions{};
   options.refinement->tolerance = 1e-7;
   options.solver_options.max_iterations = 35;

@@ -106,7 +106,7 @@ TEST_CASE(
   // error 4.2e-2 in y, boundary violation 0.42).
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription("trapezoidal");
-  options.nodes = 4;
+  options.intervals = 4;
   const SolveResult coarse = Solve(test::MakeRegisteredProblem("brachistochrone"), options);
   CHECK(coarse.status() == SolverStatus::kConverged);
   CHECK_FALSE(coarse.verdict().verified);

@@ -345,7 +345,7 @@ TEST_CASE("ipopt_solver: Ipopt's own options are checked against its registry") 
       check(name, value);
       FAIL("accepted");
     } catch (const InvalidInput& e) {
-      CHECK(e.field() == "--solver-option");
+      CHECK(e.field() == "SolverOptions::specific");
       CHECK_THAT(e.what(), Catch::Contains(name + "=" + value) && Catch::Contains(allowed));
       CHECK(std::string(e.what()).find('\n') == std::string::npos);
     }
@@ -359,9 +359,9 @@ TEST_CASE("ipopt_solver: Ipopt's own options are checked against its registry") 
   refused("mu_strategy", "fast", "one of: monotone, adaptive");
   refused("linear_solver", "ma27", "one of: mumps");
   refused("no_such_option", "1", "Ipopt 3.11's options");
-  refused("tol", "1e-3", "--tol");
-  refused("max_iter", "10", "--max-iter");
-  refused("print_level", "5", "--verbose");
+  refused("tol", "1e-3", "use SolverOptions::tolerance");
+  refused("max_iter", "10", "use SolverOptions::max_iterations");
+  refused("print_level", "5", "use SolverOptions::verbosity");
   refused("output_file", "ipopt.log", "writes no solver files");
 }
 
@@ -381,7 +381,7 @@ TEST_CASE("ipopt_solver: Ipopt's own options are applied, in order") {
   CHECK(slow.iterations > fast.iterations);
 }
 
-TEST_CASE("ipopt_solver: NAME=VALUE parsing of --solver-option") {
+TEST_CASE("ipopt_solver: NAME=VALUE parsing of SolverOptions::specific") {
   const SolverOption option = SolverOption::Parse("mumps_pivot_order=5");
   CHECK(option.name == "mumps_pivot_order");
   CHECK(option.value == "5");

@@ -15,7 +15,7 @@ namespace ocplab::test {
 inline SolveResult SolveThroughPipeline(const std::string& problem, int nodes,
                                         const std::string& solver) {
   SolveOptions options;
-  options.nodes = nodes;
+  options.intervals = nodes;
   options.solver = solvers::MakeSolver(solver);
   return Solve(MakeRegisteredProblem(problem), options);
 }

@@ -22,7 +22,7 @@ inline ProblemRegistry AllProblems() {
 /// The problem registered as `name` with its default parameters; throws InvalidInput for an
 /// unknown name.
 inline std::unique_ptr<Problem> MakeRegisteredProblem(const std::string& name) {
-  return AllProblems().Find(name).Make();
+  return AllProblems().Find(name).MakePhase();
 }
 
 }  // namespace ocplab::test

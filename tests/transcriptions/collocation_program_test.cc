@@ -27,7 +27,8 @@ using test::RelativeError;
 std::unique_ptr<TranscribedNlp> Transcribe(const std::string& method, const Problem& problem,
                                            int nodes, int segments = 1) {
   const auto transcription = MakeTranscription(method);
-  return transcription->Transcribe(problem, transcription->DefaultMesh(nodes, segments));
+  return transcription->Transcribe(problem, transcription->pseudospectral() ? transcription->UniformMesh(segments, nodes)
+                                                                  : transcription->UniformMesh(nodes));
 }
 
 /// The initial point moved by up to 3% of max(1, |x_i|) and put back inside the bounds.

@@ -32,7 +32,7 @@ TEST_CASE("lgl: tables of a multi-interval mesh", "[transcriptions]") {
   }
   CHECK(integral == Approx(0.25).epsilon(1e-15));
   CHECK(FindTranscription("lgl").name() == "lgl");
-  CHECK(FindTranscription("lgl").DefaultMesh(12).degrees == std::vector<int>{12});
+  CHECK(FindTranscription("lgl").UniformMesh(1, 12).degrees == std::vector<int>{12});
 }
 
 TEST_CASE("lgl: minimum degree is 3", "[transcriptions]") {

@@ -38,7 +38,7 @@ TEST_CASE("lgr: tables of a multi-interval mesh", "[transcriptions]") {
   CHECK(scheme.quadrature[11] == Approx(0.4).epsilon(1e-15));
   CHECK(scheme.quadrature[12] == 0.0);
   CHECK(FindTranscription("lgr").name() == "lgr");
-  CHECK(FindTranscription("lgr").DefaultMesh(12).degrees == std::vector<int>{12});
+  CHECK(FindTranscription("lgr").UniformMesh(1, 12).degrees == std::vector<int>{12});
 }
 
 TEST_CASE("lgr: minimum degree is 1", "[transcriptions]") {
@@ -115,7 +115,7 @@ TEST_CASE("lgr: orbit-raising on 8 intervals of 12 points within 1e-5 of r(tf)",
   // Bryson and Ho (1975): r(tf) = 1.5252777.  Measured |J - J*| = 6.8e-9 (45 iterations).
   const auto problem = test::MakeRegisteredProblem("orbit-raising");
   const RadauPseudospectral lgr;
-  const auto nlp = lgr.Transcribe(*problem, lgr.DefaultMesh(12, 8));
+  const auto nlp = lgr.Transcribe(*problem, lgr.UniformMesh(8, 12));
   const auto result = solvers::MakeSolver("ipopt")->Solve(*nlp, {});
   REQUIRE(result.status == solvers::SolverStatus::kConverged);
   CHECK(std::abs(result.objective + 1.5252777) < 1e-5);

@@ -25,7 +25,8 @@ namespace {
 std::vector<PhaseTranscription> AllAlike(const MultiPhaseProblem& problem,
                                          const std::string& method, int nodes, int segments) {
   std::shared_ptr<const Transcription> transcription = MakeTranscription(method);
-  const Mesh mesh = transcription->DefaultMesh(nodes, segments);
+  const Mesh mesh = transcription->pseudospectral() ? transcription->UniformMesh(segments, nodes)
+                                                   : transcription->UniformMesh(nodes);
   return std::vector<PhaseTranscription>(problem.num_phases(), {transcription, mesh});
 }
 
@@ -80,7 +81,7 @@ Errors CheckDerivatives(const MultiPhaseProgram& nlp, unsigned seed) {
 }
 
 std::shared_ptr<const MultiPhaseProblem> Validation(const std::string& name) {
-  return problems::ValidationProblems().Find(name).MakeMultiPhase();
+  return problems::ValidationProblems().Find(name).Make();
 }
 
 }  // namespace
@@ -155,7 +156,7 @@ TEST_CASE("multiphase_program: jump costs, linkage functions and events against 
   for (const Case& c :
        {Case{Validation("two-impulse-transfer"), "lgr", 4, 1, 1e-7, 1e-6},
         Case{Validation("launch-ascent"), "lgr", 3, 1, 1e-5, 1e-2},
-        Case{papers.Find("formation-impulse").MakeMultiPhase({"impulse_time=free"}), "lgr", 3,
+        Case{papers.Find("formation-impulse").Make({"impulse_time=free"}), "lgr", 3,
              2, 1e-6, 1e-5}}) {
     CAPTURE(c.problem->name());
     const MultiPhaseProgram nlp(*c.problem, AllAlike(*c.problem, c.method, c.nodes, c.segments));

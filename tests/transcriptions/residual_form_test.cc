@@ -13,7 +13,7 @@ namespace ocplab::transcriptions {
 namespace {
 
 std::unique_ptr<Problem> Make(const std::string& name) {
-  return problems::ValidationProblems().Find(name).Make();
+  return problems::ValidationProblems().Find(name).MakePhase();
 }
 
 TEST_CASE("residual_form: 1/2 |r|^2 equals f, and dr/dx matches central differences") {
@@ -22,7 +22,7 @@ TEST_CASE("residual_form: 1/2 |r|^2 equals f, and dr/dx matches central differen
       CAPTURE(problem_name, method);
       const auto problem = Make(problem_name);
       const auto& transcription = FindTranscription(method);
-      const auto nlp = transcription.Transcribe(*problem, transcription.DefaultMesh(5, 1));
+      const auto nlp = transcription.Transcribe(*problem, transcription.UniformMesh(5));
       REQUIRE(nlp->num_residuals() > 0);
       auto work = nlp->MakeWorkspace();
       Eigen::VectorXd x = nlp->initial_point();

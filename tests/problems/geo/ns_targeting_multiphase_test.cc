@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ocplab/core/error.h"
-#include "ocplab/solve/multiphase_solve.h"
+#include "ocplab/solve/solve.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
@@ -32,12 +32,12 @@ MftTarget CurvedDrift(Eigen::Vector2d i0) {
   return target;
 }
 
-MultiPhaseSolveOptions Trapezoidal(const std::vector<double>& breaks) {
-  MultiPhaseSolveOptions options;
-  options.solve.transcription = transcriptions::MakeTranscription("trapezoidal");
-  options.solve.mesh = transcriptions::Mesh{breaks, {}};
-  options.solve.solver_options.tolerance = 1e-10;
-  options.solve.solver_options.constraint_tolerance = 1e-10;
+SolveOptions Trapezoidal(const std::vector<double>& breaks) {
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription("trapezoidal");
+  options.mesh = transcriptions::Mesh{breaks, {}};
+  options.solver_options.tolerance = 1e-10;
+  options.solver_options.constraint_tolerance = 1e-10;
   return options;
 }
 
@@ -68,7 +68,7 @@ TEST_CASE("ns_targeting: the MFT as a multi-phase problem equals MftTargetNlp") 
                                     Eigen::Vector2d(0.1 * kRadius, -0.8 * kRadius)}) {
     const MftTarget target = CurvedDrift(i0);
     const MftMultiPhase mft(target);
-    const MultiPhaseSolveResult result = SolveMultiPhase(
+    const SolveResult result = Solve(
         std::make_shared<MultiPhaseProblem>(mft.Setup()), Trapezoidal(mft.MeshBreaks()));
     REQUIRE(solvers::IsSuccess(result.status()));
     const MftTargetNlp nlp(target);
@@ -97,12 +97,12 @@ TEST_CASE("ns_targeting: the windowed burn in two parts lines up with the right 
   cycle.window_days = 0.5;
   cycle.parts = 2;
   const NsBurnWindow window(cycle);
-  MultiPhaseSolveOptions options;
-  options.solve.transcription = transcriptions::MakeTranscription("hermite-simpson");
-  options.phases = {{.nodes = 16}, {.nodes = 8}, {.nodes = 224}};
-  options.solve.solver_options.tolerance = 1e-10;
-  const MultiPhaseSolveResult result =
-      SolveMultiPhase(std::make_shared<MultiPhaseProblem>(window.Setup()), options);
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription("hermite-simpson");
+  options.phases = {{.intervals = 16}, {.intervals = 8}, {.intervals = 224}};
+  options.solver_options.tolerance = 1e-10;
+  const SolveResult result =
+      Solve(std::make_shared<MultiPhaseProblem>(window.Setup()), options);
   REQUIRE(solvers::IsSuccess(result.status()));
   std::vector<double> ends;
   for (const PhaseSolution& phase : result.phases()) ends.push_back(phase.trajectory.tf);

@@ -45,7 +45,8 @@ Solved<M> Solve(const std::vector<std::string>& assignments, int nodes, int segm
   const ParameterValues values = Values(assignments);
   Solved<M> s(AutoDiffProblem<M>("leo", M(values), values));
   const auto& transcription = transcriptions::FindTranscription("lgr");
-  auto nlp = transcription.Transcribe(s.problem, transcription.DefaultMesh(nodes, segments));
+  auto nlp = transcription.Transcribe(s.problem, transcription.pseudospectral() ? transcription.UniformMesh(segments, nodes)
+                                                                 : transcription.UniformMesh(nodes));
   s.result = solvers::MakeSolver("ipopt")->Solve(*nlp, solvers::SolverOptions{});
   s.trajectory = nlp->Recover(AsSpan(s.result.x));
   s.derived = s.problem.Derived(s.trajectory);

@@ -1,8 +1,10 @@
-// solve/multiphase_solve.h: the multi-phase validation problems at their tolerances (Bryson-
-// Denham in three phases, the two-impulse transfer, the four-phase launch), every transcription
-// and two solvers, mixed methods, refinement per phase, an integral constraint, the chained
-// verification and bad options.
-#include "ocplab/solve/multiphase_solve.h"
+// solve/solve.h: the one pipeline for one phase and many: a single-phase model and its
+// one-phase problem give the same result, the objective in the problem's units, the
+// multi-phase validation problems at their tolerances (Bryson-Denham in three phases, the
+// two-impulse transfer, the four-phase launch), every transcription and two solvers, mixed
+// methods, refinement per phase, an integral constraint, the chained verification and bad
+// options.
+#include "ocplab/solve/solve.h"
 
 #include <catch2/catch.hpp>
 
@@ -17,8 +19,8 @@
 #include "ocplab/problems/validation/bryson_denham.h"
 #include "ocplab/problems/validation/goddard.h"
 #include "ocplab/problems/validation/validation_problems.h"
-#include "ocplab/solve/solve.h"
-#include "ocplab/solve/solver_defaults.h"
+#include "ocplab/papers/paper_problems.h"
+#include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
@@ -27,21 +29,33 @@ namespace {
 
 std::shared_ptr<const MultiPhaseProblem> Validation(const std::string& name,
                                                     const std::vector<std::string>& set = {}) {
-  return problems::ValidationProblems().Find(name).MakeMultiPhase(set);
+  return problems::ValidationProblems().Find(name).Make(set);
 }
 
-MultiPhaseSolveOptions Options(const std::string& method, int nodes, int segments = 1,
-                               const std::string& solver = "ipopt", double tolerance = 1e-8) {
-  MultiPhaseSolveOptions options;
-  options.solve.transcription = transcriptions::MakeTranscription(method);
-  options.solve.nodes = nodes;
-  options.solve.segments = segments;
-  options.solve.solver = solvers::MakeSolver(solver);
-  options.solve.solver_options.tolerance = tolerance;
+/// `method` on `intervals` intervals (of `points` points each for a pseudospectral method).
+SolveOptions Options(const std::string& method, int intervals, int points = 0,
+                     const std::string& solver = "ipopt", double tolerance = 1e-8) {
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription(method);
+  options.intervals = intervals;
+  options.points_per_interval = points;
+  options.solver = solvers::MakeSolver(solver);
+  options.solver_options.tolerance = tolerance;
   return options;
 }
 
-double RelativeError(const MultiPhaseSolveResult& result) {
+/// The JSON of a solve without what depends on the clock.
+nlohmann::json WithoutTimes(nlohmann::json json) {
+  json.erase("time_s");
+  json["warm_start"] = nullptr;
+  if (json.contains("mesh")) json["mesh"].erase("total_s");
+  if (json.contains("mesh_history")) {
+    for (auto& step : json["mesh_history"]) step.erase("time_s");
+  }
+  return json;
+}
+
+double RelativeError(const SolveResult& result) {
   const double reference = result.problem().reference->objective;
   return std::abs(result.objective() - reference) / std::abs(reference);
 }
@@ -82,17 +96,18 @@ struct AreaUnderX {
 
 }  // namespace
 
-TEST_CASE("multiphase_solve: Bryson-Denham in three phases, objective and junctions") {
+TEST_CASE("solve: Bryson-Denham in three phases, objective and junctions") {
   // Bryson and Ho (1975), sec. 3.11: J = 4/(9 l), junctions 3 l and 1 - 3 l (l = 1/9: 1/3,
   // 2/3).  The arcs are cubics, exact for Hermite-Simpson and LGR on 4 intervals / nodes.  The
   // junction is pinned only by the stationarity tolerance (J flat to second order in t1, the
   // problem's header comment): at 1e-12, measured |t1 - 3 l| = 6.1e-7 (Hermite-Simpson) and
   // 5.7e-7 (LGR).
   const auto problem = Validation("bryson-denham-3-phase");
-  for (const auto& [method, nodes] : {std::pair{"hermite-simpson", 4}, {"lgr", 4}}) {
+  for (const auto& [method, intervals, points] :
+       {std::tuple{"hermite-simpson", 4, 0}, {"lgr", 1, 4}}) {
     CAPTURE(method);
-    const MultiPhaseSolveResult result =
-        SolveMultiPhase(problem, Options(method, nodes, 1, "ipopt", 1e-12));
+    const SolveResult result =
+        Solve(problem, Options(method, intervals, points, "ipopt", 1e-12));
     REQUIRE(solvers::IsSuccess(result.status()));
     CHECK(RelativeError(result) < 1e-9);
     CHECK(result.phases()[0].trajectory.tf == Approx(1.0 / 3.0).margin(1e-6));
@@ -103,39 +118,59 @@ TEST_CASE("multiphase_solve: Bryson-Denham in three phases, objective and juncti
   }
 }
 
-TEST_CASE("multiphase_solve: one phase and three phases give the same Bryson-Denham optimum") {
+TEST_CASE("solve: one phase and three phases give the same Bryson-Denham optimum") {
   // Single phase, Hermite-Simpson 100: J - 4 = -1.19e-6 (its junctions fall between nodes);
   // three phases put nodes on the junctions and are exact, so they agree to that error.
-  const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").Make());
-  const MultiPhaseSolveResult three =
-      SolveMultiPhase(Validation("bryson-denham-3-phase"), Options("hermite-simpson", 10));
+  const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").MakePhase());
+  const SolveResult three =
+      Solve(Validation("bryson-denham-3-phase"), Options("hermite-simpson", 10));
   REQUIRE(solvers::IsSuccess(single.status()));
   REQUIRE(solvers::IsSuccess(three.status()));
   CHECK(std::abs(single.objective() - three.objective()) < 2e-6);
   CHECK(std::abs(three.objective() - 4.0) < 1e-8);
 }
 
-TEST_CASE("multiphase_solve: a one-phase multi-phase problem is the single-phase NLP") {
+TEST_CASE("solve: a model and its one-phase problem give the same result") {
+  // The same problem as a single-phase model and as a multi-phase problem of one phase built
+  // by hand: one pipeline, the same JSON but for the clock, with refinement too.
   MultiPhaseProblem one;
-  one.AddPhase("only", problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters())));
-  const auto problem = std::make_shared<MultiPhaseProblem>(std::move(one));
-  SolveOptions options;
-  options.nodes = 40;
-  // The same Ipopt options for both, the single-phase family's: the families' defaults differ
-  // (solve/solver_defaults.h).
-  options.solver_options.specific =
-      DefaultSolverOptions(*options.transcription, options.InitialMesh(), *options.solver);
-  MultiPhaseSolveOptions multi_options = Options("hermite-simpson", 40);
-  multi_options.solve.solver_options.specific = options.solver_options.specific;
-  const MultiPhaseSolveResult multi = SolveMultiPhase(problem, multi_options);
-  const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").Make(), options);
-  CHECK(multi.nlp().num_variables() == single.nlp().num_variables());
-  CHECK(multi.nlp().num_constraints() == single.nlp().num_constraints());
-  CHECK(multi.solver_result().iterations == single.solver_result().iterations);
-  CHECK(multi.objective() == Approx(single.objective()).epsilon(1e-12));
+  one.AddPhase("bryson-denham",
+               problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters())));
+  one.SetIdentity("bryson-denham", ParameterValues(problems::BrysonDenham::Parameters()));
+  one.reference = problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters()))
+                      .Setup()
+                      .reference;
+  const auto by_hand = std::make_shared<MultiPhaseProblem>(std::move(one));
+  SolveOptions options = Options("lgr", 4, 5);
+  options.refinement = MeshRefinementOptions{.tolerance = 1e-7};
+  const SolveResult single =
+      Solve(problems::ValidationProblems().Find("bryson-denham").MakePhase(), options);
+  const SolveResult multi = Solve(by_hand, options);
+  REQUIRE(single.verdict().verified);
+  CHECK(WithoutTimes(ToJson(single)) == WithoutTimes(ToJson(multi)));
+  CHECK(single.mesh_history().size() > 1);
 }
 
-TEST_CASE("multiphase_solve: every transcription, Ipopt and SLSQP, on the three-phase problem") {
+TEST_CASE("solve: the objective is in the problem's units, its scaled value beside it") {
+  // thruster-attitude-recovery minimises J = tf + w int sum_i (1 - u_i)^2 dt (w = 1e-3 1/s,
+  // four thrusters, u_i in [0, 1]: tf <= J <= (1 + 4 w) tf) with scales.objective = 100 (the
+  // NLP minimises J / 100): the objective is J in seconds, about 70 s
+  // (problems/attitude/attitude_recovery.h), the scaled objective J / 100.
+  const auto problem = papers::PaperProblems().Find("thruster-attitude-recovery").Make();
+  REQUIRE(problem->objective_scale == 100.0);
+  const SolveResult result = Solve(problem, Options("hermite-simpson", 60));
+  REQUIRE(solvers::IsSuccess(result.status()));
+  const double tf = result.trajectory().tf - result.trajectory().t0;
+  CHECK(result.objective() >= tf);
+  CHECK(result.objective() <= (1.0 + 4e-3) * tf);
+  CHECK(result.objective() == Approx(70.0).epsilon(0.01));
+  CHECK(result.scaled_objective() == Approx(result.objective() / 100.0).epsilon(1e-15));
+  const nlohmann::json json = ToJson(result);
+  CHECK(json["objective"].get<double>() == result.objective());
+  CHECK(json["scaled_objective"].get<double>() == result.scaled_objective());
+}
+
+TEST_CASE("solve: every transcription, Ipopt and SLSQP, on the three-phase problem") {
   // Measured |J - 4|: trapezoidal 20 intervals 8.8e-3 (second order, junctions 0.016 off),
   // multiple shooting 10 constant-control intervals 9.1e-3 (order 1), Hermite-Simpson 4,
   // LGL 6, LGR 4 exact (cubic arcs) to the solver tolerance.  SLSQP on the pseudospectral
@@ -143,31 +178,32 @@ TEST_CASE("multiphase_solve: every transcription, Ipopt and SLSQP, on the three-
   const auto problem = Validation("bryson-denham-3-phase");
   struct Case {
     const char* method;
-    int nodes;
+    int intervals, points;
     const char* solver;
     double tolerance;
   };
-  for (const Case& c : {Case{"trapezoidal", 20, "ipopt", 1e-2}, {"hermite-simpson", 4, "ipopt", 1e-8},
-                        {"lgl", 6, "ipopt", 1e-8}, {"lgr", 4, "ipopt", 1e-8},
-                        {"multiple-shooting", 10, "ipopt", 1e-2},
-                        {"trapezoidal", 20, "nlopt-slsqp", 1e-2},
-                        {"hermite-simpson", 4, "nlopt-slsqp", 1e-6},
-                        {"multiple-shooting", 10, "nlopt-slsqp", 1e-2}}) {
+  for (const Case& c :
+       {Case{"trapezoidal", 20, 0, "ipopt", 1e-2}, {"hermite-simpson", 4, 0, "ipopt", 1e-8},
+        {"lgl", 1, 6, "ipopt", 1e-8}, {"lgr", 1, 4, "ipopt", 1e-8},
+        {"multiple-shooting", 10, 0, "ipopt", 1e-2}, {"trapezoidal", 20, 0, "nlopt-slsqp", 1e-2},
+        {"hermite-simpson", 4, 0, "nlopt-slsqp", 1e-6},
+        {"multiple-shooting", 10, 0, "nlopt-slsqp", 1e-2}}) {
     CAPTURE(c.method, c.solver);
-    const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options(c.method, c.nodes, 1, c.solver));
+    const SolveResult result = Solve(problem, Options(c.method, c.intervals, c.points, c.solver));
     CHECK(solvers::IsSuccess(result.status()));
     CHECK(RelativeError(result) < c.tolerance);
   }
 }
 
-TEST_CASE("multiphase_solve: each phase its own method and mesh") {
+TEST_CASE("solve: each phase its own method and mesh") {
   const auto problem = Validation("bryson-denham-3-phase");
-  MultiPhaseSolveOptions options = Options("hermite-simpson", 4);
-  options.phases = {{.transcription = transcriptions::MakeTranscription("lgr"), .nodes = 5},
-                    {.nodes = 2},
-                    {.transcription = transcriptions::MakeTranscription("lgr"), .nodes = 4,
-                     .segments = 2}};
-  const MultiPhaseSolveResult result = SolveMultiPhase(problem, options);
+  SolveOptions options = Options("hermite-simpson", 4);
+  options.phases = {{.transcription = transcriptions::MakeTranscription("lgr"),
+                     .points_per_interval = 5},
+                    {.intervals = 2},
+                    {.transcription = transcriptions::MakeTranscription("lgr"), .intervals = 2,
+                     .points_per_interval = 4}};
+  const SolveResult result = Solve(problem, options);
   REQUIRE(solvers::IsSuccess(result.status()));
   CHECK(result.phases()[0].transcription == "lgr");
   CHECK(result.phases()[1].transcription == "hermite-simpson");
@@ -176,35 +212,36 @@ TEST_CASE("multiphase_solve: each phase its own method and mesh") {
   CHECK(RelativeError(result) < 1e-8);
 }
 
-TEST_CASE("multiphase_solve: mesh refinement refines each phase on its own") {
+TEST_CASE("solve: mesh refinement refines each phase on its own") {
   // Trapezoidal on 6 intervals per phase: the boundary arc (x = l, u = 0) is exact at once and
   // keeps its mesh; the arcs are refined.
-  MultiPhaseSolveOptions options = Options("trapezoidal", 6);
-  options.solve.refinement = MeshRefinementOptions{.tolerance = 1e-6};
-  const MultiPhaseSolveResult result =
-      SolveMultiPhase(Validation("bryson-denham-3-phase"), options);
+  SolveOptions options = Options("trapezoidal", 6);
+  options.refinement = MeshRefinementOptions{.tolerance = 1e-6};
+  const SolveResult result =
+      Solve(Validation("bryson-denham-3-phase"), options);
   REQUIRE(result.mesh_history().size() >= 2);
-  const MultiPhaseMeshIteration& last = result.mesh_history().back();
-  CHECK(last.intervals[1] == 6);
-  CHECK(last.intervals[0] > 6);
-  CHECK(last.intervals[2] > 6);
-  for (double e : last.estimated_errors) CHECK(e < 1e-6);
-  CHECK(RelativeError(result) < RelativeError(SolveMultiPhase(Validation("bryson-denham-3-phase"),
+  const MeshIteration& last = result.mesh_history().back();
+  CHECK(last.phase_intervals[1] == 6);
+  CHECK(last.phase_intervals[0] > 6);
+  CHECK(last.phase_intervals[2] > 6);
+  CHECK(last.intervals == last.phase_intervals[0] + 6 + last.phase_intervals[2]);
+  for (double e : last.phase_estimated_errors) CHECK(e < 1e-6);
+  CHECK(RelativeError(result) < RelativeError(Solve(Validation("bryson-denham-3-phase"),
                                                               Options("trapezoidal", 6))));
 }
 
-TEST_CASE("multiphase_solve: a refinement step that fails does not replace the solve before it") {
+TEST_CASE("solve: a refinement step that fails does not replace the solve before it") {
   // Goddard as one phase on 20 Hermite-Simpson intervals converges within 35 iterations
   // (unverified, its thrust switches: 1.1e-3); the refined mesh needs more.  The result is
   // the first mesh's solve, as in Solve (tests/solve/mesh_refinement_test.cc), and the note
   // says why.
   MultiPhaseProblem one;
   one.AddPhase("goddard", problems::Goddard(ParameterValues(problems::Goddard::Parameters())));
-  MultiPhaseSolveOptions options = Options("hermite-simpson", 20);
-  options.solve.refinement = MeshRefinementOptions{.tolerance = 1e-7};
-  options.solve.solver_options.max_iterations = 35;
-  const MultiPhaseSolveResult result =
-      SolveMultiPhase(std::make_shared<MultiPhaseProblem>(std::move(one)), options);
+  SolveOptions options = Options("hermite-simpson", 20);
+  options.refinement = MeshRefinementOptions{.tolerance = 1e-7};
+  options.solver_options.max_iterations = 35;
+  const SolveResult result =
+      Solve(std::make_shared<MultiPhaseProblem>(std::move(one)), options);
   REQUIRE(result.mesh_history().size() == 2);
   CHECK(result.mesh_history()[0].status == "converged");
   CHECK(result.mesh_history()[1].status == "iteration_limit");
@@ -218,12 +255,12 @@ TEST_CASE("multiphase_solve: a refinement step that fails does not replace the s
                                       "solution of mesh 0") != std::string::npos);
 }
 
-TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
+TEST_CASE("solve: the two-impulse transfer is Hohmann's") {
   // Hohmann for r2 = 2 (the problem's header comment): dv1 + dv2 = 0.284457050, both impulses
   // tangential, the transfer half the ellipse's period, pi (3/2)^(3/2).  Measured with LGR 4 x
   // 10: |J - J*| / J* = 3e-12, angles below 1e-8 deg.
   const auto problem = Validation("two-impulse-transfer");
-  const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options("lgr", 10, 4, "ipopt", 1e-10));
+  const SolveResult result = Solve(problem, Options("lgr", 4, 10, "ipopt", 1e-10));
   REQUIRE(solvers::IsSuccess(result.status()));
   CHECK(problem->reference->objective == Approx(0.2844570504).epsilon(1e-9));
   CHECK(RelativeError(result) < 1e-8);
@@ -242,17 +279,17 @@ TEST_CASE("multiphase_solve: the two-impulse transfer is Hohmann's") {
   CHECK(result.verdict().verified);
 }
 
-TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified", "[long]") {
+TEST_CASE("solve: the four-phase launch, two transcriptions, verified", "[long]") {
   // Benson (2005) / GPOPS-II: m(tf) = 7529.71 kg.  Measured: LGR 2 x 8 per phase 7529.7123 kg
   // (3.0e-7, state error 5.4e-8, 226 iterations), Hermite-Simpson 20 per phase 7529.7149 kg
   // (6.5e-7, state error 6.8e-7, 153 iterations); the longest test of the folder (18 s on
   // the shared machine under load), kept because the launch is the multi-phase problem with
   // stage separations, checked with two transcriptions.
   const auto problem = Validation("launch-ascent");
-  for (const auto& [method, nodes, segments] :
-       {std::tuple{"lgr", 8, 2}, std::tuple{"hermite-simpson", 20, 1}}) {
+  for (const auto& [method, intervals, points] :
+       {std::tuple{"lgr", 2, 8}, std::tuple{"hermite-simpson", 20, 0}}) {
     CAPTURE(method);
-    const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options(method, nodes, segments));
+    const SolveResult result = Solve(problem, Options(method, intervals, points));
     REQUIRE(solvers::IsSuccess(result.status()));
     CHECK(-result.objective() == Approx(7529.71).epsilon(1e-5));
     CHECK(result.verdict().verified);
@@ -260,35 +297,31 @@ TEST_CASE("multiphase_solve: the four-phase launch, two transcriptions, verified
   }
 }
 
-TEST_CASE("multiphase_solve: an integral constraint without a state of the user's") {
+TEST_CASE("solve: an integral constraint without a state of the user's") {
   // min 1/2 int u^2, x' = u, x(0) = 0, int_0^1 x dt = A: u = -nu (1 - t), nu = -3 A, so
   // J = nu^2 / 6 = 3 A^2 / 2 (0.06 for A = 0.2); x quadratic, its integral cubic: exact for
   // Hermite-Simpson.
   const WithIntegrals<IntegralExample, AreaUnderX> model(IntegralExample{}, AreaUnderX{},
                                                           Bounds::Fixed({0.2}), {"area"});
-  const SolveResult single = Solve(model, [] {
-    SolveOptions options;
-    options.nodes = 4;
-    return options;
-  }());
+  const SolveResult single = Solve(model, Options("hermite-simpson", 4));
   REQUIRE(solvers::IsSuccess(single.status()));
   CHECK(single.objective() == Approx(0.06).epsilon(1e-10));
-  CHECK(single.problem().setup().state_names.back() == "area");
+  CHECK(single.problem().phase(0).setup().state_names.back() == "area");
   CHECK(single.verification().max_boundary_violation < 1e-10);
   // The same as a phase of a multi-phase problem.
   MultiPhaseProblem problem;
   problem.AddPhase("with-area", model);
-  const MultiPhaseSolveResult multi =
-      SolveMultiPhase(std::make_shared<MultiPhaseProblem>(std::move(problem)), Options("lgr", 5));
+  const SolveResult multi =
+      Solve(std::make_shared<MultiPhaseProblem>(std::move(problem)), Options("lgr", 1, 5));
   CHECK(multi.objective() == Approx(0.06).epsilon(1e-10));
   // Bounds of the wrong size are refused.
   using Model = WithIntegrals<IntegralExample, AreaUnderX>;
   CHECK_THROWS_AS(Model(IntegralExample{}, AreaUnderX{}, Bounds::Fixed({0.2, 0.3})), InvalidInput);
 }
 
-TEST_CASE("multiphase_solve: the verification replays the jumps between the phases") {
+TEST_CASE("solve: the verification replays the jumps between the phases") {
   const auto problem = Validation("two-impulse-transfer");
-  const MultiPhaseSolveResult result = SolveMultiPhase(problem, Options("lgr", 10, 4, "ipopt", 1e-10));
+  const SolveResult result = Solve(problem, Options("lgr", 4, 10, "ipopt", 1e-10));
   REQUIRE(result.verification().linkages.size() == 2);
   CHECK(result.verification().linkages[0].junction_error < 1e-9);
   std::vector<Trajectory> trajectories;
@@ -298,7 +331,7 @@ TEST_CASE("multiphase_solve: the verification replays the jumps between the phas
   // builds.
   std::vector<double> wrong = result.globals();
   wrong[0] += 1e-4;
-  const MultiPhaseVerification check = VerifyMultiPhase(*problem, trajectories, wrong);
+  const SolutionVerification check = VerifySolution(*problem, trajectories, wrong);
   std::vector<double> start(4);
   trajectories[1].State(trajectories[1].t0, start);
   CHECK(check.linkages[0].junction_error ==
@@ -307,7 +340,7 @@ TEST_CASE("multiphase_solve: the verification replays the jumps between the phas
   CHECK(check.max_relative_state_error >= check.linkages[0].junction_error);
 }
 
-TEST_CASE("multiphase_solve: the chain integrates each control piece up to its end") {
+TEST_CASE("solve: the chain integrates each control piece up to its end") {
   // Phase 1 of the three-phase Bryson-Denham on [0, 1] with x'' = u, u = +1 on [0, 1/2] and
   // -1 on [1/2, 1] (two control pieces): v = t then 1 - t, x = t^2/2 then
   // 1/8 + (t - 1/2) - (t^2 - 1/4)/2, so x(1) = 1/4, v(1) = 0, where phases 2 and 3 start and
@@ -339,18 +372,18 @@ TEST_CASE("multiphase_solve: the chain integrates each control piece up to its e
       phase.control.AddPiece(times, Eigen::MatrixXd::Constant(3, 1, u));
     }
   }
-  const MultiPhaseVerification check = VerifyMultiPhase(*problem, trajectories, {});
+  const SolutionVerification check = VerifySolution(*problem, trajectories, {});
   REQUIRE(check.linkages.size() == 2);
   CHECK(check.linkages[0].junction_error < 1e-12);
   CHECK(check.linkages[1].junction_error < 1e-12);
 }
 
-TEST_CASE("multiphase_solve: a phase that ends with zero length is a point, not an error") {
+TEST_CASE("solve: a phase that ends with zero length is a point, not an error") {
   // Feasibility from the guess puts the first impulse at t1 = 0 (t1 is free in [0, pi]): the
   // initial coast has no length.  On 5 intervals the transfer is too coarse to verify.
   const auto problem = Validation("two-impulse-transfer");
-  const MultiPhaseSolveResult result =
-      SolveMultiPhase(problem, Options("hermite-simpson", 5, 1, "ceres-feasibility"));
+  const SolveResult result =
+      Solve(problem, Options("hermite-simpson", 5, 0, "ceres-feasibility"));
   const Trajectory& coast = result.phases()[0].trajectory;
   CHECK(coast.t0 == 0.0);
   CHECK(coast.tf == 0.0);
@@ -359,40 +392,40 @@ TEST_CASE("multiphase_solve: a phase that ends with zero length is a point, not 
   CHECK_FALSE(result.verdict().verified);
 }
 
-TEST_CASE("multiphase_solve: bad options are refused before any work") {
+TEST_CASE("solve: bad options are refused before any work") {
   const auto problem = Validation("bryson-denham-3-phase");
-  MultiPhaseSolveOptions options = Options("hermite-simpson", 4);
+  SolveOptions options = Options("hermite-simpson", 4);
   options.phases.resize(2);
   try {
-    SolveMultiPhase(problem, options);
+    Solve(problem, options);
     FAIL("two phase options for three phases were accepted");
   } catch (const InvalidInput& e) {
     const std::string message = e.what();
     INFO(message);
-    CHECK(message.find("phase options") != std::string::npos);
+    CHECK(message.find("SolveOptions::phases") != std::string::npos);
     CHECK(message.find("2 entries") != std::string::npos);
     CHECK(message.find("none or 3") != std::string::npos);
     CHECK(message.find('\n') == std::string::npos);
   }
-  options = Options("lgl", 2);
-  CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // LGL needs 3 nodes
+  options = Options("lgl", 1, 2);
+  CHECK_THROWS_AS(Solve(problem, options), InvalidInput);  // LGL needs 3 nodes
   {
     // A memory limit that each phase's block fits but the three together do not: the sum is
     // what the solver would hold, and it is refused before anything is built.
     options = Options("hermite-simpson", 1000);
     double largest = 0.0, sum = 0.0;
     for (int k = 0; k < problem->num_phases(); ++k) {
-      const double bytes = options.solve.transcription
+      const double bytes = options.transcription
                                ->EstimateSize(problem->phase(k).dimensions(),
-                                              options.solve.transcription->DefaultMesh(1000, 1))
+                                              options.transcription->UniformMesh(1000))
                                .memory_bytes();
       largest = std::max(largest, bytes);
       sum += bytes;
     }
     REQUIRE(sum > 1.5 * largest);
-    options.solve.memory_limit_bytes = 1.5 * largest;
+    options.memory_limit_bytes = 1.5 * largest;
     try {
-      SolveMultiPhase(problem, options);
+      Solve(problem, options);
       FAIL("three phases that together exceed the memory limit were accepted");
     } catch (const InvalidInput& e) {
       const std::string message = e.what();
@@ -402,15 +435,18 @@ TEST_CASE("multiphase_solve: bad options are refused before any work") {
       CHECK(message.find("an NLP that fits in") != std::string::npos);
       CHECK(message.find('\n') == std::string::npos);
     }
-    options.solve.memory_limit_bytes = 1.01 * sum;
+    options.memory_limit_bytes = 1.01 * sum;
     CHECK_NOTHROW(options.Validate(*problem));
   }
   options = Options("hermite-simpson", 4, 2);
-  CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);  // --segments 2, local
+  CHECK_THROWS_AS(Solve(problem, options), InvalidInput);  // points for a local method
   options = Options("hermite-simpson", 4);
-  options.solve.verdict.tolerance = 0.0;
-  CHECK_THROWS_AS(SolveMultiPhase(problem, options), InvalidInput);
-  CHECK_THROWS_AS(SolveMultiPhase(nullptr, Options("hermite-simpson", 4)), InvalidInput);
+  options.guess = problem->phase(0).setup().guess;
+  CHECK_THROWS_AS(Solve(problem, options), InvalidInput);  // one guess, three phases
+  options = Options("hermite-simpson", 4);
+  options.verdict.tolerance = 0.0;
+  CHECK_THROWS_AS(Solve(problem, options), InvalidInput);
+  CHECK_THROWS_AS(Solve(std::shared_ptr<const MultiPhaseProblem>(), Options("hermite-simpson", 4)), InvalidInput);
 }
 
 }  // namespace ocplab

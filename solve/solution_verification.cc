@@ -1,4 +1,4 @@
-#include "ocplab/solve/multiphase_verification.h"
+#include "ocplab/solve/solution_verification.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -146,61 +146,76 @@ State ApplyLinkage(const MultiPhaseProblem& problem, const LinkageRecord& record
 
 }  // namespace
 
-MultiPhaseVerification VerifyMultiPhase(const MultiPhaseProblem& problem,
-                                        const std::vector<Trajectory>& trajectories,
-                                        std::span<const double> globals,
-                                        const VerificationOptions& options) {
+SolutionVerification VerifySolution(const MultiPhaseProblem& problem,
+                                    const std::vector<Trajectory>& trajectories,
+                                    std::span<const double> globals,
+                                    const VerificationOptions& options) {
   const int count = problem.num_phases();
   OCPLAB_ASSERT(static_cast<int>(trajectories.size()) == count);
-  MultiPhaseVerification report;
+  SolutionVerification report;
   for (int k = 0; k < count; ++k) {
     report.phases.push_back(Verify(problem.phase(k), trajectories[k], options));
-    const VerificationReport& v = report.phases.back();
-    if (v.max_relative_state_error >= report.max_relative_state_error) {
-      report.worst = "phase " + problem.phase_name(k);
-    }
-    report.max_relative_state_error =
-        std::max(report.max_relative_state_error, v.max_relative_state_error);
-    report.max_path_violation = std::max(report.max_path_violation, v.max_path_violation);
-    report.max_interpolation_overshoot =
-        std::max(report.max_interpolation_overshoot, v.max_interpolation_overshoot);
-    report.max_boundary_violation =
-        std::max(report.max_boundary_violation, v.max_boundary_violation);
   }
 
+  // The chain: a phase without an incoming linkage is its own re-propagation.
   Chain chain;
+  std::vector<int> entered_by(count, -1);
+  for (size_t l = 0; l < problem.linkages().size(); ++l) {
+    int& first = entered_by[problem.linkages()[l].to];
+    if (first < 0) first = static_cast<int>(l);  // the first linkage sets the initial state
+  }
   for (int k = 0; k < count; ++k) {
     State x(problem.phase(k).dimensions().states);
     trajectories[k].State(trajectories[k].t0, x);
     chain.start.push_back(x);
-    trajectories[k].State(trajectories[k].tf, x);
-    chain.end.push_back(x);
+    chain.end.push_back(report.phases[k].propagated_final_state);
   }
   std::vector<double> junction(problem.linkages().size(), 0.0);
   for (int k = 0; k < count; ++k) {
-    for (size_t l = 0; l < problem.linkages().size(); ++l) {
-      const LinkageRecord& record = problem.linkages()[l];
-      if (record.to != k) continue;
-      const State reported = chain.start[k];
-      const State linked = ApplyLinkage(problem, record, trajectories, chain, globals);
-      for (size_t i = 0; i < linked.size(); ++i) {
-        const double magnitude = std::max(std::abs(reported[i]), StateScale(problem.phase(k), i));
-        const double error = std::abs(linked[i] - reported[i]) / magnitude;
-        junction[l] = std::max(junction[l], std::isfinite(error) ? error : kInfinity);
-      }
-      chain.start[k] = linked;
-      break;  // the first linkage into a phase sets its initial state
+    if (entered_by[k] < 0) continue;
+    const LinkageRecord& record = problem.linkages()[entered_by[k]];
+    const State reported = chain.start[k];
+    const State linked = ApplyLinkage(problem, record, trajectories, chain, globals);
+    for (size_t i = 0; i < linked.size(); ++i) {
+      const double magnitude = std::max(std::abs(reported[i]), StateScale(problem.phase(k), i));
+      const double error = std::abs(linked[i] - reported[i]) / magnitude;
+      double& worst = junction[entered_by[k]];
+      worst = std::max(worst, std::isfinite(error) ? error : kInfinity);
     }
+    chain.start[k] = linked;
     chain.end[k] = PropagateToEnd(problem.phase(k), trajectories[k], chain.start[k], options);
   }
 
+  // The whole solution in the form of one phase's report.
+  report.integrator = report.phases.front().integrator;
+  report.worst_state = -1;
+  for (int k = 0; k < count; ++k) {
+    const VerificationReport& phase = report.phases[k];
+    for (StateError error : phase.state_errors) {
+      if (count > 1) error.name = problem.phase_name(k) + "." + error.name;
+      report.state_errors.push_back(error);
+    }
+    report.max_path_violation = std::max(report.max_path_violation, phase.max_path_violation);
+    report.max_interpolation_overshoot =
+        std::max(report.max_interpolation_overshoot, phase.max_interpolation_overshoot);
+    report.max_boundary_violation =
+        std::max(report.max_boundary_violation, phase.max_boundary_violation);
+    report.samples += phase.samples;
+    if (!phase.complete && report.complete) {
+      report.complete = false;
+      report.stopped_at = phase.stopped_at;
+    }
+  }
   for (size_t l = 0; l < problem.linkages().size(); ++l) {
     const LinkageRecord& record = problem.linkages()[l];
     const EndpointTerm& term = problem.terms()[record.term];
     const double violation = Violation(term, Arguments(term, trajectories, chain, globals));
     report.linkages.push_back({record.name, junction[l], violation});
-    if (junction[l] >= report.max_relative_state_error) report.worst = record.name;
-    report.max_relative_state_error = std::max(report.max_relative_state_error, junction[l]);
+    StateError state;
+    state.name = "junction " + record.name;
+    state.error = junction[l];
+    state.time = trajectories[record.to].t0;
+    report.state_errors.push_back(state);
     report.max_boundary_violation = std::max(report.max_boundary_violation, violation);
   }
   for (const EndpointTerm& term : problem.terms()) {
@@ -209,6 +224,33 @@ MultiPhaseVerification VerifyMultiPhase(const MultiPhaseProblem& problem,
     report.max_event_violation = std::max(report.max_event_violation, violation);
     report.max_boundary_violation = std::max(report.max_boundary_violation, violation);
   }
+  // The largest state error: the first of the largest, as a phase's report picks it.
+  for (size_t i = 0; i < report.state_errors.size(); ++i) {
+    if (report.worst_state < 0 ||
+        report.state_errors[i].error > report.state_errors[report.worst_state].error) {
+      report.worst_state = static_cast<int>(i);
+    }
+  }
+  report.worst_state = std::max(report.worst_state, 0);
+  if (!report.state_errors.empty()) {
+    report.max_relative_state_error = report.state_errors[report.worst_state].error;
+  }
+  // The phase or linkage it belongs to.
+  int owner = report.worst_state;
+  report.worst = "phase " + problem.phase_name(0);
+  for (int k = 0; k < count; ++k) {
+    const int states = static_cast<int>(report.phases[k].state_errors.size());
+    if (owner < states) {
+      report.worst = "phase " + problem.phase_name(k);
+      owner = -1;
+      break;
+    }
+    owner -= states;
+  }
+  if (owner >= 0 && owner < static_cast<int>(report.linkages.size())) {
+    report.worst = report.linkages[owner].name;
+  }
+  report.propagated_final_state = chain.end.back();
   return report;
 }
 

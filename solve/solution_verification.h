@@ -1,4 +1,4 @@
-// Independent check of a multi-phase solution: each phase re-propagated as a single phase is
+// Independent check of a solution, one phase or many: each phase re-propagated
 // (core/verification.h), and the phases chained through their linkages.
 //
 // 1. Per phase: core::Verify from the phase's own reported initial state (relative state
@@ -13,13 +13,17 @@
 //    of VerificationOptions, restarted at every control piece boundary, each piece with its
 //    own control up to its end).  The junction error of a linkage is
 //    max_i |x_b,i(chain) - x_b,i(reported)| / max(|x_b,i|, s_i), s_i the state scale; a
-//    first phase (no incoming linkage) starts from its reported state.
+//    phase without an incoming linkage starts from its reported state, so its chain is its
+//    own re-propagation of item 1.
 // 3. Every linkage, event and parameter binding evaluated at the chain's endpoint states
 //    (start: the chain's initial state, end: its propagated final state) with the solution's
 //    times, parameters and global variables; its violation of the bounds is measured in its
 //    NLP row scaling (MultiPhaseProblem's row scales).
-// The overall state error is the largest of the phases' errors and the junction errors, the
-// boundary violation the largest of the phases' and of the terms'.
+// The whole solution's report has the form of one phase's: every state of every phase (named
+// "phase.state" when there are several phases) and every junction (as a state "junction
+// NAME") with its error, the largest state error, path violation at the nodes and
+// interpolation overshoot of any phase, and the largest boundary violation of any phase or
+// term.  For a one-phase problem it is that phase's report.
 #pragma once
 
 #include <span>
@@ -39,22 +43,20 @@ struct LinkageCheck {
   double violation = 0.0;       ///< Of its rows at the chain's endpoints (scaled).
 };
 
-struct MultiPhaseVerification {
+/// The whole solution's verification (the header comment) with each phase's and each
+/// linkage's; propagated_final_state is the last phase's chain end.
+struct SolutionVerification : VerificationReport {
   std::vector<VerificationReport> phases;  ///< core::Verify of each phase.
   std::vector<LinkageCheck> linkages;
   double max_event_violation = 0.0;  ///< Events and parameter bindings (scaled rows).
-  double max_relative_state_error = 0.0;
-  double max_path_violation = 0.0;  ///< At the nodes (VerificationReport).
-  double max_interpolation_overshoot = 0.0;  ///< On the dense grids, reported, not judged.
-  double max_boundary_violation = 0.0;
   /// Name of the phase or linkage with the largest state error.
   std::string worst;
 };
 
 /// Verifies `trajectories` (one per phase) with the physical global variables `globals`.
-MultiPhaseVerification VerifyMultiPhase(const MultiPhaseProblem& problem,
-                                        const std::vector<Trajectory>& trajectories,
-                                        std::span<const double> globals,
-                                        const VerificationOptions& options = {});
+SolutionVerification VerifySolution(const MultiPhaseProblem& problem,
+                                    const std::vector<Trajectory>& trajectories,
+                                    std::span<const double> globals,
+                                    const VerificationOptions& options = {});
 
 }  // namespace ocplab

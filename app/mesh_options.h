@@ -1,0 +1,42 @@
+// The command line's method and mesh options, shared by `solve`, `validate`, `sweep` and
+// `bench`: `--transcription` (one method for every phase, or one per phase separated by ','),
+// `--intervals K` (mesh intervals) and `--points N` (collocation points per interval of a
+// pseudospectral method), and their old names `--nodes N` (the intervals of a local method,
+// the points per interval of a pseudospectral one) and `--segments K` (the intervals of a
+// pseudospectral method).  An old name and its new one together are refused.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ocplab/app/arguments.h"
+#include "ocplab/solve/solve_options.h"
+#include "ocplab/transcriptions/transcription.h"
+
+namespace ocplab::cli {
+
+/// The methods of a `--transcription` value: one, or one per phase separated by ','.
+std::vector<std::string> PhaseMethods(const std::string& specification);
+
+/// One method's mesh size as the options give it (0: the method's default).
+struct MeshSize {
+  int intervals = 0;
+  int points_per_interval = 0;
+};
+
+/// The mesh size options read for `method` and checked against the ranges it accepts; throws
+/// InvalidInput naming the option.
+MeshSize ReadMeshSize(const ParsedArguments& arguments,
+                      const transcriptions::Transcription& method);
+
+/// `--transcription` and the mesh size options into `options` for a problem of `phases`
+/// phases: one method sets SolveOptions::transcription, intervals and points_per_interval,
+/// several (one per phase) set SolveOptions::phases.  Throws InvalidInput ("--transcription")
+/// for a count of methods that is neither 1 nor `phases`.
+void ReadMethods(const ParsedArguments& arguments, int phases, SolveOptions& options);
+
+/// The help lines of the four mesh size options.
+std::vector<OptionSpec> MeshSizeOptionSpecs();
+
+}  // namespace ocplab::cli
