@@ -23,23 +23,40 @@
 #include <utility>
 #include <vector>
 
+#include "ocplab/core/dual_numbers.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/model.h"
+#include "ocplab/core/model_checks.h"
 
 namespace ocplab {
 
+/// A class meant as an integrand: it declares `static constexpr int kIntegrals`; its function
+/// is checked by WithIntegrals, so that an Integrands with the wrong signature or constness
+/// is an error that names it.
 template <typename I>
-concept IntegrandModel =
-    requires(const I& integrand, double t, std::span<const double> in, std::span<double> out) {
-      { I::kIntegrals } -> std::convertible_to<int>;
-      integrand.Integrands(t, in, in, in, out);
-    };
+concept IntegrandModel = requires {
+  { I::kIntegrals } -> std::convertible_to<int>;
+};
+
+/// Integrands callable on a const integrand with arguments of scalar type T.
+template <typename I, typename T>
+concept IntegrandsFor = requires(const I& integrand, const T& t, std::span<const T> in,
+                                 std::span<T> out) { integrand.Integrands(t, in, in, in, out); };
 
 template <Model M, IntegrandModel I>
 class WithIntegrals {
+  static_assert(CheckModel<M>());
   static constexpr Dimensions kModel = M::kDimensions;
   static constexpr int kNx = kModel.states;
   static_assert(I::kIntegrals >= 1, "ocplab integrand: kIntegrals must be >= 1");
+  // Called by Dynamics with the scalar types of the extended point [x, q, u, p, t].
+  static constexpr int kPoint = kNx + I::kIntegrals + kModel.controls + kModel.parameters + 1;
+  static_assert(IntegrandsFor<I, double> && IntegrandsFor<I, Dual<kPoint>> &&
+                    IntegrandsFor<I, Dual2<kPoint>>,
+                "ocplab integrand: Integrands must be `template <typename T> void Integrands(const "
+                "T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p, "
+                "std::span<T> h) const` (missing, misspelt, not const, not a template on T or "
+                "with other arguments?)");
 
  public:
   static constexpr Dimensions kDimensions{.states = kNx + I::kIntegrals,

@@ -18,13 +18,16 @@
 //   template <typename T> void Event(const T& t, std::span<const T> x, std::span<const T> s,
 //       std::span<T> c) const;
 // The same rules for T as in a model: math calls unqualified after `using std::sqrt;`,
-// Constant<T>(c) for a constant, branch on doubles only.
+// Constant<T>(c) for a constant, branch on doubles only.  CheckLinkage and CheckEvent turn a
+// function that is missing, misspelt, not const or with other arguments into a compiler error
+// naming it and its expected signature (as core/model_checks.h does for a model's).
 #pragma once
 
 #include <concepts>
 #include <memory>
 #include <span>
 
+#include "ocplab/core/dual_numbers.h"
 #include "ocplab/core/endpoint_function.h"
 
 namespace ocplab {
@@ -45,27 +48,72 @@ struct EventDimensions {
   int constraints = 0;  ///< Outputs c.
 };
 
+/// A class meant as a linkage: it declares `static constexpr LinkageDimensions kDimensions`.
+/// Its function is checked where it is used (CheckLinkage), so that a Linkage with the wrong
+/// signature or constness is an error that names it, not an unsatisfied constraint.
 template <typename L>
-concept LinkageModel =
-    requires(const L& linkage, double t, std::span<const double> in, std::span<double> out) {
-      { L::kDimensions } -> std::convertible_to<LinkageDimensions>;
-      linkage.Linkage(t, in, t, in, in, in, out);
-    };
+concept LinkageModel = requires {
+  { L::kDimensions } -> std::convertible_to<LinkageDimensions>;
+};
 
+/// A class meant as an event: it declares `static constexpr EventDimensions kDimensions`; its
+/// function is checked where it is used (CheckEvent).
 template <typename E>
-concept EventModel =
-    requires(const E& event, double t, std::span<const double> in, std::span<double> out) {
-      { E::kDimensions } -> std::convertible_to<EventDimensions>;
-      event.Event(t, in, in, out);
-    };
+concept EventModel = requires {
+  { E::kDimensions } -> std::convertible_to<EventDimensions>;
+};
+
+namespace linkage_checks {
+
+/// The expected signatures: callable on a const linkage or event with arguments of type T.
+template <typename L, typename T>
+concept LinkageFor = requires(const L& linkage, const T& t, std::span<const T> in,
+                              std::span<T> out) { linkage.Linkage(t, in, t, in, in, in, out); };
+template <typename E, typename T>
+concept EventFor = requires(const E& event, const T& t, std::span<const T> in,
+                            std::span<T> out) { event.Event(t, in, in, out); };
+
+}  // namespace linkage_checks
+
+/// Static assertions on linkage L, for the scalar types its endpoint function evaluates it
+/// with (double, Dual<n>, Dual2<n>, n the size of w); `true` when they all hold.
+template <LinkageModel L>
+consteval bool CheckLinkage() {
+  using linkage_checks::LinkageFor;
+  constexpr LinkageDimensions d = L::kDimensions;
+  static_assert(d.states_before >= 1 && d.states_after >= 1 && d.statics >= 0 &&
+                    d.jumps >= 0 && d.constraints >= 1,
+                "ocplab linkage: kDimensions needs states on both sides and constraints >= 1");
+  constexpr int kInputs = 2 + d.states_before + d.states_after + d.statics + d.jumps;
+  static_assert(LinkageFor<L, double> && LinkageFor<L, Dual<kInputs>> &&
+                    LinkageFor<L, Dual2<kInputs>>,
+                "ocplab linkage: Linkage must be `template <typename T> void Linkage(const T& t_a, "
+                "std::span<const T> x_a, const T& t_b, std::span<const T> x_b, "
+                "std::span<const T> s, std::span<const T> dv, std::span<T> c) const` (missing, "
+                "misspelt, not const, not a template on T or with other arguments?)");
+  return true;
+}
+
+/// Static assertions on event E, as CheckLinkage's; `true` when they all hold.
+template <EventModel E>
+consteval bool CheckEvent() {
+  using linkage_checks::EventFor;
+  constexpr EventDimensions d = E::kDimensions;
+  static_assert(d.states >= 1 && d.statics >= 0 && d.constraints >= 1,
+                "ocplab event: kDimensions needs states >= 1 and constraints >= 1");
+  constexpr int kInputs = 1 + d.states + d.statics;
+  static_assert(EventFor<E, double> && EventFor<E, Dual<kInputs>> && EventFor<E, Dual2<kInputs>>,
+                "ocplab event: Event must be `template <typename T> void Event(const T& t, "
+                "std::span<const T> x, std::span<const T> s, std::span<T> c) const` (missing, "
+                "misspelt, not const, not a template on T or with other arguments?)");
+  return true;
+}
 
 /// The linkage as an endpoint function of w = [t_a, x_a, t_b, x_b, s, dv].
 template <LinkageModel L>
 std::shared_ptr<const EndpointFunction> MakeLinkageFunction(L linkage) {
+  static_assert(CheckLinkage<L>());
   static constexpr LinkageDimensions d = L::kDimensions;
-  static_assert(d.states_before >= 1 && d.states_after >= 1 && d.statics >= 0 &&
-                    d.jumps >= 0 && d.constraints >= 1,
-                "ocplab linkage: kDimensions needs states on both sides and constraints >= 1");
   constexpr int kInputs = 2 + d.states_before + d.states_after + d.statics + d.jumps;
   const auto function = [linkage](const auto* w, auto* c) {
     using T = std::remove_cvref_t<decltype(*w)>;
@@ -83,9 +131,8 @@ std::shared_ptr<const EndpointFunction> MakeLinkageFunction(L linkage) {
 /// The event as an endpoint function of w = [t, x, s].
 template <EventModel E>
 std::shared_ptr<const EndpointFunction> MakeEventFunction(E event) {
+  static_assert(CheckEvent<E>());
   static constexpr EventDimensions d = E::kDimensions;
-  static_assert(d.states >= 1 && d.statics >= 0 && d.constraints >= 1,
-                "ocplab event: kDimensions needs states >= 1 and constraints >= 1");
   constexpr int kInputs = 1 + d.states + d.statics;
   const auto function = [event](const auto* w, auto* c) {
     using T = std::remove_cvref_t<decltype(*w)>;

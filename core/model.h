@@ -24,8 +24,9 @@
 // Write math calls unqualified after `using std::sin;` etc. so that the dual-number overloads
 // are found; T mixes with doubles, integers and parameters (core/dual_numbers.h); write a
 // zero of type T as T{} and a constant c as Constant<T>(c); branch only on plain doubles
-// (parameters), never on T.  core/model_checks.h turns a misspelt or mistyped member into a
-// compiler error that names it.
+// (parameters), never on T.  core/model_checks.h turns a required member that is missing or
+// misspelt, and any member of these names that is mistyped or not const, into a compiler error
+// that names it and its expected signature.
 #pragma once
 
 #include <concepts>
@@ -38,12 +39,13 @@
 
 namespace ocplab {
 
+/// A class meant as a model: it declares `static constexpr Dimensions kDimensions`.  Its
+/// members are checked where it is used (CheckModel, core/model_checks.h, asserted by
+/// AutoDiffProblem), so that a member with the wrong signature or constness is an error that
+/// names the member and its expected signature, not an unsatisfied constraint.
 template <typename M>
-concept Model = requires(const M& model, double t, std::span<const double> in,
-                         std::span<double> out) {
+concept Model = requires {
   { M::kDimensions } -> std::convertible_to<Dimensions>;
-  { model.Setup() } -> std::convertible_to<PhaseSetup>;
-  model.Dynamics(t, in, in, in, out);
 };
 
 /// A model that a registry can build from parameter values: M(values), or M{}.

@@ -28,6 +28,7 @@
 #include <span>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -35,6 +36,7 @@
 #include "ocplab/core/endpoint_function.h"
 #include "ocplab/core/linkage.h"
 #include "ocplab/core/model.h"
+#include "ocplab/core/model_checks.h"
 #include "ocplab/core/parameters.h"
 #include "ocplab/core/phase_setup.h"
 #include "ocplab/core/problem.h"
@@ -222,13 +224,34 @@ class MultiPhaseProblem {
   std::vector<JumpRecord> jumps_;
 };
 
-/// What a user writes for a multi-phase problem: a class whose `Setup()` assembles the phases
-/// and their couplings, with optional Parameters() and a constructor from validated values
-/// as for a model (core/model.h).
+/// What a user writes for a multi-phase problem: a class whose
+/// `MultiPhaseProblem Setup() const` assembles the phases and their couplings, with optional
+/// `static std::vector<ParameterSpec> Parameters()` and a constructor from validated values
+/// as for a model (core/model.h).  The concept is what tells it from a model (it does not
+/// declare a model's kDimensions); its members are checked where it is used
+/// (CheckMultiPhaseModel), so that a Setup with the wrong signature or constness is an error
+/// that names it, not an unsatisfied constraint.
 template <typename P>
-concept MultiPhaseModel =
-    requires(const P& p) {
-      { p.Setup() } -> std::same_as<MultiPhaseProblem>;
-    } && (std::constructible_from<P, const ParameterValues&> || std::default_initializable<P>);
+concept MultiPhaseModel = std::is_class_v<P> && !Model<P>;
+
+/// Static assertions on multi-phase model P, each naming the member and its expected
+/// signature; `true` when they all hold.
+template <MultiPhaseModel P>
+consteval bool CheckMultiPhaseModel() {
+  static_assert(requires(const P& p) {
+    { p.Setup() } -> std::same_as<MultiPhaseProblem>;
+  }, "ocplab multi-phase model: Setup must be `ocplab::MultiPhaseProblem Setup() const` "
+     "(missing, misspelt, not const or with another signature?); a single-phase model "
+     "declares `static constexpr ocplab::Dimensions kDimensions` instead");
+  static_assert(!model_checks::NamesParameters<P> || model_checks::ParametersFor<P>,
+                "ocplab multi-phase model: Parameters must be `static "
+                "std::vector<ocplab::ParameterSpec> Parameters()` (declared, but not static or "
+                "with another signature)");
+  static_assert(std::constructible_from<P, const ParameterValues&> ||
+                    std::default_initializable<P>,
+                "ocplab multi-phase model: needs a constructor from `const "
+                "ocplab::ParameterValues&` or a default constructor");
+  return true;
+}
 
 }  // namespace ocplab

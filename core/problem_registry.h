@@ -42,9 +42,13 @@ struct ProblemEntry {
 };
 
 /// The entry of model M: its Parameters() (none when absent) and a factory that constructs
-/// M from the values and differentiates it automatically (AutoDiffProblem).
-template <RegistrableModel M>
+/// M from the values and differentiates it automatically (AutoDiffProblem, which checks M's
+/// members: CheckModel, core/model_checks.h).
+template <Model M>
 ProblemEntry MakeProblemEntry(std::string name, std::string description) {
+  static_assert(RegistrableModel<M>,
+                "ocplab model: a registered model needs a constructor from `const "
+                "ocplab::ParameterValues&` or a default constructor");
   ProblemEntry entry{name, std::move(description), ModelParameters<M>(), {}, {}};
   entry.make = [name](const ParameterValues& values) -> std::unique_ptr<Problem> {
     return std::make_unique<AutoDiffProblem<M>>(name, ConstructModel<M>(values), values);
@@ -52,10 +56,11 @@ ProblemEntry MakeProblemEntry(std::string name, std::string description) {
   return entry;
 }
 
-/// The entry of multi-phase model P: its Parameters() and a factory that constructs P from
-/// the values and assembles its Setup().
+/// The entry of multi-phase model P (checked by CheckMultiPhaseModel): its Parameters() and a
+/// factory that constructs P from the values and assembles its Setup().
 template <MultiPhaseModel P>
 ProblemEntry MakeProblemEntry(std::string name, std::string description) {
+  static_assert(CheckMultiPhaseModel<P>());
   ProblemEntry entry{name, std::move(description), ModelParameters<P>(), {}, {}};
   entry.make_multiphase =
       [name](const ParameterValues& values) -> std::shared_ptr<const MultiPhaseProblem> {
@@ -73,9 +78,10 @@ class ProblemRegistry {
   /// Adds `entry`; throws InvalidInput (field "problem") for an empty or malformed name or
   /// one already registered.
   void Add(ProblemEntry entry);
-  /// Adds model M (or multi-phase model M) under `name`.
+  /// Adds model M (or multi-phase model M) under `name`; a member of M with the wrong
+  /// signature is a compiler error naming it (MakeProblemEntry).
   template <typename M>
-    requires RegistrableModel<M> || MultiPhaseModel<M>
+    requires Model<M> || MultiPhaseModel<M>
   void Add(std::string name, std::string description) {
     Add(MakeProblemEntry<M>(std::move(name), std::move(description)));
   }
@@ -99,7 +105,7 @@ ProblemRegistry& RegisteredProblems();
 /// Adds model M to RegisteredProblems(); returns true, so that a library can register at
 /// load time with `static const bool registered = ocplab::RegisterProblem<M>("name", "...");`.
 template <typename M>
-  requires RegistrableModel<M> || MultiPhaseModel<M>
+  requires Model<M> || MultiPhaseModel<M>
 bool RegisterProblem(std::string name, std::string description) {
   RegisteredProblems().Add<M>(std::move(name), std::move(description));
   return true;

@@ -59,19 +59,46 @@ endif()
 # Models with a mistake must not compile, and the compiler's message must name the member
 # (core/model_checks.h): each file is an object library outside `all`, built by its test.
 # The Release suite runs them; the sanitizers would add nothing to a compiler's message.
+# Each case is listed with the start of the message it must give (a CMake regular expression:
+# "." stands for a backquote, parentheses are escaped).  The cases run one at a time: each is a
+# build in this build tree, and two builds there at once would share Ninja's log.
 if(NOT OCPLAB_SANITIZE)
-  foreach(case misspelt_path_constraints wrong_boundary_signature cost_and_residuals)
+  set(compile_failures
+    misspelt_path_constraints
+      "kDimensions.path > 0 but there is no member .template <typename T> void PathConstraints"
+    wrong_boundary_signature
+      "kDimensions.boundary > 0 but there is no member .template <typename T> void BoundaryConstraints"
+    cost_and_residuals
+      "give RunningResiduals or RunningCost, not both"
+    non_const_running_cost
+      "ocplab model: RunningCost must be .template <typename T> T RunningCost\\(const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p\\) const. \\(declared, but not const"
+    wrong_running_cost_signature
+      "ocplab model: RunningCost must be .template <typename T> T RunningCost\\(const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p\\) const. \\(declared, but not const, not a template on T or with other arguments"
+    non_const_terminal_cost
+      "ocplab model: TerminalCost must be .template <typename T> T TerminalCost\\(const T& t0, std::span<const T> x0, const T& tf, std::span<const T> xf, std::span<const T> p\\) const. \\(declared, but not const"
+    non_const_derived
+      "ocplab model: Derived must be .std::vector<ocplab::DerivedValue> Derived\\(const ocplab::Trajectory& trajectory\\) const. \\(declared, but not const"
+    non_const_dynamics
+      "ocplab model: Dynamics must be .template <typename T> void Dynamics\\(const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p, std::span<T> xdot\\) const."
+    non_static_parameters
+      "ocplab model: Parameters must be .static std::vector<ocplab::ParameterSpec> Parameters\\(\\). \\(declared, but not static"
+    non_const_linkage
+      "ocplab linkage: Linkage must be .template <typename T> void Linkage\\(const T& t_a, std::span<const T> x_a, const T& t_b, std::span<const T> x_b, std::span<const T> s, std::span<const T> dv, std::span<T> c\\) const."
+    non_const_event
+      "ocplab event: Event must be .template <typename T> void Event\\(const T& t, std::span<const T> x, std::span<const T> s, std::span<T> c\\) const."
+    non_const_multiphase_setup
+      "ocplab multi-phase model: Setup must be .ocplab::MultiPhaseProblem Setup\\(\\) const."
+    non_const_integrands
+      "ocplab integrand: Integrands must be .template <typename T> void Integrands\\(const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p, std::span<T> h\\) const.")
+  while(compile_failures)
+    list(POP_FRONT compile_failures case message)
     add_library(compile_failure_${case} OBJECT EXCLUDE_FROM_ALL compile_failures/${case}.cc)
     target_link_libraries(compile_failure_${case} PRIVATE ocplab::core)
     add_test(NAME "model_checks: ${case} does not compile"
              COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_failure_${case})
-  endforeach()
-  set_tests_properties("model_checks: misspelt_path_constraints does not compile" PROPERTIES
-    PASS_REGULAR_EXPRESSION "kDimensions.path > 0 but there is no member .template <typename T> void PathConstraints")
-  set_tests_properties("model_checks: wrong_boundary_signature does not compile" PROPERTIES
-    PASS_REGULAR_EXPRESSION "kDimensions.boundary > 0 but there is no member .template <typename T> void BoundaryConstraints")
-  set_tests_properties("model_checks: cost_and_residuals does not compile" PROPERTIES
-    PASS_REGULAR_EXPRESSION "give RunningResiduals or RunningCost, not both")
+    set_tests_properties("model_checks: ${case} does not compile" PROPERTIES
+      PASS_REGULAR_EXPRESSION "${message}" RESOURCE_LOCK ocplab_build_tree)
+  endwhile()
 endif()
 
 # Install to a scratch prefix, build and run the example project against it

@@ -1,12 +1,13 @@
 // The climb/coast initial guess of the LEO model, the message for a thrust that cannot beat
-// the drag, and compile-time checks that the LEO models satisfy the Model concept
-// (core/model.h).
+// the drag, and compile-time checks of the LEO models' members (CheckModel,
+// core/model_checks.h).
 #include "ocplab/problems/leo/leo_altitude.h"
 
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "ocplab/core/model_checks.h"
 #include "ocplab/problems/leo/leo_altitude_averaged.h"
 
 namespace ocplab::problems {
@@ -103,10 +104,10 @@ void LeoAltitude::ClimbCoastProfile::At(double t, std::span<double> x,
   u[1] = 0.0;
 }
 
-static_assert(Model<LeoAltitude>);
+static_assert(CheckModel<LeoAltitude>());
 static_assert(HasTerminalCost<LeoAltitude> && HasBoundaryConstraints<LeoAltitude> &&
               HasDerived<LeoAltitude>);
-static_assert(Model<LeoAltitudeAveraged>);
+static_assert(CheckModel<LeoAltitudeAveraged>());
 static_assert(HasTerminalCost<LeoAltitudeAveraged> &&
               HasBoundaryConstraints<LeoAltitudeAveraged> && HasDerived<LeoAltitudeAveraged>);
 
