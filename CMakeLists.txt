@@ -43,12 +43,13 @@ find_package(Threads REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/ocplab_targets.cmake)
 
 # The folders are the architecture (scripts/check-layering.sh):
-#   core <- {problems, transcriptions, solvers} <- solve <- benchmarks <- {papers, app}.
+#   core <- {problems, transcriptions, solvers} <- solve <- runs <- benchmarks <- {papers, app}.
 add_subdirectory(core)
 add_subdirectory(transcriptions)
 add_subdirectory(solvers)
 add_subdirectory(problems)
 add_subdirectory(solve)
+add_subdirectory(runs)
 add_subdirectory(benchmarks)
 if(OCPLAB_BUILD_PAPERS)
   add_subdirectory(papers)
@@ -63,7 +64,7 @@ add_library(ocplab_all INTERFACE)
 add_library(ocplab::ocplab ALIAS ocplab_all)
 set_target_properties(ocplab_all PROPERTIES EXPORT_NAME ocplab)
 target_link_libraries(ocplab_all INTERFACE ocplab::core ocplab::transcriptions ocplab::solvers
-                      ocplab::problems ocplab::solve ocplab::bench)
+                      ocplab::problems ocplab::solve ocplab::runs ocplab::bench)
 install(TARGETS ocplab_all EXPORT ocplabTargets)
 ocplab_install_package()
 

@@ -17,7 +17,7 @@
 #include "ocplab/app/sweep_command.h"
 #include "ocplab/app/validate_command.h"
 #include "ocplab/benchmarks/bench_matrix.h"
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 #include "ocplab/core/error.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solvers/registry.h"
@@ -191,7 +191,7 @@ std::string CommandNames(const std::vector<CommandSpec>& commands) {
 /// `ocplab --version`: the version and what this build was built with.
 std::string VersionText() {
   return std::string("ocplab ") + OCPLAB_VERSION + " (MPI: " +
-         (bench::MpiBuilt() ? "yes, `mpirun -n N ocplab sweep|reproduce|bench` shares the cases"
+         (runs::MpiBuilt() ? "yes, `mpirun -n N ocplab sweep|reproduce|bench` shares the cases"
                             : "no, this build runs cases in local worker processes only") +
          ")\n";
 }

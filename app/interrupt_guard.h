@@ -20,7 +20,7 @@ class InterruptGuard {
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
-  /// The flag SIGINT sets (for bench::CasePoolOptions::stop and the like).
+  /// The flag SIGINT sets (for runs::CasePoolOptions::stop and the like).
   const std::atomic<bool>* flag() const;
   /// Whether SIGINT arrived since the guard was made.
   bool interrupted() const { return flag()->load(); }

@@ -4,15 +4,15 @@
 #include <string>
 #include <thread>
 
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 #include "ocplab/core/error.h"
 
 namespace ocplab::cli {
 
 int CoreCount() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-bench::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jobs) {
-  if (bench::LaunchedWorldSize() > 1) {
+runs::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jobs) {
+  if (runs::LaunchedWorldSize() > 1) {
     if (!has_out) {
       throw InvalidInput("--out", "", "a directory every rank can write under mpirun (the "
                          "ranks share the cases through its files)");
@@ -21,7 +21,7 @@ bench::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jo
       throw InvalidInput("--jobs", std::to_string(jobs), "1 under mpirun (the ranks are the workers)");
     }
   }
-  return bench::JoinMpiWorld();
+  return runs::JoinMpiWorld();
 }
 
 int JobsOption(const ParsedArguments& arguments, const CommandContext& context, int fallback) {

@@ -1,6 +1,6 @@
 // `--jobs N`, the worker processes of the commands that run independent cases
-// (benchmarks/case_pool.h), and the MPI ranks that replace them under mpirun
-// (benchmarks/mpi_world.h): read once for `sweep`, `reproduce` and `bench` alike.
+// (runs/case_pool.h), and the MPI ranks that replace them under mpirun
+// (runs/mpi_world.h): read once for `sweep`, `reproduce` and `bench` alike.
 #pragma once
 
 #include <string>
@@ -8,7 +8,7 @@
 #include "ocplab/app/arguments.h"
 #include "ocplab/app/command_context.h"
 #include "ocplab/app/option_values.h"
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 
 namespace ocplab::cli {
 
@@ -24,9 +24,9 @@ int CoreCount();
 int JobsOption(const ParsedArguments& arguments, const CommandContext& context, int fallback);
 
 /// The MPI world of a command whose ranks share its cases through the files of its --out
-/// (`sweep`, `reproduce`, `bench`): under mpirun (bench::LaunchedWorldSize() > 1) throws
+/// (`sweep`, `reproduce`, `bench`): under mpirun (runs::LaunchedWorldSize() > 1) throws
 /// InvalidInput without --out (`has_out` false) and for an --jobs above 1 given (the ranks
 /// are the workers), then joins the world; outside mpirun rank 0 of 1.
-bench::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jobs);
+runs::MpiWorld JoinRanks(const ParsedArguments& arguments, bool has_out, int jobs);
 
 }  // namespace ocplab::cli

@@ -10,7 +10,7 @@
 #include "ocplab/app/interrupt_guard.h"
 #include "ocplab/app/jobs_option.h"
 #include "ocplab/app/progress.h"
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 #include "ocplab/core/error.h"
 #include "ocplab/solve/output_directory.h"
 
@@ -33,7 +33,7 @@ CommandSpec ReproduceCommandSpec(const std::vector<bench::PaperEntry>& papers) {
                 " (the other papers' few solves run in this process); 1: every solve in "
                 "this process; under `mpirun -n N` the ranks share leo-altitude's solves "
                 "instead (with --out; " +
-                std::string(bench::MpiBuilt() ? "this build has MPI" : "this build has no MPI") +
+                std::string(runs::MpiBuilt() ? "this build has MPI" : "this build has no MPI") +
                 ")",
             false, "the number of cores"},
            {"--resume", "",
@@ -100,7 +100,7 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
     }
     selected.front()->check_cases(cases);
   }
-  const bench::MpiWorld world = JoinRanks(arguments, out_directory.has_value(), jobs);
+  const runs::MpiWorld world = JoinRanks(arguments, out_directory.has_value(), jobs);
   const auto run_directory = [&](const bench::PaperEntry& entry) {
     return (std::filesystem::path(*out_directory) / entry.name / "cases").string();
   };
@@ -135,7 +135,7 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
       failure = std::current_exception();
     }
   }
-  if (!bench::AllRanksOk(world, !failure)) {
+  if (!runs::AllRanksOk(world, !failure)) {
     if (failure) std::rethrow_exception(failure);
     return kExitBadInput;
   }
@@ -175,7 +175,7 @@ int RunReproduceCommand(const std::vector<bench::PaperEntry>& papers,
     bench::PaperReproduction reproduction;
     try {
       reproduction = entry->reproduce(options);
-    } catch (const bench::RunInterrupted&) {
+    } catch (const runs::RunInterrupted&) {
       err << "interrupted: the finished solves of " << entry->name
           << (out_directory ? " are kept in " + options.run_directory + "; --resume continues"
                             : " are dropped (no --out)")

@@ -17,11 +17,11 @@
 #include "ocplab/app/option_values.h"
 #include "ocplab/app/progress.h"
 #include "ocplab/app/solve_command.h"
-#include "ocplab/benchmarks/case_pool.h"
+#include "ocplab/runs/case_pool.h"
 #include "ocplab/benchmarks/gnuplot.h"
-#include "ocplab/benchmarks/mpi_world.h"
-#include "ocplab/benchmarks/sweep.h"
-#include "ocplab/benchmarks/sweep_journal.h"
+#include "ocplab/runs/mpi_world.h"
+#include "ocplab/runs/sweep.h"
+#include "ocplab/runs/sweep_journal.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/number_text.h"
 #include "ocplab/core/seconds_since.h"
@@ -49,12 +49,12 @@ std::vector<std::string> Split(const std::string& text, char separator) {
 
 /// "NAME=START:STOP:STEP" (STOP included when a whole number of steps away) or
 /// "NAME=V1,V2,...".
-bench::SweepAxis ReadAxis(const std::string& text) {
+runs::SweepAxis ReadAxis(const std::string& text) {
   const size_t equals = text.find('=');
   if (equals == std::string::npos || equals == 0) {
     throw InvalidInput("--grid", text, "NAME=START:STOP:STEP or NAME=V1,V2,...");
   }
-  bench::SweepAxis axis;
+  runs::SweepAxis axis;
   axis.parameter = text.substr(0, equals);
   const std::string field = "--grid " + axis.parameter;
   const std::string values = text.substr(equals + 1);
@@ -149,7 +149,7 @@ std::vector<std::string> ManifestWords(const ParsedArguments& arguments) {
 }
 
 /// 0 verified, 3 converged but not verified, 1 otherwise.
-int ExitCodeOfRow(const bench::SweepRow& row) {
+int ExitCodeOfRow(const runs::SweepRow& row) {
   if (row.contains("verdict") && row["verdict"].value("verified", false)) return kExitSuccess;
   return row.value("status", "") == "converged" ? kExitUnverified : kExitSolverFailure;
 }
@@ -157,9 +157,9 @@ int ExitCodeOfRow(const bench::SweepRow& row) {
 /// DIR/plot.gp drawing the objective and each derived value against the first swept
 /// parameter (objective.png, derived_NAME.png), when its values are numbers; returns
 /// whether gnuplot drew them.
-bool Plot(const std::string& directory, const std::map<int, bench::SweepRow>& rows) {
+bool Plot(const std::string& directory, const std::map<int, runs::SweepRow>& rows) {
   if (rows.empty()) return false;
-  const bench::SweepRow& first = rows.begin()->second;
+  const runs::SweepRow& first = rows.begin()->second;
   if (!first.contains("case") || first["case"].empty() || !first.contains("derived")) return false;
   const std::string x = first["case"].begin().key();
   for (const auto& [index, row] : rows) {
@@ -185,7 +185,7 @@ bool Plot(const std::string& directory, const std::map<int, bench::SweepRow>& ro
 }
 
 /// The row of a case whose worker was lost twice.
-bench::SweepRow LostRow(const std::vector<std::string>& assignments, const std::string& reason) {
+runs::SweepRow LostRow(const std::vector<std::string>& assignments, const std::string& reason) {
   nlohmann::json setting = nlohmann::json::object();
   for (const std::string& assignment : assignments) {
     const size_t equals = assignment.find('=');
@@ -215,7 +215,7 @@ void OpenSweepDirectory(const ParsedArguments& arguments, const std::string& dir
     }
     return;
   }
-  if (fs::exists(manifest_path) || bench::HasJournal(directory)) {
+  if (fs::exists(manifest_path) || runs::HasJournal(directory)) {
     throw InvalidInput("--out", directory,
                        "a directory without a sweep journal (or --resume to continue it)");
   }
@@ -254,7 +254,7 @@ CommandSpec SweepCommandSpec() {
         false, ""},
        {"--jobs", "N",
         "worker processes, " + kJobsRange.Text() + "; under `mpirun -n N` the ranks share the "
-        "cases instead (" + std::string(bench::MpiBuilt() ? "this build has MPI" : "this build has no MPI") + ")",
+        "cases instead (" + std::string(runs::MpiBuilt() ? "this build has MPI" : "this build has no MPI") + ")",
         false, "the number of cores; 1 per MPI rank"},
        {"--resume", "", "continue the sweep journaled in --out, skipping finished cases", false,
         ""},
@@ -267,7 +267,7 @@ CommandSpec SweepCommandSpec() {
 
 int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& arguments,
                     std::ostream& out, std::ostream& err, const CommandContext& context) {
-  bench::SweepRequest request;
+  runs::SweepRequest request;
   request.problem = arguments.positionals().front();
   registry.Find(request.problem);
   for (const std::string& text : arguments.Values("--grid")) request.grid.push_back(ReadAxis(text));
@@ -283,18 +283,18 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
   const std::vector<std::vector<std::string>> cases = request.Cases();
 
   if (const auto worker = arguments.Value("--worker")) {
-    bench::JournalWriter journal(directory, *worker);
-    bench::ServeCases([&](int index) {
+    runs::JournalWriter journal(directory, *worker);
+    runs::ServeCases([&](int index) {
       if (index < 0 || index >= static_cast<int>(cases.size())) return kExitBadInput;
-      const bench::SweepRow row = bench::SweepCase(registry, request, cases[index]);
+      const runs::SweepRow row = runs::SweepCase(registry, request, cases[index]);
       journal.Append(index, row);
       return ExitCodeOfRow(row);
     });
     return kExitSuccess;
   }
 
-  bench::CheckSweepFits(registry, request);
-  const bench::MpiWorld world = JoinRanks(arguments, true, jobs);
+  runs::CheckSweepFits(registry, request);
+  const runs::MpiWorld world = JoinRanks(arguments, true, jobs);
   // Rank 0 prepares the directory; every rank refuses what it refuses.
   std::exception_ptr failure;
   if (world.rank == 0) {
@@ -307,13 +307,13 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
       failure = std::current_exception();
     }
   }
-  if (!bench::AllRanksOk(world, !failure)) {
+  if (!runs::AllRanksOk(world, !failure)) {
     if (failure) std::rethrow_exception(failure);
     return kExitBadInput;
   }
 
   // The cases still to run: not journaled, or journaled as lost.
-  const std::map<int, bench::SweepRow> previous = bench::ReadJournal(directory);
+  const std::map<int, runs::SweepRow> previous = runs::ReadJournal(directory);
   std::vector<int> todo;
   int failures = 0;
   for (int i = 0; i < static_cast<int>(cases.size()); ++i) {
@@ -353,38 +353,38 @@ int RunSweepCommand(const ProblemRegistry& registry, const ParsedArguments& argu
     todo = std::move(share);
   }
   if (jobs == 1 || world.size > 1) {
-    bench::JournalWriter journal(
+    runs::JournalWriter journal(
         directory, world.size > 1 ? "rank" + std::to_string(world.rank) : std::string("0"));
     for (const int index : todo) {
       if (guard.interrupted()) break;
-      const bench::SweepRow row = bench::SweepCase(registry, request, cases[index]);
+      const runs::SweepRow row = runs::SweepCase(registry, request, cases[index]);
       journal.Append(index, row);
       report(ExitCodeOfRow(row));
     }
   } else {
-    bench::CasePoolOptions pool;
+    runs::CasePoolOptions pool;
     pool.arguments = {"sweep"};
     const std::vector<std::string> words = Words(arguments, kParentOnlyOptions);
     pool.arguments.insert(pool.arguments.end(), words.begin(), words.end());
     pool.arguments.push_back("--quiet");
     pool.jobs = jobs;
     pool.stop = guard.flag();
-    std::optional<bench::JournalWriter> lost_journal;  // created at the first lost case
-    bench::RunCasePool(
+    std::optional<runs::JournalWriter> lost_journal;  // created at the first lost case
+    runs::RunCasePool(
         pool, todo,
         [&](int, int row_code) { report(row_code); },
         [&](int index, const std::string& reason) {
-          const bench::SweepRow row = LostRow(cases[index], reason);
+          const runs::SweepRow row = LostRow(cases[index], reason);
           if (!lost_journal) lost_journal.emplace(directory, "lost");
           lost_journal->Append(index, row);
           report(ExitCodeOfRow(row));
         });
   }
 
-  bench::Barrier(world);
+  runs::Barrier(world);
   if (world.rank != 0) return kExitSuccess;  // rank 0 merges and reports
-  const std::map<int, bench::SweepRow> rows = bench::ReadJournal(directory);
-  bench::WriteSweepResults(directory, request.problem, total, rows);
+  const std::map<int, runs::SweepRow> rows = runs::ReadJournal(directory);
+  runs::WriteSweepResults(directory, request.problem, total, rows);
   int code = kExitSuccess;
   failures = 0;
   for (const auto& [index, row] : rows) {

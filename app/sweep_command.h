@@ -1,7 +1,7 @@
 // `ocplab sweep PROBLEM --grid NAME=... | --cases FILE.csv --out DIR [solve options]`: a
-// parameter study (benchmarks/sweep.h) run serially or on `--jobs N` worker processes of
-// this program (benchmarks/case_pool.h), every finished case journaled in DIR
-// (benchmarks/sweep_journal.h) so that `--resume` continues an interrupted or killed run,
+// parameter study (runs/sweep.h) run serially or on `--jobs N` worker processes of
+// this program (runs/case_pool.h), every finished case journaled in DIR
+// (runs/sweep_journal.h) so that `--resume` continues an interrupted or killed run,
 // and the journal merged into DIR/results.csv and DIR/results.json in case order.  Every
 // argument, every case's parameters, every mesh size and DIR are checked before the first
 // solve.  SIGINT stops after the running cases, keeping them.

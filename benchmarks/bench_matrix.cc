@@ -503,7 +503,7 @@ std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
     }
     return cells;
   }
-  const MpiWorld& world = request.world;
+  const runs::MpiWorld& world = request.world;
   progress << "bench: " << count << " cells on " << AtOnceText(request)
            << " at once: the timings include the contention for the cores and mislead "
               "(--jobs 1 for timings)\n"
@@ -528,18 +528,18 @@ std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
       std::filesystem::remove_all(directory, error);
       std::filesystem::create_directories(directory, error);
     }
-    if (!AllRanksOk(world, !error)) throw OutputError("cannot create " + directory);
+    if (!runs::AllRanksOk(world, !error)) throw OutputError("cannot create " + directory);
     std::ostream silent(nullptr);
     for (int i = world.rank; i < count; i += world.size) {
       const CellName& name = names[i];
       BenchCell cell = RunCell(request, registry.Find(name.problem), name.transcription,
                                name.solver, name.nodes, i + 1, count, silent);
-      if (!WriteWholeFile(CellPath(directory, i), CellJson(cell).dump())) {
+      if (!runs::WriteWholeFile(CellPath(directory, i), CellJson(cell).dump())) {
         throw OutputError("cannot write " + CellPath(directory, i));
       }
       report(i, std::move(cell));
     }
-    Barrier(world);
+    runs::Barrier(world);
     for (int i = 0; i < count; ++i) {
       if (results[i]) continue;
       if (world.rank == 0) {
@@ -550,14 +550,14 @@ std::vector<BenchCell> RunBenchMatrix(const ProblemRegistry& registry,
     }
     if (world.rank == 0) std::filesystem::remove_all(directory, error);
   } else {
-    const RunDirectory run("ocplab-bench");
-    CasePoolOptions pool;
+    const runs::RunDirectory run("ocplab-bench");
+    runs::CasePoolOptions pool;
     pool.program = request.workers.program;
     pool.arguments = request.workers.arguments(run.path());
     pool.jobs = request.workers.jobs;
     std::vector<int> indices;
     for (int i = 0; i < count; ++i) indices.push_back(i);
-    RunCasePool(
+    runs::RunCasePool(
         pool, indices,
         [&](int index, int) { report(index, ReadCell(run.path(), index, names[index])); },
         [&](int index, const std::string& reason) { report(index, LostCell(names[index], reason)); });
@@ -575,12 +575,12 @@ void ServeBenchCells(const ProblemRegistry& registry, const BenchRequest& reques
   const std::vector<CellName> names = CellNames(request);
   const int count = static_cast<int>(names.size());
   std::ostream silent(nullptr);
-  ServeCases([&](int index) {
+  runs::ServeCases([&](int index) {
     if (index < 0 || index >= count) return 2;
     const CellName& name = names[index];
     const BenchCell cell = RunCell(request, registry.Find(name.problem), name.transcription,
                                    name.solver, name.nodes, index + 1, count, silent);
-    return WriteWholeFile(CellPath(run_directory, index), CellJson(cell).dump()) ? 0 : 4;
+    return runs::WriteWholeFile(CellPath(run_directory, index), CellJson(cell).dump()) ? 0 : 4;
   });
 }
 
@@ -774,7 +774,7 @@ int RunBench(const ProblemRegistry& registry, const BenchRequest& request, std::
       failure = std::current_exception();
     }
   }
-  if (!AllRanksOk(request.world, !failure)) {
+  if (!runs::AllRanksOk(request.world, !failure)) {
     if (failure) std::rethrow_exception(failure);
     throw InvalidInput("mpirun", "rank " + std::to_string(request.world.rank),
                        "a --out rank 0 can write (rank 0 says why not)");

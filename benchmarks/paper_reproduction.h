@@ -22,8 +22,8 @@
 #include <string_view>
 #include <vector>
 
-#include "ocplab/benchmarks/case_pool.h"
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/case_pool.h"
+#include "ocplab/runs/mpi_world.h"
 #include "ocplab/solvers/solver.h"
 
 namespace ocplab::bench {
@@ -112,7 +112,7 @@ struct PaperRunOptions {
   /// Set: passed to every solve (SolverOptions::progress) for progress during long solves.
   std::function<void(const solvers::SolverProgress&)> solver_progress = {};
   /// The papers with many long solves run them in these workers; the others in process.
-  WorkerProcesses workers = {};
+  runs::WorkerProcesses workers = {};
   /// The papers with many long solves (PaperEntry::serve) keep their run here, one file per
   /// finished solve, so that it can be resumed; empty: in a temporary directory removed at
   /// the end.
@@ -124,7 +124,7 @@ struct PaperRunOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Under mpirun the ranks share the solves of run_directory (each rank in process); rank
   /// 0's reproduction holds every result, the others' only placeholders.
-  MpiWorld world = {};
+  runs::MpiWorld world = {};
   /// Only these cases, in the paper's form (PaperEntry::check_cases); empty: every case.
   std::vector<std::string> cases = {};
 };

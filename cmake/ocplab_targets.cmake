@@ -6,7 +6,7 @@
 
 set(ocplab_build_include ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${ocplab_build_include}/ocplab)
-foreach(folder core transcriptions solvers problems solve benchmarks papers app)
+foreach(folder core transcriptions solvers problems solve runs benchmarks papers app)
   if(NOT EXISTS ${ocplab_build_include}/ocplab/${folder})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${ocplab_build_include}/ocplab/${folder}
          SYMBOLIC)

@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include "ocplab/benchmarks/case_pool.h"
+#include "ocplab/runs/case_pool.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/number_text.h"
 #include "ocplab/papers/leo_case_json.h"
@@ -92,7 +92,7 @@ void OpenRun(const std::string& directory, bool resume, const json& description)
   }
   std::error_code error;
   fs::create_directories(directory, error);
-  if (!bench::WriteWholeFile(path.string(), description.dump())) {
+  if (!runs::WriteWholeFile(path.string(), description.dump())) {
     throw OutputError("cannot write " + path.string());
   }
 }
@@ -129,13 +129,13 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
     // Files are needed to keep the run or to hear from workers; a serial run without a
     // directory solves in memory.
     const bool files = !settings.directory.empty() || settings.workers.jobs > 1;
-    std::optional<bench::RunDirectory> temporary;
+    std::optional<runs::RunDirectory> temporary;
     std::string directory = settings.directory;
     if (directory.empty() && files) {
       temporary.emplace("ocplab-leo");
       directory = temporary->path();
     }
-    const bench::MpiWorld& world = settings.world;
+    const runs::MpiWorld& world = settings.world;
     std::exception_ptr failure;
     if (world.rank == 0 && files) {
       try {
@@ -144,7 +144,7 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
         failure = std::current_exception();
       }
     }
-    if (!bench::AllRanksOk(world, !failure)) {
+    if (!runs::AllRanksOk(world, !failure)) {
       if (failure) std::rethrow_exception(failure);
       throw InvalidInput("mpirun", "rank " + std::to_string(world.rank),
                          "a run rank 0 accepts (rank 0 says why not)");
@@ -168,7 +168,7 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
       reported[index] = true;
     }
     const auto write = [&](int index, const LeoCaseResult& result) {
-      if (files && !bench::WriteWholeFile(ResultPath(directory, index).string(),
+      if (files && !runs::WriteWholeFile(ResultPath(directory, index).string(),
                                  LeoCaseResultToJson(result).dump())) {
         throw OutputError("cannot write " + ResultPath(directory, index).string());
       }
@@ -193,12 +193,12 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
       }
     } else {
       LongestFirst(tasks, todo);
-      bench::CasePoolOptions pool;
+      runs::CasePoolOptions pool;
       pool.program = settings.workers.program;
       pool.arguments = settings.workers.arguments(directory);
       pool.jobs = settings.workers.jobs;
       pool.stop = settings.stop;
-      bench::RunCasePool(
+      runs::RunCasePool(
           pool, todo,
           [&](int index, int) {
             done(index, ReadResult(directory, index, tasks[index]));
@@ -209,11 +209,11 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
             reported[index] = true;
           });
     }
-    bench::Barrier(world);
+    runs::Barrier(world);
     if (Stopped(settings) &&
         std::find(reported.begin(), reported.end(), false) != reported.end() &&
         world.size == 1) {
-      throw bench::RunInterrupted("interrupted");
+      throw runs::RunInterrupted("interrupted");
     }
     for (size_t i = 0; i < tasks.size(); ++i) {
       if (reported[i]) continue;
@@ -225,7 +225,7 @@ LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings) {
   };
 }
 
-LeoCaseRunner LeoWorkerRunner(const bench::WorkerProcesses& workers) {
+LeoCaseRunner LeoWorkerRunner(const runs::WorkerProcesses& workers) {
   LeoRunSettings settings;
   settings.workers = workers;
   return LeoJournalRunner(settings);
@@ -248,11 +248,11 @@ int ServeLeoTasks(const std::string& run_directory, const std::string& /*worker*
   } catch (const std::exception& e) {
     throw OutputError("cannot read " + path.string() + ": " + e.what());
   }
-  bench::ServeCases([&](int index) {
+  runs::ServeCases([&](int index) {
     if (index < 0 || index >= static_cast<int>(tasks.size())) return 2;
     const LeoTask& task = tasks[index];
     const LeoCaseResult result = SolveLeoCase(task.leo_case, task.problem, task.method, options);
-    return bench::WriteWholeFile(ResultPath(run_directory, index).string(),
+    return runs::WriteWholeFile(ResultPath(run_directory, index).string(),
                                 LeoCaseResultToJson(result).dump()) ? 0 : 4;
   });
   return 0;

@@ -5,7 +5,7 @@
 // result's exact JSON form (papers/leo_case_json.h), written whole, then renamed.  Results
 // are read back by index, so they do not depend on who solved what, or in which order: in
 // this process one after another, in worker processes of the same program
-// (benchmarks/case_pool.h), or over MPI ranks (task k of those left, longest first, to rank
+// (runs/case_pool.h), or over MPI ranks (task k of those left, longest first, to rank
 // k mod N; rank 0 reads them all once every rank has finished).  A task whose worker is lost
 // twice (or whose result cannot be read) gets the status `worker_lost`: not verified, its
 // values NaN, the reason in its verdict; it has no result file, so a resumed run solves it.
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 #include "ocplab/benchmarks/paper_reproduction.h"
 #include "ocplab/papers/leo_reproduction.h"
 
@@ -25,7 +25,7 @@ namespace ocplab::papers {
 /// Where and by whom the solves of a run are made.
 struct LeoRunSettings {
   /// jobs 1: in this process (or, under MPI, in each rank's process).
-  bench::WorkerProcesses workers;
+  runs::WorkerProcesses workers;
   /// The run's files; empty: none for a serial run, else a fresh directory under the
   /// system's temporary directory, removed at the end (also when the run stops).
   std::string directory;
@@ -33,9 +33,9 @@ struct LeoRunSettings {
   /// options; only the tasks without a result file are solved.
   bool resume = false;
   /// When it becomes true no further task starts; the running ones finish and are kept,
-  /// and the runner throws bench::RunInterrupted.
+  /// and the runner throws runs::RunInterrupted.
   const std::atomic<bool>* stop = nullptr;
-  bench::MpiWorld world;
+  runs::MpiWorld world;
   /// Cases asked for by name: each must be the case of one of the tasks (checked before
   /// any solve; InvalidInput for `--cases` otherwise).
   std::vector<LeoCase> cases;
@@ -48,10 +48,10 @@ struct LeoRunSettings {
 LeoCaseRunner LeoJournalRunner(const LeoRunSettings& settings);
 
 /// LeoJournalRunner over `workers` in a temporary directory.
-LeoCaseRunner LeoWorkerRunner(const bench::WorkerProcesses& workers);
+LeoCaseRunner LeoWorkerRunner(const runs::WorkerProcesses& workers);
 
 /// The worker's side (PaperEntry::serve): solves the tasks of RUN_DIRECTORY/tasks.json whose
-/// indices arrive on descriptor 3 (bench::ServeCases); returns 0.  Throws OutputError when
+/// indices arrive on descriptor 3 (runs::ServeCases); returns 0.  Throws OutputError when
 /// tasks.json cannot be read.
 int ServeLeoTasks(const std::string& run_directory, const std::string& worker);
 

@@ -26,7 +26,7 @@
 
 #include "ocplab/benchmarks/bench_matrix.h"
 #include "ocplab/benchmarks/paper_reproduction.h"
-#include "ocplab/benchmarks/sweep.h"
+#include "ocplab/runs/sweep.h"
 #include "ocplab/core/error.h"
 #include "ocplab/papers/paper_problems.h"
 #include "ocplab/papers/paper_registry.h"
@@ -209,16 +209,16 @@ py::list SweepRows(const std::string& problem,
                    const std::vector<std::pair<std::string, std::string>>& params,
                    const SolveOptions& options) {
   const ProblemRegistry registry = Catalogue();
-  bench::SweepRequest request;
+  runs::SweepRequest request;
   request.problem = registry.Find(problem).name;
   for (const auto& [parameter, values] : grid) request.grid.push_back({parameter, values});
   request.cases = cases;
   request.assignments = Assignments(params);
   request.options = options;
-  std::vector<bench::SweepRow> rows;
+  std::vector<runs::SweepRow> rows;
   {
     const SolveLock lock;
-    rows = bench::Sweep(request, registry);
+    rows = runs::Sweep(request, registry);
   }
   py::list list;
   for (const auto& row : rows) list.append(ToPython(row));

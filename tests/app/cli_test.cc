@@ -7,7 +7,7 @@
 #include <regex>
 
 #include "ocplab/app/cli.h"
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 #include "tests/support/cli_run.h"
 
 namespace {
@@ -85,7 +85,7 @@ TEST_CASE("cli: --version names the version and whether the build has MPI") {
   const Run run = Cli({"--version"});
   REQUIRE(run.code == 0);
   CHECK(std::regex_search(run.out, std::regex(R"(^ocplab [0-9]+\.[0-9]+\.[0-9]+ \(MPI: )")));
-  CHECK(run.out.find(ocplab::bench::MpiBuilt() ? "(MPI: yes" : "(MPI: no") != std::string::npos);
+  CHECK(run.out.find(ocplab::runs::MpiBuilt() ? "(MPI: yes" : "(MPI: no") != std::string::npos);
   CHECK(run.err.empty());
   RequireOneLineError(Cli({"--version", "solve"}), {"--version", "'solve'", "nothing after"});
 }

@@ -39,8 +39,8 @@ using papers::LeoCase;
 using papers::LeoReproductionOptions;
 
 /// The workers `reproduce leo-altitude --jobs N` starts (app/reproduce_command.cc).
-bench::WorkerProcesses ProgramWorkers(int jobs) {
-  bench::WorkerProcesses workers;
+runs::WorkerProcesses ProgramWorkers(int jobs) {
+  runs::WorkerProcesses workers;
   workers.jobs = jobs;
   workers.program = ProgramPath();
   workers.arguments = [](const std::string& run_directory) {
@@ -153,7 +153,7 @@ TEST_CASE("reproduce process: a solve whose worker is lost twice is worker_lost 
   LeoReproductionOptions options;
   options.only_cases = std::vector<LeoCase>{{400.0, "max", 10.23, "t-equals-drag"}};
   options.cross_check_methods.clear();
-  bench::WorkerProcesses workers = ProgramWorkers(2);
+  runs::WorkerProcesses workers = ProgramWorkers(2);
   // Workers of a run directory that does not exist end before solving anything.
   workers.arguments = [](const std::string&) {
     return std::vector<std::string>{"reproduce", "leo-altitude", "--run",

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 #include "tests/support/child_process.h"
 
 namespace ocplab::test {
 
 /// Whether this build has MPI and /usr/bin/mpirun exists (else the MPI tests are skipped).
 inline bool MpirunAvailable() {
-  return bench::MpiBuilt() && std::filesystem::exists("/usr/bin/mpirun");
+  return runs::MpiBuilt() && std::filesystem::exists("/usr/bin/mpirun");
 }
 
 /// Runs `ranks` copies of the program with `arguments` under mpirun.

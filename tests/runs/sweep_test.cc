@@ -1,6 +1,6 @@
-// bench::Sweep: the cases of a grid and of a list, one solve per case with the request's
+// runs::Sweep: the cases of a grid and of a list, one solve per case with the request's
 // options, rows with the case and the solve's fields, and the one-line errors.
-#include "ocplab/benchmarks/sweep.h"
+#include "ocplab/runs/sweep.h"
 
 #include <catch2/catch.hpp>
 
@@ -13,7 +13,7 @@
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solve/solve.h"
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 namespace {
 
 using Strings = std::vector<std::string>;
@@ -109,4 +109,4 @@ TEST_CASE("bad sweeps are refused with a one-line error before any solve") {
 }
 
 }  // namespace
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

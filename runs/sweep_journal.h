@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "ocplab/benchmarks/sweep.h"
+#include "ocplab/runs/sweep.h"
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 
 /// Appends the lines of one worker's shard.
 class JournalWriter {
@@ -47,4 +47,4 @@ std::map<int, SweepRow> ReadJournal(const std::string& directory);
 void WriteSweepResults(const std::string& directory, const std::string& problem, int cases,
                        const std::map<int, SweepRow>& rows);
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

@@ -1,4 +1,4 @@
-#include "ocplab/benchmarks/sweep_journal.h"
+#include "ocplab/runs/sweep_journal.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 namespace {
 
 namespace fs = std::filesystem;
@@ -151,4 +151,4 @@ void WriteSweepResults(const std::string& directory, const std::string& problem,
   if (!csv) throw OutputError("cannot write " + csv_path.string());
 }
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

@@ -1,4 +1,4 @@
-#include "ocplab/benchmarks/mpi_world.h"
+#include "ocplab/runs/mpi_world.h"
 
 #include <cstdlib>
 
@@ -6,7 +6,7 @@
 #include <mpi.h>
 #endif
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 
 int LaunchedWorldSize() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
@@ -60,4 +60,4 @@ void Barrier(const MpiWorld&) {}
 
 #endif
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

@@ -1,4 +1,4 @@
-#include "ocplab/benchmarks/sweep.h"
+#include "ocplab/runs/sweep.h"
 
 #include <set>
 
@@ -7,7 +7,7 @@
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 namespace {
 
 /// The request's assignments, then the case's.
@@ -100,4 +100,4 @@ std::vector<SweepRow> Sweep(const SweepRequest& request, const ProblemRegistry& 
   return rows;
 }
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

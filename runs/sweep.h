@@ -13,7 +13,7 @@
 #include "ocplab/core/problem_registry.h"
 #include "ocplab/solve/solve_options.h"
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 
 /// One swept parameter and its values, as text ("450", "min").
 struct SweepAxis {
@@ -58,4 +58,4 @@ void CheckSweepFits(const ProblemRegistry& registry, const SweepRequest& request
 std::vector<SweepRow> Sweep(const SweepRequest& request, const ProblemRegistry& registry,
                             std::ostream* progress = nullptr);
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

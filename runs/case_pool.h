@@ -2,7 +2,7 @@
 // thread-safe, so a process is the unit of parallelism).  Each worker is started with
 // fork/exec and an argument vector (never a shell) and serves cases one at a time: the parent
 // writes a case index on the worker's descriptor 3, the worker runs the case (journaling its
-// row itself, benchmarks/sweep_journal.h) and answers "INDEX CODE" on descriptor 4.  The parent
+// row itself, runs/sweep_journal.h) and answers "INDEX CODE" on descriptor 4.  The parent
 // hands the next case to whichever worker is free, so the order of completion varies but
 // every case runs exactly once; a worker that dies (a crash, SIGKILL) loses only the case it
 // held, which is given once more to a fresh worker and reported lost after a second loss.
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 
 /// Thrown by a run stopped (CasePoolOptions::stop) before every case finished; what it
 /// finished is kept for a resumed run.
@@ -75,4 +75,4 @@ void RunCasePool(const CasePoolOptions& options, const std::vector<int>& indices
 /// descriptor 4.
 void ServeCases(const std::function<int(int)>& run);
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

@@ -1,4 +1,4 @@
-#include "ocplab/benchmarks/case_pool.h"
+#include "ocplab/runs/case_pool.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -16,7 +16,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 namespace {
 
 struct Worker {
@@ -216,4 +216,4 @@ void ServeCases(const std::function<int(int)>& run) {
   }
 }
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs

@@ -5,7 +5,7 @@
 // OMPI_COMM_WORLD_SIZE or PMI_SIZE in its environment) never initialises MPI.
 #pragma once
 
-namespace ocplab::bench {
+namespace ocplab::runs {
 
 /// Whether this build has MPI (CMake found it).
 bool MpiBuilt();
@@ -29,4 +29,4 @@ bool AllRanksOk(const MpiWorld& world, bool ok);
 /// Waits for every rank (a no-op outside MPI).
 void Barrier(const MpiWorld& world);
 
-}  // namespace ocplab::bench
+}  // namespace ocplab::runs
