@@ -16,7 +16,7 @@
 //   template <typename T> void RunningResiduals(const T& t, x, u, p, std::span<T> r) const;
 //       // L in least-squares form, L = 1/2 sum_{i<m} r_i^2, in place of RunningCost (which
 //       // is then derived from it); least-squares solvers use it (Ceres,
-//       // solvers/ceres_least_squares.h)
+//       // solvers/ceres_least_squares_solver.h)
 //   template <typename T> void PathConstraints(const T& t, x, u, p, std::span<T> g) const;
 //   template <typename T> T TerminalCost(const T& t0, x0, const T& tf, xf, p) const;  // Phi
 //   template <typename T> void BoundaryConstraints(t0, x0, tf, xf, p, std::span<T> b) const;

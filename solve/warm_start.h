@@ -3,7 +3,7 @@
 #pragma once
 
 #include "ocplab/core/nlp.h"
-#include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solvers/ceres_feasibility_solver.h"
 #include "ocplab/solvers/solver.h"
 
 namespace ocplab {
@@ -14,7 +14,7 @@ namespace ocplab {
 inline solvers::SolverResult FeasibilityWarmStart(Nlp& nlp, solvers::SolverOptions& solver_options) {
   solvers::SolverOptions feasibility = solver_options;
   feasibility.specific.clear();
-  solvers::SolverResult warm = solvers::CeresSolver().Solve(nlp, feasibility);
+  solvers::SolverResult warm = solvers::CeresFeasibilitySolver().Solve(nlp, feasibility);
   nlp.SetInitialPoint(warm.x);
   solver_options.max_seconds -= warm.times.total;
   return warm;

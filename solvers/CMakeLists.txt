@@ -6,7 +6,7 @@
 # libmumps-seq-dev) directly.
 find_library(OCPLAB_DMUMPS_SEQ dmumps_seq REQUIRED)
 ocplab_library(solvers
-  SOURCES ceres_linear_solver.cc ceres_least_squares.cc ceres_solver.cc ipopt_solver.cc
+  SOURCES ceres_linear_solver.cc ceres_least_squares_solver.cc ceres_feasibility_solver.cc ipopt_solver.cc
           kkt_factorisation.cc nlopt_solver.cc nlp_evaluator.cc registry.cc solver.cc
           solver_status.cc
   PUBLIC ocplab::core

@@ -1,15 +1,16 @@
 #include "ocplab/solvers/registry.h"
 
 #include "ocplab/core/error.h"
-#include "ocplab/solvers/ceres_least_squares.h"
-#include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solvers/ceres_least_squares_solver.h"
+#include "ocplab/solvers/ceres_feasibility_solver.h"
 #include "ocplab/solvers/ipopt_solver.h"
 #include "ocplab/solvers/nlopt_solver.h"
 
 namespace ocplab::solvers {
 
 std::vector<std::string> SolverNames() {
-  return {"ipopt", "nlopt-slsqp", "nlopt-auglag", "nlopt-mma", "nlopt-cobyla", "ceres", "ceres-feasibility"};
+  return {"ipopt",        "nlopt-slsqp",         "nlopt-auglag",     "nlopt-mma",
+          "nlopt-cobyla", "ceres-least-squares", "ceres-feasibility"};
 }
 
 std::unique_ptr<Solver> MakeSolver(const std::string& name) {
@@ -18,8 +19,11 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name) {
   if (name == "nlopt-auglag") return std::make_unique<NloptSolver>(NloptAlgorithm::kAuglag);
   if (name == "nlopt-mma") return std::make_unique<NloptSolver>(NloptAlgorithm::kMma);
   if (name == "nlopt-cobyla") return std::make_unique<NloptSolver>(NloptAlgorithm::kCobyla);
-  if (name == "ceres") return std::make_unique<CeresLeastSquaresSolver>();
-  if (name == "ceres-feasibility") return std::make_unique<CeresSolver>();
+  // "ceres" is the old name of ceres-least-squares.
+  if (name == "ceres-least-squares" || name == "ceres") {
+    return std::make_unique<CeresLeastSquaresSolver>();
+  }
+  if (name == "ceres-feasibility") return std::make_unique<CeresFeasibilitySolver>();
   std::string allowed;
   for (const std::string& known : SolverNames()) allowed += (allowed.empty() ? "" : ", ") + known;
   throw InvalidInput("solver", name, "one of: " + allowed);

@@ -93,8 +93,8 @@ std::string CapabilityMismatch(const Nlp& nlp, const SolverCapabilities& can) {
     return "its objective is not stated as a sum of squares (no residual form, core/nlp.h), and "
            "this least-squares solver minimises only such objectives (a collocation "
            "transcription offers the form for a running cost given as residuals, no terminal "
-           "cost and fixed times); to start another solver at a "
-           "feasible point found by Ceres use --warm-start ceres";
+           "cost and fixed times); to start another solver at a feasible point found by "
+           "Ceres set SolveOptions::feasibility_warm_start (--warm-start ceres)";
   }
   if (nlp.num_variables() > can.max_variables) {
     return "the NLP has " + std::to_string(nlp.num_variables()) +

@@ -215,7 +215,8 @@ TEST_CASE("nlopt_solver: registry names") {
   }
   const std::vector<std::string> names = SolverNames();
   CHECK(names == std::vector<std::string>{"ipopt", "nlopt-slsqp", "nlopt-auglag", "nlopt-mma",
-                                          "nlopt-cobyla", "ceres", "ceres-feasibility"});
+                                          "nlopt-cobyla", "ceres-least-squares",
+                                          "ceres-feasibility"});
 }
 
 TEST_CASE("nlopt_solver: SLSQP solves a transcribed optimal-control problem") {

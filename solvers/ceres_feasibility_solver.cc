@@ -1,4 +1,4 @@
-#include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solvers/ceres_feasibility_solver.h"
 
 #include <ceres/ceres.h>
 
@@ -186,7 +186,7 @@ class BoundResidual final : public ceres::SizedCostFunction<1, 1> {
   const double lower_, upper_;
 };
 
-/// The feasibility outcome; see CeresSolver.
+/// The feasibility outcome; see CeresFeasibilitySolver.
 SolverStatus FeasibilityStatus(ceres::TerminationType termination, bool feasible,
                                bool evaluations_failed, bool out_of_time) {
   if (feasible) return SolverStatus::kConverged;
@@ -202,14 +202,14 @@ SolverStatus FeasibilityStatus(ceres::TerminationType termination, bool feasible
 
 }  // namespace
 
-SolverCapabilities CeresSolver::capabilities() const {
+SolverCapabilities CeresFeasibilitySolver::capabilities() const {
   SolverCapabilities can;
   can.exact_hessian = false;
   can.minimises_objective = false;
   return can;
 }
 
-SolverResult CeresSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
+SolverResult CeresFeasibilitySolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
                                   NlpEvaluator& evaluator) const {
   const Clock::time_point start = Clock::now();
   const int n = nlp.num_variables();

@@ -1,4 +1,4 @@
-#include "ocplab/solvers/ceres_least_squares.h"
+#include "ocplab/solvers/ceres_least_squares_solver.h"
 
 #include <ceres/ceres.h>
 

@@ -1,7 +1,7 @@
 // Ceres' augmented-Lagrangian mode on least-squares objectives: a small NLP with an equality
 // and an active inequality (known optimum and multipliers), lq-scalar and bryson-denham
 // through the pipeline, and the refusal of an objective without residual form.
-#include "ocplab/solvers/ceres_least_squares.h"
+#include "ocplab/solvers/ceres_least_squares_solver.h"
 
 #include <catch2/catch.hpp>
 
@@ -110,9 +110,13 @@ TEST_CASE("ceres_least_squares: an objective without residual form is refused, s
   // orbit-raising maximises r(tf): a terminal cost, not a sum of squares.
   const SolveResult outcome = test::SolveThroughPipeline("orbit-raising", 6, "ceres");
   CHECK(outcome.solver_result().status == SolverStatus::kInvalidProblem);
-  CHECK(outcome.solver_result().message.find("ceres cannot solve this problem: its objective is not "
-                                    "stated as a sum of squares") != std::string::npos);
-  CHECK(outcome.solver_result().message.find("--warm-start ceres") != std::string::npos);
+  CHECK(outcome.solver_result().message.find("ceres-least-squares cannot solve this problem: its "
+                                             "objective is not stated as a sum of squares") !=
+        std::string::npos);
+  CHECK(outcome.solver_result().message.find("SolveOptions::feasibility_warm_start (--warm-start "
+                                             "ceres)") != std::string::npos);
+  // "ceres" is the old name of the same solver.
+  CHECK(MakeSolver("ceres")->name() == "ceres-least-squares");
   const SolverCapabilities can = MakeSolver("ceres")->capabilities();
   CHECK(can.needs_residual_objective);
   CHECK(can.minimises_objective);

@@ -1,4 +1,4 @@
-#include "ocplab/solvers/ceres_solver.h"
+#include "ocplab/solvers/ceres_feasibility_solver.h"
 
 #include <catch2/catch.hpp>
 
@@ -25,7 +25,7 @@ bool WithinBounds(const Nlp& nlp, const Eigen::VectorXd& x) {
 TEST_CASE("ceres_solver: finds a point of HS71's feasible set from its start") {
   // x0 = (1, 5, 5, 1) sits on the bounds with c1 = 25 on its bound and c2 = 52 > 40.
   const HockSchittkowski71 nlp;
-  const SolverResult result = CeresSolver().Solve(nlp, SolverOptions{});
+  const SolverResult result = CeresFeasibilitySolver().Solve(nlp, SolverOptions{});
   REQUIRE(result.status == SolverStatus::kConverged);
   CHECK_THAT(result.message, Catch::StartsWith(kFeasibilityMode));
   CHECK(result.max_constraint_violation < 1e-8);
@@ -40,7 +40,7 @@ TEST_CASE("ceres_solver: finds a point of HS71's feasible set from its start") {
 
 TEST_CASE("ceres_solver: infeasible constraints give kInfeasible") {
   const test::Infeasible nlp;
-  const SolverResult result = CeresSolver().Solve(nlp, SolverOptions{});
+  const SolverResult result = CeresFeasibilitySolver().Solve(nlp, SolverOptions{});
   CHECK(result.status == SolverStatus::kInfeasible);
   CHECK_THAT(result.message,
              Catch::StartsWith(kFeasibilityMode) && Catch::Contains("constraint violation"));
@@ -49,12 +49,12 @@ TEST_CASE("ceres_solver: infeasible constraints give kInfeasible") {
 }
 
 TEST_CASE("ceres_solver: equalities, duplicate entries and unconstrained variables") {
-  const SolverResult square = CeresSolver().Solve(test::DuplicateEntries(), SolverOptions{});
+  const SolverResult square = CeresFeasibilitySolver().Solve(test::DuplicateEntries(), SolverOptions{});
   REQUIRE(square.status == SolverStatus::kConverged);
   CHECK(square.x[0] == Approx(1.0).margin(1e-9));
 
   // No constraint at all: nothing for Ceres to do, x0 projected onto the bounds is the answer.
-  const SolverResult box = CeresSolver().Solve(test::Box(3), SolverOptions{});
+  const SolverResult box = CeresFeasibilitySolver().Solve(test::Box(3), SolverOptions{});
   CHECK(box.status == SolverStatus::kConverged);
   CHECK(box.x == Eigen::VectorXd::Zero(3));
 }
@@ -62,21 +62,21 @@ TEST_CASE("ceres_solver: equalities, duplicate entries and unconstrained variabl
 TEST_CASE("ceres_solver: iteration limit") {
   SolverOptions options;
   options.max_iterations = 1;
-  const SolverResult result = CeresSolver().Solve(HockSchittkowski71(), options);
+  const SolverResult result = CeresFeasibilitySolver().Solve(HockSchittkowski71(), options);
   CHECK(result.status == SolverStatus::kIterationLimit);
   CHECK(result.iterations == 1);
 }
 
 TEST_CASE("ceres_solver: failed evaluations and internal errors") {
   SolverResult result;
-  REQUIRE_NOTHROW(result = CeresSolver().Solve(test::FailingConstraints(), SolverOptions{}));
+  REQUIRE_NOTHROW(result = CeresFeasibilitySolver().Solve(test::FailingConstraints(), SolverOptions{}));
   CHECK(result.status == SolverStatus::kEvaluationError);
   CHECK(result.x.size() == 4);
-  CHECK_THROWS_AS(CeresSolver().Solve(test::BrokenJacobian(), SolverOptions{}), InternalError);
+  CHECK_THROWS_AS(CeresFeasibilitySolver().Solve(test::BrokenJacobian(), SolverOptions{}), InternalError);
 }
 
 TEST_CASE("ceres_solver: capabilities and registry") {
-  const SolverCapabilities can = CeresSolver().capabilities();
+  const SolverCapabilities can = CeresFeasibilitySolver().capabilities();
   CHECK_FALSE(can.minimises_objective);
   CHECK_FALSE(can.exact_hessian);
   CHECK(can.equality_constraints);

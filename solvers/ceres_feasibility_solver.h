@@ -25,7 +25,7 @@
 namespace ocplab::solvers {
 
 /// Ceres in feasibility mode, registry name "ceres-feasibility" (used by `--warm-start
-/// ceres`; the registry's "ceres" is solvers/ceres_least_squares.h): seeks x within the
+/// ceres`; the registry's "ceres-least-squares" is solvers/ceres_least_squares_solver.h): seeks x within the
 /// variable bounds with
 /// c_L <= c(x) <= c_U and ignores the objective (capabilities().minimises_objective is false;
 /// the message starts "ceres: feasibility mode (objective ignored)").  Ceres stops as soon as
@@ -48,7 +48,7 @@ namespace ocplab::solvers {
 /// exact Hessian (options.exact_hessian is ignored), no multipliers.  An exception raised
 /// inside the NLP other than a failed evaluation (an InternalError) aborts Ceres and is
 /// rethrown.  times.setup runs to Ceres' first evaluation, less the check of P(x0) before it.
-class CeresSolver final : public Solver {
+class CeresFeasibilitySolver final : public Solver {
  public:
   std::string_view name() const override { return "ceres-feasibility"; }
   SolverCapabilities capabilities() const override;

@@ -14,7 +14,7 @@
 // 2nd ed., sec. 17.4, eq. (17.63)-(17.65); Bertsekas, Constrained Optimization and Lagrange
 // Multiplier Methods, 1982, sec. 3.1).  The variable bounds are treated the same way (their
 // own multipliers nu) rather than as Ceres parameter bounds: the feasibility mode measured
-// Ceres' bound projection stalling on active bounds (solvers/ceres_solver.h).  Each distance
+// Ceres' bound projection stalling on active bounds (solvers/ceres_feasibility_solver.h).  Each distance
 // residual has the gradient of c_i (or 1) while its shifted value is on or outside the
 // interval and zero inside, so Levenberg-Marquardt on it is a semismooth Gauss-Newton method.
 // Multiplier update after each inner solve, the first-order rule
@@ -39,7 +39,7 @@
 
 namespace ocplab::solvers {
 
-/// Ceres on a least-squares objective, registry name "ceres".  An NLP without the residual
+/// Ceres on a least-squares objective, registry name "ceres-least-squares" ("ceres", its old name).  An NLP without the residual
 /// form (num_residuals() == 0) is refused (kInvalidProblem, message "ceres cannot solve this
 /// problem: ..." saying why and pointing to `--warm-start ceres`).  Sparse: one parameter
 /// block per variable, one residual block per residual, constraint row with a finite bound and
@@ -47,7 +47,7 @@ namespace ocplab::solvers {
 /// held constant.  The message reports outer iterations and the final penalty mu.
 class CeresLeastSquaresSolver final : public Solver {
  public:
-  std::string_view name() const override { return "ceres"; }
+  std::string_view name() const override { return "ceres-least-squares"; }
   SolverCapabilities capabilities() const override;
 
  private:
