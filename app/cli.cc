@@ -224,7 +224,7 @@ void ReportFailure(const std::string& status, const std::string& message, bool j
 
 CliCatalogue DefaultCatalogue(const ProblemRegistry& extra) {
   CliCatalogue catalogue;
-  catalogue.problems = problems::ValidationProblems();
+  catalogue.problems = problems::validation::ValidationProblems();
   catalogue.problems.Add(RegisteredProblems());
   catalogue.problems.Add(extra);
   return catalogue;

@@ -30,8 +30,8 @@ using bench::kNoValue;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using formation::ImpulseProblem;
-using formation::ImpulseSolution;
+using problems::formation::ImpulseProblem;
+using problems::formation::ImpulseSolution;
 
 // Table 2 of the paper: alpha, beta, dm_c, dm_d, dm_sum [g].
 struct TableTwoRow {
@@ -63,7 +63,7 @@ std::string TableTwoNote(const TableTwoRow& row) {
          "the row is inconsistent with the paper's others, not with ours";
 }
 
-nlohmann::json VectorJson(const astro::Vector3<double>& v, double scale = 1.0) {
+nlohmann::json VectorJson(const problems::astro::Vector3<double>& v, double scale = 1.0) {
   return nlohmann::json::array({scale * v.x(), scale * v.y(), scale * v.z()});
 }
 
@@ -83,7 +83,7 @@ ImpulseMethodResult SolveImpulseWith(const std::string& method, const ImpulsePro
   result.method = method;
   const auto start = Clock::now();
   if (method == "analytic") {
-    result.solution = formation::SolveImpulseAnalytically(problem);
+    result.solution = problems::formation::SolveImpulseAnalytically(problem);
     result.seconds = SecondsSince(start);
     result.status = "solved";
     result.iterations = result.solution.iterations;
@@ -92,7 +92,7 @@ ImpulseMethodResult SolveImpulseWith(const std::string& method, const ImpulsePro
   solvers::SolverOptions options;
   options.tolerance = 1e-13;
   options.constraint_tolerance = 1e-13;
-  const formation::ImpulseNlp nlp(problem);
+  const problems::formation::ImpulseNlp nlp(problem);
   const solvers::SolverResult solved = solvers::MakeSolver(method)->Solve(nlp, options);
   result.seconds = SecondsSince(start);
   result.status = std::string(solvers::ToString(solved.status));
@@ -103,20 +103,20 @@ ImpulseMethodResult SolveImpulseWith(const std::string& method, const ImpulsePro
 
 double ImpulseRelativeDifference(const ImpulseSolution& solution, const ImpulseSolution& reference) {
   const double difference = std::sqrt(
-      astro::SquaredNorm(astro::Vector3<double>(solution.chief_dv_km_s - reference.chief_dv_km_s)) +
-      astro::SquaredNorm(astro::Vector3<double>(solution.deputy_dv_km_s - reference.deputy_dv_km_s)));
-  const double size = std::sqrt(astro::SquaredNorm(reference.chief_dv_km_s) +
-                                astro::SquaredNorm(reference.deputy_dv_km_s));
+      problems::astro::SquaredNorm(problems::astro::Vector3<double>(solution.chief_dv_km_s - reference.chief_dv_km_s)) +
+      problems::astro::SquaredNorm(problems::astro::Vector3<double>(solution.deputy_dv_km_s - reference.deputy_dv_km_s)));
+  const double size = std::sqrt(problems::astro::SquaredNorm(reference.chief_dv_km_s) +
+                                problems::astro::SquaredNorm(reference.deputy_dv_km_s));
   return difference / size;
 }
 
 MultiPhaseImpulse SolveImpulseMultiPhase(double alpha, double beta, bool free_impulse_time) {
   const auto start = Clock::now();
-  formation::ImpulseMultiPhaseOptions problem_options;
+  problems::formation::ImpulseMultiPhaseOptions problem_options;
   problem_options.alpha = alpha;
   problem_options.beta = beta;
   problem_options.free_impulse_time = free_impulse_time;
-  const formation::ImpulseMultiPhase model(problem_options);
+  const problems::formation::ImpulseMultiPhase model(problem_options);
   auto problem = std::make_shared<MultiPhaseProblem>(model.Setup());
   problem->SetIdentity("formation-impulse", ParameterValues({}));
   SolveOptions options;
@@ -130,14 +130,14 @@ MultiPhaseImpulse SolveImpulseMultiPhase(double alpha, double beta, bool free_im
   impulse.alpha = alpha;
   impulse.beta = beta;
   impulse.free_impulse_time = free_impulse_time;
-  impulse.solution = formation::ImpulsesOfGlobals(result.globals());
+  impulse.solution = problems::formation::ImpulsesOfGlobals(result.globals());
   impulse.impulse_time_s = result.phases().front().trajectory.tf;
-  const formation::ScenarioOneOptions& scenario = problem_options.scenario;
-  impulse.chief_fuel_g = 1e3 * formation::PropellantForImpulse(
-                                   scenario.mass_kg, astro::Norm(impulse.solution.chief_dv_km_s),
+  const problems::formation::ScenarioOneOptions& scenario = problem_options.scenario;
+  impulse.chief_fuel_g = 1e3 * problems::formation::PropellantForImpulse(
+                                   scenario.mass_kg, problems::astro::Norm(impulse.solution.chief_dv_km_s),
                                    scenario.isp_s);
-  impulse.deputy_fuel_g = 1e3 * formation::PropellantForImpulse(
-                                    scenario.mass_kg, astro::Norm(impulse.solution.deputy_dv_km_s),
+  impulse.deputy_fuel_g = 1e3 * problems::formation::PropellantForImpulse(
+                                    scenario.mass_kg, problems::astro::Norm(impulse.solution.deputy_dv_km_s),
                                     scenario.isp_s);
   impulse.status = std::string(solvers::ToString(result.status()));
   impulse.iterations = result.solver_result().iterations;
@@ -182,7 +182,7 @@ std::vector<Timing> TimeMethods(const ImpulseProblem& problem) {
       for (int k = 0; k < kAnalyticTimingBatches; ++k) {
         const auto start = Clock::now();
         for (int j = 0; j < kAnalyticBatch; ++j) {
-          sink += formation::SolveImpulseAnalytically(problem).lambda;
+          sink += problems::formation::SolveImpulseAnalytically(problem).lambda;
         }
         seconds.push_back(SecondsSince(start) / kAnalyticBatch);
       }
@@ -196,7 +196,7 @@ std::vector<Timing> TimeMethods(const ImpulseProblem& problem) {
   return timings;
 }
 
-double RelativeEnergyMismatch(const formation::ScenarioOneImpulse& impulse) {
+double RelativeEnergyMismatch(const problems::formation::ScenarioOneImpulse& impulse) {
   return std::abs(impulse.deputy_energy_after - impulse.chief_energy_after) /
          std::abs(impulse.chief_energy_after);
 }
@@ -208,17 +208,17 @@ struct QuarticCheck {
 
 // Relative |eps_d^+ - eps_c^+| / |eps_c^+| after the impulses of multiplier lambda.
 double MismatchOf(const ImpulseProblem& problem, double lambda) {
-  const formation::ImpulsedStates after =
-      formation::ApplyImpulses(problem, formation::ImpulsesOfMultiplier(problem, lambda));
-  const double chief = astro::SpecificOrbitalEnergy(after.chief);
-  return std::abs(astro::SpecificOrbitalEnergy(after.deputy) - chief) / std::abs(chief);
+  const problems::formation::ImpulsedStates after =
+      problems::formation::ApplyImpulses(problem, problems::formation::ImpulsesOfMultiplier(problem, lambda));
+  const double chief = problems::astro::SpecificOrbitalEnergy(after.chief);
+  return std::abs(problems::astro::SpecificOrbitalEnergy(after.deputy) - chief) / std::abs(chief);
 }
 
 QuarticCheck CheckQuartics(const ImpulseProblem& problem, double lambda) {
   QuarticCheck check;
   const double lower = -2.0 * problem.beta, upper = 2.0 * problem.alpha;
-  const auto derived = formation::QuarticRootsIn(formation::DerivedQuartic(problem), lower, upper);
-  const auto printed = formation::QuarticRootsIn(formation::PrintedQuartic(problem), lower, upper);
+  const auto derived = problems::formation::QuarticRootsIn(problems::formation::DerivedQuartic(problem), lower, upper);
+  const auto printed = problems::formation::QuarticRootsIn(problems::formation::PrintedQuartic(problem), lower, upper);
   if (derived.size() == 1) {
     check.derived_root_rel_diff = std::abs(derived[0] - lambda) / std::abs(lambda);
     check.derived_energy_mismatch = MismatchOf(problem, derived[0]);
@@ -236,10 +236,10 @@ std::string Scientific(double x, int digits = 3) {
   return text.str();
 }
 
-void WriteFigures(const std::string& directory, const formation::ScenarioOneSetup& setup,
-                  const formation::ScenarioOneTrajectory& trajectory,
-                  const formation::ScenarioTwoResult& scenario_two,
-                  const std::vector<formation::ScenarioTwoResult>& weight_sweep) {
+void WriteFigures(const std::string& directory, const problems::formation::ScenarioOneSetup& setup,
+                  const problems::formation::ScenarioOneTrajectory& trajectory,
+                  const problems::formation::ScenarioTwoResult& scenario_two,
+                  const std::vector<problems::formation::ScenarioTwoResult>& weight_sweep) {
   namespace fs = std::filesystem;
   fs::create_directories(directory);
   const fs::path dir(directory);
@@ -255,7 +255,7 @@ void WriteFigures(const std::string& directory, const formation::ScenarioOneSetu
           << s.normalised_deputy_energy << "," << s.normalised_deputy_energy_uncontrolled << "\n";
     }
     std::ofstream impulse(dir / "scenario1_impulse.csv");
-    const auto rho = astro::RelativeStateInLvlh(setup.chief_before, setup.deputy_before).position_km;
+    const auto rho = problems::astro::RelativeStateInLvlh(setup.chief_before, setup.deputy_before).position_km;
     impulse << std::setprecision(12) << rho.x() << "," << rho.y() << "," << rho.z() << "\n";
   }
   {
@@ -263,7 +263,7 @@ void WriteFigures(const std::string& directory, const formation::ScenarioOneSetu
     csv << "alpha,beta,dm_c_g,dm_d_g,dm_sum_g\n" << std::setprecision(10);
     for (int k = 1; k < 20; ++k) {
       const double alpha = 0.05 * k;
-      const auto impulse = formation::ScenarioOneImpulseFor(setup, alpha, 1.0 - alpha);
+      const auto impulse = problems::formation::ScenarioOneImpulseFor(setup, alpha, 1.0 - alpha);
       csv << alpha << "," << 1.0 - alpha << "," << 1e3 * impulse.chief_fuel_kg << ","
           << 1e3 * impulse.deputy_fuel_kg << ","
           << 1e3 * (impulse.chief_fuel_kg + impulse.deputy_fuel_kg) << "\n";
@@ -346,15 +346,15 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
       "Mok, Choi, Cho, Bang (2010), KSAS, Table 2, eq. (21), scenario 2 (Figs. 5-7)";
 
   // ---- Scenario 1: Table 2 and ydot0 ---------------------------------------------------------
-  const formation::ScenarioOneSetup setup = formation::SetUpScenarioOne();
-  formation::ScenarioOneOptions chief_rate_options;
-  chief_rate_options.rate = formation::NominalRate::kChiefAngularRate;
-  const formation::ScenarioOneSetup chief_rate_setup = formation::SetUpScenarioOne(chief_rate_options);
+  const problems::formation::ScenarioOneSetup setup = problems::formation::SetUpScenarioOne();
+  problems::formation::ScenarioOneOptions chief_rate_options;
+  chief_rate_options.rate = problems::formation::NominalRate::kChiefAngularRate;
+  const problems::formation::ScenarioOneSetup chief_rate_setup = problems::formation::SetUpScenarioOne(chief_rate_options);
   nlohmann::json table_two = nlohmann::json::array();
   double worst_mismatch = 0.0;
   for (const TableTwoRow& row : kTableTwo) {
-    const auto impulse = formation::ScenarioOneImpulseFor(setup, row.alpha, row.beta);
-    const auto alternative = formation::ScenarioOneImpulseFor(chief_rate_setup, row.alpha, row.beta);
+    const auto impulse = problems::formation::ScenarioOneImpulseFor(setup, row.alpha, row.beta);
+    const auto alternative = problems::formation::ScenarioOneImpulseFor(chief_rate_setup, row.alpha, row.beta);
     const double mismatch = RelativeEnergyMismatch(impulse);
     worst_mismatch = std::max(worst_mismatch, mismatch);
     const nlohmann::json case_of = {{"scenario", 1}, {"alpha", row.alpha}, {"beta", row.beta}};
@@ -403,11 +403,11 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
   reproduction.rows.back().kind = bench::RowKind::kAlternative;
 
   // ---- Scenario 1 trajectory --------------------------------------------------------------------
-  const auto balanced = formation::ScenarioOneImpulseFor(setup, 0.5, 0.5);
-  const formation::ScenarioOneTrajectory trajectory = formation::SimulateScenarioOne(setup, balanced);
+  const auto balanced = problems::formation::ScenarioOneImpulseFor(setup, 0.5, 0.5);
+  const problems::formation::ScenarioOneTrajectory trajectory = problems::formation::SimulateScenarioOne(setup, balanced);
 
   // ---- Scenario 2 -------------------------------------------------------------------------------
-  const formation::ScenarioTwoResult scenario_two = formation::SimulateScenarioTwo();
+  const problems::formation::ScenarioTwoResult scenario_two = problems::formation::SimulateScenarioTwo();
   const nlohmann::json case_two = {{"scenario", 2}, {"alpha", 0.6}, {"beta", 0.4}};
   nlohmann::json impulses_two = nlohmann::json::array();
   for (size_t k = 0; k < scenario_two.impulses.size(); ++k) {
@@ -426,8 +426,8 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
                             {"alpha", impulse.alpha},
                             {"beta", impulse.beta},
                             {"energy_gap_before_km2_s2", impulse.energy_gap_before},
-                            {"dv_c_m_s", 1e3 * astro::Norm(impulse.solution.chief_dv_km_s)},
-                            {"dv_d_m_s", 1e3 * astro::Norm(impulse.solution.deputy_dv_km_s)},
+                            {"dv_c_m_s", 1e3 * problems::astro::Norm(impulse.solution.chief_dv_km_s)},
+                            {"dv_d_m_s", 1e3 * problems::astro::Norm(impulse.solution.deputy_dv_km_s)},
                             {"dm_c_g", 1e3 * impulse.chief_fuel_kg},
                             {"dm_d_g", 1e3 * impulse.deputy_fuel_kg},
                             {"a_c_after_km", impulse.chief_a_after_km},
@@ -446,11 +446,11 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
                                "Fig. 6: drift without control, larger; no value printed"});
 
   // The fuel-balancing rule from unequal fuel (chief 40 % of the total: the paper's weights).
-  formation::ScenarioTwoOptions balancing;
-  balancing.rule = formation::WeightRule::kFuelBalancing;
+  problems::formation::ScenarioTwoOptions balancing;
+  balancing.rule = problems::formation::WeightRule::kFuelBalancing;
   balancing.chief_fuel_kg = 0.08;
   balancing.deputy_fuel_kg = 0.12;
-  const formation::ScenarioTwoResult balanced_two = formation::SimulateScenarioTwo(balancing);
+  const problems::formation::ScenarioTwoResult balanced_two = problems::formation::SimulateScenarioTwo(balancing);
   nlohmann::json balancing_json = nlohmann::json::array();
   for (const auto& impulse : balanced_two.impulses) {
     balancing_json.push_back({{"t_s", impulse.t_s},
@@ -468,7 +468,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
           "|dv_analytic|; ceres by its augmented Lagrangian on the residual form)\n";
   for (const TableTwoRow& row : kTableTwo) {
     const MethodComparison comparison =
-        CompareMethods(formation::ScenarioOneProblem(setup, row.alpha, row.beta));
+        CompareMethods(problems::formation::ScenarioOneProblem(setup, row.alpha, row.beta));
     nlohmann::json methods = nlohmann::json::object();
     text << "  alpha " << row.alpha << " beta " << row.beta << ":";
     for (size_t m = 0; m < comparison.results.size(); ++m) {
@@ -488,7 +488,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
   text << "  worst relative difference of the four (analytic, ipopt, nlopt-slsqp, ceres) "
        << Scientific(worst_difference, 2)
        << "; nlopt-auglag is limited by its L-BFGS subproblems (stop on f: x to ~1e-8)\n";
-  const std::vector<Timing> timings = TimeMethods(formation::ScenarioOneProblem(setup, 0.5, 0.5));
+  const std::vector<Timing> timings = TimeMethods(problems::formation::ScenarioOneProblem(setup, 0.5, 0.5));
   nlohmann::json timing_json = nlohmann::json::array();
   text << "Median time per solve (alpha = beta = 0.5)\n";
   for (const Timing& t : timings) {
@@ -510,7 +510,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
           "|dv - dv_closed|/|dv_closed|  verification  iterations  time (s)\n";
   double worst_multiphase = 0.0;
   for (const TableTwoRow& row : kTableTwo) {
-    const auto closed = formation::ScenarioOneImpulseFor(setup, row.alpha, row.beta);
+    const auto closed = problems::formation::ScenarioOneImpulseFor(setup, row.alpha, row.beta);
     const MultiPhaseImpulse solved = SolveImpulseMultiPhase(row.alpha, row.beta, false);
     const double difference = ImpulseRelativeDifference(solved.solution, closed.solution);
     worst_multiphase = std::max(worst_multiphase, difference);
@@ -565,7 +565,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
        << " iterations, " << free.seconds << " s\n";
 
   // ---- Quartic check ----------------------------------------------------------------------------
-  const ImpulseProblem balanced_problem = formation::ScenarioOneProblem(setup, 0.5, 0.5);
+  const ImpulseProblem balanced_problem = problems::formation::ScenarioOneProblem(setup, 0.5, 0.5);
   const QuarticCheck quartic = CheckQuartics(balanced_problem, balanced.solution.lambda);
   text << "Quartic (alpha = beta = 0.5): derived root vs bracketed root "
        << Scientific(quartic.derived_root_rel_diff, 1) << " (energy mismatch "
@@ -589,7 +589,7 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
       {"scenario_1",
        {{"period_s", setup.period_s},
         {"impulse_time_s", setup.impulse_time_s},
-        {"energy_gap_km2_s2", formation::ScenarioOneProblem(setup, 0.5, 0.5).EnergyGap()},
+        {"energy_gap_km2_s2", problems::formation::ScenarioOneProblem(setup, 0.5, 0.5).EnergyGap()},
         {"common_period_after_s", trajectory.common_period_s},
         {"return_error_km", trajectory.return_error_km},
         {"return_error_uncontrolled_km", trajectory.return_error_uncontrolled_km},
@@ -628,13 +628,13 @@ bench::PaperReproduction ReproduceFormationKeeping(const bench::PaperRunOptions&
         {"printed_energy_mismatch", quartic.printed_energy_mismatch}}}};
 
   if (!options.out_directory.empty()) {
-    std::vector<formation::ScenarioTwoResult> sweep;
+    std::vector<problems::formation::ScenarioTwoResult> sweep;
     for (double alpha : {0.1, 0.3, 0.5, 0.7, 0.9}) {
-      formation::ScenarioTwoOptions weights;
+      problems::formation::ScenarioTwoOptions weights;
       weights.alpha = alpha;
       weights.beta = 1.0 - alpha;
       weights.sample_step_s = 4000.0;
-      sweep.push_back(formation::SimulateScenarioTwo(weights));
+      sweep.push_back(problems::formation::SimulateScenarioTwo(weights));
     }
     WriteFigures(options.out_directory, setup, trajectory, scenario_two, sweep);
   }

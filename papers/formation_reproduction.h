@@ -30,7 +30,7 @@ std::vector<std::string> ImpulseMethods();
 struct ImpulseMethodResult {
   std::string method;
   std::string status;  ///< "solved" for the analytic root; the solver status otherwise
-  formation::ImpulseSolution solution;
+  problems::formation::ImpulseSolution solution;
   int iterations = 0;
   double seconds = 0.0;  ///< wall time of the solve (NLP construction included)
 };
@@ -39,11 +39,11 @@ struct ImpulseMethodResult {
 /// 1e-13 (optimality and constraint, on the scaled NLPs). Ceres's status is "inadmissible"
 /// if it ends at a root with lambda outside (-2 beta, 2 alpha).
 ImpulseMethodResult SolveImpulseWith(const std::string& method,
-                                     const formation::ImpulseProblem& problem);
+                                     const problems::formation::ImpulseProblem& problem);
 
 /// |dv - dv_ref| / |dv_ref| over the six impulse components.
-double ImpulseRelativeDifference(const formation::ImpulseSolution& solution,
-                                 const formation::ImpulseSolution& reference);
+double ImpulseRelativeDifference(const problems::formation::ImpulseSolution& solution,
+                                 const problems::formation::ImpulseSolution& reference);
 
 /// The scenario-1 impulse solved as the multi-phase problem: LGR with 16 intervals of 8 nodes
 /// on the coast before the impulse and 2 of 8 after (12 with a free impulse time), Ipopt
@@ -51,7 +51,7 @@ double ImpulseRelativeDifference(const formation::ImpulseSolution& solution,
 struct MultiPhaseImpulse {
   double alpha = 0.5, beta = 0.5;
   bool free_impulse_time = false;
-  formation::ImpulseSolution solution;  ///< The jumps (lambda NaN).
+  problems::formation::ImpulseSolution solution;  ///< The jumps (lambda NaN).
   double impulse_time_s = 0.0;
   double chief_fuel_g = 0.0, deputy_fuel_g = 0.0;
   std::string status;

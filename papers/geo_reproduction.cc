@@ -92,7 +92,7 @@ std::vector<LunarCycleYear> LunarCycle(int first_year, int last_year) {
   for (int y = first_year; y <= last_year; ++y) {
     LunarCycleYear row;
     row.year = y;
-    const double jd = astro::JulianDate({y, 12, 1, 0, 0, 0.0});
+    const double jd = problems::astro::JulianDate({y, 12, 1, 0, 0, 0.0});
     geo::StationKeepingOptions o = RunOptions(128.2, geo::NsStrategy::kTbct, nullptr);
     o.epoch_julian_date = jd;
     o.initial.w_c = 0.0;
@@ -282,7 +282,7 @@ GeoModelCheck CheckAgainstCowell(const geo::StationKeepingResult& result,
         starts[k].elements, jd0, t0, samples, impulses, options.model, options.step_days);
     std::vector<double> relative_samples;
     for (double t : samples) relative_samples.push_back(t - t0);
-    const std::vector<astro::CartesianState<double>> numeric = geo::PropagateCowell(
+    const std::vector<problems::astro::CartesianState<double>> numeric = geo::PropagateCowell(
         geo::OsculatingStateFromMean(starts[k].elements, jd0 + t0, options.model), jd0 + t0,
         relative_samples,
         relative, options.model);

@@ -66,9 +66,9 @@ int Run(int repeats) {
     const std::vector<std::string> assignments = {
         "altitude_km=450", "solar=max", "period_days=" + FormatNumber(c.period_days),
         "guess=" + c.guess};
-    ParameterValues values(problems::LeoAltitude::Parameters());
+    ParameterValues values(problems::leo::LeoAltitude::Parameters());
     for (const auto& assignment : assignments) values.SetAssignment(assignment);
-    const double revolutions = problems::LeoAltitude(values).RevolutionsPerCycle();
+    const double revolutions = problems::leo::LeoAltitude(values).RevolutionsPerCycle();
     SolveOptions options;
     options.transcription = transcriptions::MakeTranscription(c.transcription);
     options.intervals = static_cast<int>(std::ceil(revolutions * c.per_revolution));

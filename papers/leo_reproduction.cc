@@ -32,10 +32,10 @@ std::vector<std::string> Assignments(const LeoCase& c) {
           "period_days=" + FormatNumber(c.period_days), "strategy=" + c.strategy};
 }
 
-problems::LeoAltitude ModelOf(const LeoCase& c) {
-  ParameterValues values(problems::LeoAltitude::Parameters());
+problems::leo::LeoAltitude ModelOf(const LeoCase& c) {
+  ParameterValues values(problems::leo::LeoAltitude::Parameters());
   for (const auto& assignment : Assignments(c)) values.SetAssignment(assignment);
-  return problems::LeoAltitude(values);
+  return problems::leo::LeoAltitude(values);
 }
 
 std::string CaseText(const LeoCase& c) {
@@ -201,7 +201,7 @@ LeoVerification LeoVerificationOf(const SolveResult& outcome, int mass_index) {
   const NodeValues& nodes = outcome.trajectory().nodes;
   LeoVerification v;
   v.radius_relative_error = report.state_errors[0].error;
-  v.radius_error_m = report.state_errors[0].absolute_error * astro::kEarthRadiusKm * 1e3;
+  v.radius_error_m = report.state_errors[0].absolute_error * problems::astro::kEarthRadiusKm * 1e3;
   const double m0 = nodes.states(0, mass_index);
   const double fuel = m0 - nodes.states(nodes.states.rows() - 1, mass_index);
   const double propagated_fuel = m0 - report.propagated_final_state[mass_index];
@@ -216,7 +216,7 @@ LeoVerification LeoVerificationOf(const SolveResult& outcome, int mass_index) {
 /// Solves `c` with `method` from the model's own guess.
 LeoCaseResult SolveOnce(const LeoCase& c, const std::string& problem, const LeoMethod& method,
                         const LeoReproductionOptions& leo_options) {
-  const problems::LeoAltitude model = ModelOf(c);
+  const problems::leo::LeoAltitude model = ModelOf(c);
   std::vector<std::string> assignments = Assignments(c);
   assignments.push_back("guess=" + method.guess);
   SolveOptions options;
@@ -525,10 +525,10 @@ namespace {
 
 // t [day], altitude [km], thrust [mN], mass [kg] on a uniform grid of the solution.
 void WriteTrajectoryCsv(const LeoCaseResult& r, const std::string& path) {
-  const problems::LeoAltitude model = ModelOf(r.leo_case);
+  const problems::leo::LeoAltitude model = ModelOf(r.leo_case);
   const auto& units = model.units();
-  using astro::CanonicalQuantity;
-  const double day = units.UnitOf(CanonicalQuantity::kTime) / problems::LeoAltitude::kSecondsPerDay;
+  using problems::astro::CanonicalQuantity;
+  const double day = units.UnitOf(CanonicalQuantity::kTime) / problems::leo::LeoAltitude::kSecondsPerDay;
   std::ofstream csv(path);
   csv << "t_day,altitude_km,thrust_mN,mass_kg\n" << std::setprecision(10);
   std::vector<double> x(5), u(2);

@@ -9,15 +9,15 @@ namespace ocplab::papers {
 
 ProblemRegistry PaperProblems() {
   ProblemRegistry registry;
-  registry.Add<problems::LeoAltitude>(
+  registry.Add<problems::leo::LeoAltitude>(
       "leo-altitude", "LEO altitude maintenance against drag (Park et al. 2008)");
-  registry.Add<problems::LeoAltitudeAveraged>(
+  registry.Add<problems::leo::LeoAltitudeAveraged>(
       "leo-altitude-averaged", "orbit-averaged LEO altitude maintenance (Gauss a-equation)");
-  registry.Add<formation::ImpulseMultiPhase>(
+  registry.Add<problems::formation::ImpulseMultiPhase>(
       "formation-impulse",
       "formation keeping's impulse pair (Mok et al. 2010) as two coasts with velocity jumps "
       "and energy matching");
-  registry.Add<attitude::AttitudeRecovery>(
+  registry.Add<problems::attitude::AttitudeRecovery>(
       "thruster-attitude-recovery",
       "minimum-time delta-V attitude recovery with 4 asymmetric thrusters (Oh 1999)");
   return registry;

@@ -33,7 +33,7 @@ constexpr const char* kNoNumber = "the paper prints no number (figure only)";
 
 struct AllocatorRun {
   std::string name;
-  attitude::ClosedLoopResult result;
+  problems::attitude::ClosedLoopResult result;
 };
 
 Eigen::VectorXd PaperBeta() {
@@ -56,7 +56,7 @@ bench::ReproductionRow Row(const std::string& table, const nlohmann::json& case_
 }
 
 // Static comparison of the allocators on a grid of torque demands.
-nlohmann::json AllocationComparison(const std::vector<const attitude::Allocator*>& allocators) {
+nlohmann::json AllocationComparison(const std::vector<const problems::attitude::Allocator*>& allocators) {
   nlohmann::json out = nlohmann::json::array();
   const std::vector<Eigen::Vector3d> demands = {
       {0.0, 0.0, 0.0},       {2e-3, 0.0, 0.0},     {0.0, 2e-3, 0.0},   {0.0, 0.0, 2e-3},
@@ -64,7 +64,7 @@ nlohmann::json AllocationComparison(const std::vector<const attitude::Allocator*
   for (const auto& u : demands) {
     nlohmann::json entry = {{"u_R_Nm", {u(0), u(1), u(2)}}};
     for (const auto* allocator : allocators) {
-      const attitude::Allocation a = allocator->Allocate(u);
+      const problems::attitude::Allocation a = allocator->Allocate(u);
       entry[std::string(allocator->name())] = {
           {"delta_N", std::vector<double>(a.delta.data(), a.delta.data() + a.delta.size())},
           {"torque_error_Nm", a.torque_error},
@@ -98,7 +98,7 @@ struct RecoveryRun {
 /// when that is set.
 RecoveryRun SolveRecovery(const std::string& transcription, int intervals, int points,
                           std::optional<double> mesh_tolerance,
-                          const attitude::ThrusterSet& thrusters, double isp,
+                          const problems::attitude::ThrusterSet& thrusters, double isp,
                           const bench::PaperRunOptions& run_options) {
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription(transcription);
@@ -238,7 +238,7 @@ void WriteFigures(const std::vector<AllocatorRun>& runs, const std::vector<Recov
 
 }  // namespace
 
-attitude::NlpSolveFunction MakeNlpSolveFunction(const std::string& solver_name) {
+problems::attitude::NlpSolveFunction MakeNlpSolveFunction(const std::string& solver_name) {
   std::shared_ptr<const solvers::Solver> solver = solvers::MakeSolver(solver_name);
   return [solver](const Nlp& nlp, Eigen::VectorXd& x) {
     solvers::SolverOptions options;
@@ -258,26 +258,26 @@ bench::PaperReproduction ReproduceThrusterAttitude(const bench::PaperRunOptions&
 bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOptions& attitude_options,
                                                 const bench::PaperRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const attitude::ThrusterSet thrusters = attitude::PaperThrusters();
+  const problems::attitude::ThrusterSet thrusters = problems::attitude::PaperThrusters();
   const Eigen::VectorXd beta = PaperBeta();
   // The LP through Ipopt (SLSQP stalls on degenerate LP vertices, tests/problems/attitude),
   // the strictly convex QP through SLSQP, which is some 100 times faster per solve here.
-  const attitude::NlpSolveFunction solve_lp = MakeNlpSolveFunction("ipopt");
-  const attitude::NlpSolveFunction solve_qp = MakeNlpSolveFunction("nlopt-slsqp");
-  const attitude::NullSpaceAllocator null_space(thrusters, beta);
-  const attitude::NlpAllocator lp(thrusters, attitude::AllocationObjective::kMaximumBurn, solve_lp,
+  const problems::attitude::NlpSolveFunction solve_lp = MakeNlpSolveFunction("ipopt");
+  const problems::attitude::NlpSolveFunction solve_qp = MakeNlpSolveFunction("nlopt-slsqp");
+  const problems::attitude::NullSpaceAllocator null_space(thrusters, beta);
+  const problems::attitude::NlpAllocator lp(thrusters, problems::attitude::AllocationObjective::kMaximumBurn, solve_lp,
                                   beta);
-  const attitude::NlpAllocator qp(thrusters, attitude::AllocationObjective::kNearestAllOn, solve_qp,
+  const problems::attitude::NlpAllocator qp(thrusters, problems::attitude::AllocationObjective::kNearestAllOn, solve_qp,
                                   beta);
-  const attitude::RedistributedPseudoInverseAllocator redistributed(thrusters);
-  const std::vector<const attitude::Allocator*> allocators = {&null_space, &lp, &qp,
+  const problems::attitude::RedistributedPseudoInverseAllocator redistributed(thrusters);
+  const std::vector<const problems::attitude::Allocator*> allocators = {&null_space, &lp, &qp,
                                                               &redistributed};
-  attitude::ClosedLoopOptions loop;
+  problems::attitude::ClosedLoopOptions loop;
   loop.duration_s = attitude_options.duration_s;
   std::vector<AllocatorRun> runs;
   for (const auto* allocator : allocators) {
     const auto t0 = std::chrono::steady_clock::now();
-    runs.push_back({std::string(allocator->name()), attitude::SimulateClosedLoop(loop, *allocator)});
+    runs.push_back({std::string(allocator->name()), problems::attitude::SimulateClosedLoop(loop, *allocator)});
     if (options.progress) {
       const auto& r = runs.back().result;
       *options.progress << "  " << std::setw(14) << std::left << allocator->name() << std::right
@@ -386,11 +386,11 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
   // of each 2 s period), the other reading of the initial rate.
   nlohmann::json variants = nlohmann::json::array();
   {
-    const attitude::PositiveSolutionAllocator positive(thrusters, beta);
-    const auto variant = [&](const std::string& name, const attitude::ClosedLoopOptions& o,
-                             const attitude::Allocator* allocator = nullptr) {
-      const attitude::ClosedLoopResult v =
-          attitude::SimulateClosedLoop(o, allocator ? *allocator : null_space);
+    const problems::attitude::PositiveSolutionAllocator positive(thrusters, beta);
+    const auto variant = [&](const std::string& name, const problems::attitude::ClosedLoopOptions& o,
+                             const problems::attitude::Allocator* allocator = nullptr) {
+      const problems::attitude::ClosedLoopResult v =
+          problems::attitude::SimulateClosedLoop(o, allocator ? *allocator : null_space);
       variants.push_back({{"variant", name},
                           {"settling_time_s", v.settling_time_s},
                           {"steady_attitude_error_deg", v.steady_error_deg},
@@ -399,8 +399,8 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
                           {"dv_efficiency", v.dv_efficiency},
                           {"fuel_kg", v.fuel_kg}});
     };
-    attitude::ClosedLoopOptions o = loop;
-    o.placement = attitude::PulsePlacement::kLeading;
+    problems::attitude::ClosedLoopOptions o = loop;
+    o.placement = problems::attitude::PulsePlacement::kLeading;
     variant("leading-edge pulses", o);
     o = loop;
     o.pulse.carry_remainder = true;
@@ -418,7 +418,7 @@ bench::PaperReproduction ReproduceThrusterAttitudeWith(const ThrusterAttitudeOpt
     o.initial_rate = {0.0, -0.0607, 0.0};
     variant("initial rate read as rad/s", o);
     o = loop;
-    o.law = attitude::OffModulationLaw::kReversedTorque;
+    o.law = problems::attitude::OffModulationLaw::kReversedTorque;
     variant("eq. 9: reversed torque on an all-on baseline", o, &positive);
   }
   nlohmann::json loop_json = nlohmann::json::array();

@@ -20,7 +20,7 @@ namespace ocplab::papers {
 
 /// An NlpSolveFunction running the named solver of the registry (solvers/registry.h) with
 /// tight tolerances and no output; a solve that does not succeed returns false.
-attitude::NlpSolveFunction MakeNlpSolveFunction(const std::string& solver);
+problems::attitude::NlpSolveFunction MakeNlpSolveFunction(const std::string& solver);
 
 /// What the reproduction runs; the defaults are the paper's case.
 struct ThrusterAttitudeOptions {

@@ -46,7 +46,7 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 /// The `ocplab` program's problems, built at each call so that problems registered by a
 /// library loaded since are included.
 ProblemRegistry Catalogue() {
-  ProblemRegistry registry = problems::ValidationProblems();
+  ProblemRegistry registry = problems::validation::ValidationProblems();
   registry.Add(RegisteredProblems());
   registry.Add(papers::PaperProblems());
   return registry;

@@ -94,6 +94,7 @@ if(NOT OCPLAB_SANITIZE)
     list(POP_FRONT compile_failures case message)
     add_library(compile_failure_${case} OBJECT EXCLUDE_FROM_ALL compile_failures/${case}.cc)
     target_link_libraries(compile_failure_${case} PRIVATE ocplab::core)
+    target_include_directories(compile_failure_${case} PRIVATE ${PROJECT_SOURCE_DIR})
     add_test(NAME "model_checks: ${case} does not compile"
              COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_failure_${case})
     set_tests_properties("model_checks: ${case} does not compile" PROPERTIES

@@ -6,7 +6,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 void CheckField(const char* field, double value, double low, double high) {
@@ -46,4 +46,4 @@ double GreenwichMeanSiderealAngle(double julian_date) {
   return angle;
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -10,10 +10,9 @@
 // UT1 is taken equal to UTC and TDB equal to UTC (|UT1 - UTC| < 0.9 s, TT - UTC = 65-66 s in
 // 2008-2026); both errors are far below what the low-precision ephemerides and the
 // mean-element models of the GEO planner resolve.
-#ifndef OCPLAB_PROBLEMS_ASTRO_ASTRONOMICAL_TIME_H_
-#define OCPLAB_PROBLEMS_ASTRO_ASTRONOMICAL_TIME_H_
+#pragma once
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Julian date of J2000.0 (2000 January 1, 12:00 TT) [days].
 inline constexpr double kJulianDateJ2000 = 2451545.0;
@@ -41,6 +40,4 @@ double JulianCenturiesSinceJ2000(double julian_date);
 /// Greenwich mean sidereal angle (IAU 1982) [rad] in [0, 2 pi) at Julian date (UT1).
 double GreenwichMeanSiderealAngle(double julian_date);
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_ASTRONOMICAL_TIME_H_
+}  // namespace ocplab::problems::astro

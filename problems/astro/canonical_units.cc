@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 double RequirePositive(const char* field, double value) {
@@ -43,4 +43,4 @@ double CanonicalUnits::UnitOf(CanonicalQuantity quantity) const {
   throw std::logic_error("CanonicalUnits::UnitOf: unknown CanonicalQuantity");
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -9,13 +9,12 @@
 // In these units mu = 1. This is the normalisation of Park et al. (2008), JASS, Sec. 4
 // (text before eq. 19), who scale by the Earth radius and this TU; the mass unit m0 = 800 kg
 // is our choice there (the spec's "scale mass by m0").
-#ifndef OCPLAB_PROBLEMS_ASTRO_CANONICAL_UNITS_H_
-#define OCPLAB_PROBLEMS_ASTRO_CANONICAL_UNITS_H_
+#pragma once
 
 #include "ocplab/core/dual_numbers.h"
 #include "ocplab/problems/astro/constants.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// A physical quantity with a canonical unit. Dimensional values are in km, s, km/s,
 /// km/s^2, kg and N respectively.
@@ -52,6 +51,4 @@ class CanonicalUnits {
   double mass_kg_;
 };
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_CANONICAL_UNITS_H_
+}  // namespace ocplab::problems::astro

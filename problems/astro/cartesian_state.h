@@ -1,12 +1,11 @@
 // Cartesian state of a point mass: position r [km] and velocity v = dr/dt [km/s], both
 // resolved in the frame named by the user of the struct (the Earth-centred inertial frame
 // for absolute states, the chief's LVLH frame for relative states, see lvlh.h).
-#ifndef OCPLAB_PROBLEMS_ASTRO_CARTESIAN_STATE_H_
-#define OCPLAB_PROBLEMS_ASTRO_CARTESIAN_STATE_H_
+#pragma once
 
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Position [km] and velocity [km/s] of one body; zero by default. T is double or
 /// ceres::Jet (possibly nested). Zero is T{}: Vector3<T>::Zero() builds T(0), which a
@@ -17,6 +16,4 @@ struct CartesianState {
   Vector3<T> velocity_km_s = Vector3<T>::Constant(T{});
 };
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_CARTESIAN_STATE_H_
+}  // namespace ocplab::problems::astro

@@ -11,10 +11,9 @@
 //
 // Both source papers (Park et al. 2008, JASS; Mok et al. 2010, KSAS) use mu and R_E in km;
 // the LEO paper uses Isp g0 for the exhaust velocity.
-#ifndef OCPLAB_PROBLEMS_ASTRO_CONSTANTS_H_
-#define OCPLAB_PROBLEMS_ASTRO_CONSTANTS_H_
+#pragma once
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Earth gravitational parameter G M [km^3/s^2].
 inline constexpr double kMuEarth = 398600.4418;
@@ -28,6 +27,4 @@ inline constexpr double kJ2 = 1.0826267e-3;
 /// Standard acceleration of gravity, used in Ve = Isp g0 [m/s^2].
 inline constexpr double kStandardGravity = 9.80665;
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_CONSTANTS_H_
+}  // namespace ocplab::problems::astro

@@ -6,13 +6,12 @@
 //
 // Units: Cd [-], A [m^2], m [kg], rho [kg/m^3], v [km/s]. Then (A/m) rho v^2 is in
 // (1/m) km^2/s^2 = 1e3 km/s^2, so the functions below multiply by 1e3 and return km/s^2.
-#ifndef OCPLAB_PROBLEMS_ASTRO_DRAG_H_
-#define OCPLAB_PROBLEMS_ASTRO_DRAG_H_
+#pragma once
 
 #include "ocplab/core/dual_numbers.h"
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Aerodynamic properties of a vehicle.
 struct DragProperties {
@@ -40,6 +39,4 @@ Vector3<T> DragAcceleration(const DragProperties& vehicle, const Mass& mass_kg,
   return velocity_km_s * factor;
 }
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_DRAG_H_
+}  // namespace ocplab::problems::astro

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 // Vallado, Table 8-4: base altitude [km], nominal density [kg/m^3], scale height [km].
@@ -41,4 +41,4 @@ double ExponentialAtmosphere::DensityChecked(double h_km) const {
   return Density(h_km);
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

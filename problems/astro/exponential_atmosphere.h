@@ -12,14 +12,13 @@
 // Used for the formation-keeping scenario 2 of Mok et al. (2010), KSAS, whose orbit
 // (a = 7500 km, e = 0.05) flies between about 750 and 1500 km, outside Kennewell's range;
 // that paper does not name its density model.
-#ifndef OCPLAB_PROBLEMS_ASTRO_EXPONENTIAL_ATMOSPHERE_H_
-#define OCPLAB_PROBLEMS_ASTRO_EXPONENTIAL_ATMOSPHERE_H_
+#pragma once
 
 #include <cmath>
 
 #include "ocplab/core/dual_numbers.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// One row of Vallado's Table 8-4.
 struct ExponentialAtmosphereBand {
@@ -49,6 +48,4 @@ class ExponentialAtmosphere {
   double DensityChecked(double h_km) const;
 };
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_EXPONENTIAL_ATMOSPHERE_H_
+}  // namespace ocplab::problems::astro

@@ -7,8 +7,7 @@
 // a_J2 is the gradient of the J2 potential  U_J2 = -(mu J2 R^2 / (2 r^3)) (3 z^2/r^2 - 1)
 // (Vallado 2013, 4th ed., Ch. 8, zonal harmonics). The LEO paper (Park et al. 2008) neglects
 // J2 (text before its eq. 14); it is offered for verification propagation.
-#ifndef OCPLAB_PROBLEMS_ASTRO_GRAVITY_H_
-#define OCPLAB_PROBLEMS_ASTRO_GRAVITY_H_
+#pragma once
 
 #include <cmath>
 
@@ -16,7 +15,7 @@
 #include "ocplab/problems/astro/constants.h"
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Point-mass gravitational acceleration [km/s^2] at position_km [km]; mu [km^3/s^2].
 /// T is double or a (nested) ceres::Jet.
@@ -41,6 +40,4 @@ Vector3<T> J2Acceleration(const Vector3<T>& position_km, double mu_km3_s2 = kMuE
                     factor * (3.0 - five_z2_over_r2) * position_km.z());
 }
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_GRAVITY_H_
+}  // namespace ocplab::problems::astro

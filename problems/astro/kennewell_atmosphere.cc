@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 double RequireInRange(const char* field, double value, double lo, double hi) {
@@ -76,4 +76,4 @@ double KennewellAtmosphere::DensityChecked(double h_km) const {
   return Density(h_km);
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -23,15 +23,14 @@
 //   min      65.8        15    912    1.387982e-12           -1.3e-5
 //
 // Any other (F10.7, Ap) with the same T gives identical densities at every altitude.
-#ifndef OCPLAB_PROBLEMS_ASTRO_KENNEWELL_ATMOSPHERE_H_
-#define OCPLAB_PROBLEMS_ASTRO_KENNEWELL_ATMOSPHERE_H_
+#pragma once
 
 #include <cmath>
 #include <string_view>
 
 #include "ocplab/core/dual_numbers.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Space-weather inputs of the Kennewell model; the defaults are the calibrated "mean".
 struct SolarInputs {
@@ -107,6 +106,4 @@ class KennewellAtmosphere {
   double temperature_k_;
 };
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_KENNEWELL_ATMOSPHERE_H_
+}  // namespace ocplab::problems::astro

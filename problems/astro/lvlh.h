@@ -14,8 +14,7 @@
 // the chief's acceleration a_c leaves the orbit plane. w_x is zero for two-body motion and
 // for drag in a non-rotating atmosphere, and it is neglected here as in eq. (5); with J2 on
 // the chief the relative velocity is then the one seen in a frame without that roll.
-#ifndef OCPLAB_PROBLEMS_ASTRO_LVLH_H_
-#define OCPLAB_PROBLEMS_ASTRO_LVLH_H_
+#pragma once
 
 #include <cmath>
 
@@ -24,7 +23,7 @@
 #include "ocplab/problems/astro/cartesian_state.h"
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Orientation and kinematics of the chief's LVLH frame; T is double or a (nested)
 /// ceres::Jet, as for every function below.
@@ -107,6 +106,4 @@ T DeputyRadius(const LvlhFrame<T>& frame, const CartesianState<T>& relative) {
   return sqrt(x * x + rho.y() * rho.y() + rho.z() * rho.z());
 }
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_LVLH_H_
+}  // namespace ocplab::problems::astro

@@ -9,7 +9,7 @@
 
 #include "ocplab/core/angles.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 // Angle in [0, 2 pi) from direction p to direction w, positive about unit vector h_hat.
@@ -106,4 +106,4 @@ CartesianState<double> StateFromElements(const ClassicalElements& elements, doub
   return {.position_km = pqw_to_inertial * r_pqw, .velocity_km_s = pqw_to_inertial * v_pqw};
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -17,15 +17,14 @@
 //   circular equatorial  RAAN = argp = 0,  true anomaly = true longitude (from x, about h)
 // StateFromElements reads elements with the same conventions, so round trips hold in all
 // cases. Parabolic (e = 1) and rectilinear (h = 0) orbits have no classical elements here.
-#ifndef OCPLAB_PROBLEMS_ASTRO_ORBITAL_ELEMENTS_H_
-#define OCPLAB_PROBLEMS_ASTRO_ORBITAL_ELEMENTS_H_
+#pragma once
 
 #include "ocplab/core/dual_numbers.h"
 #include "ocplab/problems/astro/cartesian_state.h"
 #include "ocplab/problems/astro/constants.h"
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Eccentricity and sin(inclination) below which the orbit is treated as circular or
 /// equatorial [-].
@@ -67,6 +66,4 @@ T SemiMajorAxis(const CartesianState<T>& state, double mu_km3_s2 = kMuEarth) {
   return -0.5 * mu_km3_s2 / SpecificOrbitalEnergy(state, mu_km3_s2);
 }
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_ORBITAL_ELEMENTS_H_
+}  // namespace ocplab::problems::astro

@@ -7,7 +7,7 @@
 #include "ocplab/problems/astro/astronomical_time.h"
 #include "ocplab/problems/astro/constants.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 double SinDeg(double degrees) { return std::sin(degrees * kDegree); }
@@ -78,4 +78,4 @@ double MoonAscendingNode(double julian_date) {
   return WrapTwoPi((125.04452 - 1934.136261 * t) * kDegree);
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

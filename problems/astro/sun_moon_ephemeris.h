@@ -25,12 +25,11 @@
 // terms), regresses with the 18.6-year period that drives the yearly N/S cost of a GEO
 // satellite. Gravitational parameters: Sun 1.32712440018e11 km^3/s^2, Moon 4902.800066
 // km^3/s^2 (DE405 values, Vallado 2013, App. D); 1 AU = 149597870.7 km (IAU 2012 B2).
-#ifndef OCPLAB_PROBLEMS_ASTRO_SUN_MOON_EPHEMERIS_H_
-#define OCPLAB_PROBLEMS_ASTRO_SUN_MOON_EPHEMERIS_H_
+#pragma once
 
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Astronomical unit [km].
 inline constexpr double kAstronomicalUnitKm = 149597870.7;
@@ -65,6 +64,4 @@ EclipticCoordinates MoonEclipticCoordinates(double julian_date);
 /// [0, 2 pi) at Julian date.
 double MoonAscendingNode(double julian_date);
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_SUN_MOON_EPHEMERIS_H_
+}  // namespace ocplab::problems::astro

@@ -10,7 +10,7 @@
 
 #include "ocplab/problems/astro/gravity.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 using OdeState = std::vector<double>;  // size 6: (r, v)
@@ -118,4 +118,4 @@ CartesianState<double> Propagate(const CartesianState<double>& initial, double d
   return PropagateToTimes(initial, {duration_s}, options).front();
 }
 
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

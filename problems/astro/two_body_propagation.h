@@ -11,8 +11,7 @@
 // same model functions as the optimal-control dynamics, with plain doubles. The ODE state is
 // a std::vector<double> of size 6: with fixed-size states (Eigen, and std::array too) GCC
 // 12.2 -O2 warns -Wmaybe-uninitialized inside odeint 1.74's RKF78 stepper copy.
-#ifndef OCPLAB_PROBLEMS_ASTRO_TWO_BODY_PROPAGATION_H_
-#define OCPLAB_PROBLEMS_ASTRO_TWO_BODY_PROPAGATION_H_
+#pragma once
 
 #include <functional>
 #include <optional>
@@ -22,7 +21,7 @@
 #include "ocplab/problems/astro/constants.h"
 #include "ocplab/problems/astro/drag.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Drag perturbation: vehicle, constant mass and a density model of the altitude.
 struct DragModel {
@@ -56,6 +55,4 @@ std::vector<CartesianState<double>> PropagateToTimes(const CartesianState<double
                                                      const std::vector<double>& times_s,
                                                      const PropagationOptions& options);
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_TWO_BODY_PROPAGATION_H_
+}  // namespace ocplab::problems::astro

@@ -9,14 +9,13 @@
 // from an int, and a nested Jet has no constructor from an int or a double
 // (core/dual_numbers.h lists that limit). Element-wise Eigen operations, cross() and
 // Constant(T{}) are fine for every T.
-#ifndef OCPLAB_PROBLEMS_ASTRO_VECTOR3_H_
-#define OCPLAB_PROBLEMS_ASTRO_VECTOR3_H_
+#pragma once
 
 #include <cmath>
 
 #include <Eigen/Core>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 
 /// Column 3-vector of scalar type T (double or ceres::Jet, possibly nested).
 template <typename T>
@@ -53,6 +52,4 @@ Vector3<T> Apply(const Matrix3<T>& m, const Vector3<T>& a) {
                     m(2, 0) * a.x() + m(2, 1) * a.y() + m(2, 2) * a.z());
 }
 
-}  // namespace ocplab::astro
-
-#endif  // OCPLAB_PROBLEMS_ASTRO_VECTOR3_H_
+}  // namespace ocplab::problems::astro

@@ -7,7 +7,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 Allocation Allocator::Allocate(const Eigen::Vector3d& u) const {
   Allocation a;
@@ -97,4 +97,4 @@ bool RedistributedPseudoInverseAllocator::DoAllocate(const Eigen::Vector3d& u,
   return true;
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

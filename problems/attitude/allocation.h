@@ -23,7 +23,7 @@
 
 #include "ocplab/problems/attitude/thruster_geometry.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 /// One allocation: the firing vector and how well it serves.
 struct Allocation {
@@ -100,4 +100,4 @@ class RedistributedPseudoInverseAllocator final : public Allocator {
   bool DoAllocate(const Eigen::Vector3d& u, Eigen::VectorXd& delta) const override;
 };
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

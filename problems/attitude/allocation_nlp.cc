@@ -4,7 +4,7 @@
 
 #include "ocplab/core/phase_setup.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 AllocationNlp::AllocationNlp(const ThrusterSet& thrusters, AllocationObjective objective,
                              const Eigen::Vector3d& u, const Eigen::VectorXd& start,
@@ -104,4 +104,4 @@ bool NlpAllocator::DoAllocate(const Eigen::Vector3d& u, Eigen::VectorXd& delta) 
   return true;
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

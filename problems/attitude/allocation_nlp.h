@@ -17,7 +17,7 @@
 #include "ocplab/core/nlp.h"
 #include "ocplab/problems/attitude/allocation.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 enum class AllocationObjective { kMaximumBurn, kNearestAllOn };
 
@@ -72,4 +72,4 @@ class NlpAllocator final : public Allocator {
   NullSpaceAllocator start_;
 };
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -14,7 +14,7 @@
 
 #include "ocplab/problems/attitude/attitude_kinematics.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 /// The body: principal inertia [kg m^2] and the circular orbit rate [rad/s].
 struct RigidBody {
@@ -91,4 +91,4 @@ inline double JacobiIntegral(const RigidBody& body, const Mat3<double>& c,
          1.5 * n2 * Dot(c3, InertiaTimes(body, c3)) - 0.5 * n2 * Dot(c2, InertiaTimes(body, c2));
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 std::array<double, 4> QuaternionFromDcm(const Mat3<double>& c) {
   // Shepperd (1978): take the largest of 4 q_i^2 to divide by.
@@ -42,4 +42,4 @@ double RotationAngleBetween(const Mat3<double>& a, const Mat3<double>& b) {
   return std::acos(std::clamp(0.5 * (trace - 1.0), -1.0, 1.0));
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -24,7 +24,7 @@
 #include <array>
 #include <cmath>
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 template <typename T>
 using Vec3 = std::array<T, 3>;
@@ -137,4 +137,4 @@ Vec3<double> EulerFromDcm213(const Mat3<double>& c);
 /// Principal rotation angle [rad] between two attitudes: acos((trace(A B^T) - 1) / 2).
 double RotationAngleBetween(const Mat3<double>& a, const Mat3<double>& b);
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

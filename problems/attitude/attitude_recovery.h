@@ -22,7 +22,7 @@
 #include "ocplab/problems/attitude/closed_loop.h"
 #include "ocplab/problems/attitude/thruster_geometry.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 class AttitudeRecovery {
  public:
@@ -109,4 +109,4 @@ class AttitudeRecovery {
   std::array<double, 6> initial_{}, final_{};
 };
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

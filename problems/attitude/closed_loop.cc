@@ -10,7 +10,7 @@
 #include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 namespace {
 
 constexpr double kStandardGravity = 9.80665;  // m/s^2
@@ -189,4 +189,4 @@ ClosedLoopResult SimulateClosedLoop(const ClosedLoopOptions& options, const Allo
   return r;
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

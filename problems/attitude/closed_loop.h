@@ -27,7 +27,7 @@
 #include "ocplab/problems/attitude/attitude_dynamics.h"
 #include "ocplab/problems/attitude/pulse_modulation.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 /// Orbit rate [rad/s] taken for the paper: 0.0607 deg/s (period 98.8 min, about 710 km
 /// altitude), the magnitude of the Table 1 initial rate read in deg/s (see docs).
@@ -92,4 +92,4 @@ struct ClosedLoopResult {
 /// thrust_limit == options.pulse.limit_n).
 ClosedLoopResult SimulateClosedLoop(const ClosedLoopOptions& options, const Allocator& allocator);
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -5,7 +5,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 void PulseModulationOptions::Validate() const {
   const auto positive = [](const char* field, double value) {
@@ -67,4 +67,4 @@ Eigen::VectorXd OffModulator::Step(const Eigen::VectorXd& delta) {
   return on;
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 /// Settings of eq. 7-9; Table 1 of Oh (1999) by default.
 struct PulseModulationOptions {
@@ -54,4 +54,4 @@ class OffModulator {
   Eigen::VectorXd remainder_;
 };
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

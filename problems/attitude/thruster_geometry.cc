@@ -7,7 +7,7 @@
 #include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 ThrusterSet::ThrusterSet(std::vector<Thruster> thrusters, double thrust_limit)
     : thrusters_(std::move(thrusters)), thrust_limit_(thrust_limit) {
@@ -50,4 +50,4 @@ ThrusterSet PaperThrusters() {
   return ThrusterSet(std::move(thrusters), 1.0);
 }
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

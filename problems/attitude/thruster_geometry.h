@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 
 /// One thruster: position [m] and pointing angles [rad].
 struct Thruster {
@@ -52,4 +52,4 @@ class ThrusterSet {
 /// The four asymmetric thrusters of Oh (1999), Table 1, delta_lim = 1 N.
 ThrusterSet PaperThrusters();
 
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -9,8 +9,7 @@
 //
 // the root with the deputy moving the chief's way (the other root reverses its along-track
 // velocity). Requires 2 (eps_c + mu/r_d) >= v_x^2 + v_z^2.
-#ifndef OCPLAB_PROBLEMS_FORMATION_ENERGY_MATCHING_H_
-#define OCPLAB_PROBLEMS_FORMATION_ENERGY_MATCHING_H_
+#pragma once
 
 #include <cmath>
 
@@ -20,7 +19,7 @@
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 /// The energy-matching ydot [km/s] for the chief's inertial state and a relative state
 /// (position [km], velocity [km/s]; its y component is ignored). Throws InvalidInput when no
@@ -42,6 +41,4 @@ inline double EnergyMatchedAlongTrackRate(const astro::CartesianState<double>& c
          std::sqrt(tangential2);
 }
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_ENERGY_MATCHING_H_
+}  // namespace ocplab::problems::formation

@@ -7,7 +7,7 @@
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/astro/two_body_propagation.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 /// [r_c, v_c, rho, rho'] of a chief and a deputy.
@@ -169,4 +169,4 @@ ImpulseSolution ImpulsesOfGlobals(std::span<const double> globals) {
   return solution;
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -31,8 +31,7 @@
 // Scales: r_c a, v_c sqrt(mu/a), rho 10 km, rho' 0.01 km/s, times the period, the jumps
 // s = |deps| / |v_c| (the linearised total impulse, as in impulse_nlp.h), the objective s^2,
 // the event row 1 / (|v_c| s).
-#ifndef OCPLAB_PROBLEMS_FORMATION_IMPULSE_MULTIPHASE_H_
-#define OCPLAB_PROBLEMS_FORMATION_IMPULSE_MULTIPHASE_H_
+#pragma once
 
 #include <span>
 #include <vector>
@@ -44,7 +43,7 @@
 #include "ocplab/problems/formation/impulse_problem.h"
 #include "ocplab/problems/formation/scenario_one.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 /// Chief and deputy under two-body gravity in x = [r_c, v_c, rho, rho'] (header comment), no
 /// control; one boundary constraint tf - t0 >= 0.
@@ -153,6 +152,4 @@ class ImpulseMultiPhase {
 /// The impulses of a solution's global variables (jumps dv_c, then dv_d) [km/s].
 ImpulseSolution ImpulsesOfGlobals(std::span<const double> globals);
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_IMPULSE_MULTIPHASE_H_
+}  // namespace ocplab::problems::formation

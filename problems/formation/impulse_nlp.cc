@@ -5,7 +5,7 @@
 
 #include "ocplab/core/dual_numbers.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 constexpr int kN = ImpulseNlp::kVariables;
@@ -139,4 +139,4 @@ bool ImpulseNlp::DoResidualJacobianValues(std::span<const double>, NlpWorkspace&
   return true;
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -23,15 +23,14 @@
 // (impulse_multiphase.h); this NLP stays for the reproduction's comparison of four solvers on
 // one small NLP (Ipopt, SLSQP, Ceres' least-squares mode, MMA through the inequality form),
 // which the multi-phase statement, with its coasts, cannot offer.
-#ifndef OCPLAB_PROBLEMS_FORMATION_IMPULSE_NLP_H_
-#define OCPLAB_PROBLEMS_FORMATION_IMPULSE_NLP_H_
+#pragma once
 
 #include <span>
 
 #include "ocplab/core/nlp.h"
 #include "ocplab/problems/formation/impulse_problem.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 /// How the energy condition enters the NLP.
 enum class EnergyConstraint {
@@ -85,6 +84,4 @@ class ImpulseNlp final : public Nlp {
   double constraint_scale_;  ///< 1 / (|v_c| s)
 };
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_IMPULSE_NLP_H_
+}  // namespace ocplab::problems::formation

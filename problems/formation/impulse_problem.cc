@@ -7,7 +7,7 @@
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 constexpr int kMaxIterations = 200;
@@ -153,4 +153,4 @@ double PropellantForImpulse(double mass_kg, double dv_km_s, double isp_s) {
   return mass_kg * -std::expm1(-1e3 * dv_km_s / (isp_s * astro::kStandardGravity));
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

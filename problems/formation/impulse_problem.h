@@ -38,14 +38,13 @@
 // 2 deps < v_d^2 (the deputy can reach the chief's energy by changing its speed).
 // Only the ratio alpha/beta matters: (alpha, beta) and (s alpha, s beta) give the same
 // impulses and lambda scaled by s. lambda is dimensionless.
-#ifndef OCPLAB_PROBLEMS_FORMATION_IMPULSE_PROBLEM_H_
-#define OCPLAB_PROBLEMS_FORMATION_IMPULSE_PROBLEM_H_
+#pragma once
 
 #include "ocplab/problems/astro/cartesian_state.h"
 #include "ocplab/problems/astro/constants.h"
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 /// The data of one impulse: both inertial states just before it and the weights.
 struct ImpulseProblem {
@@ -99,6 +98,4 @@ ImpulsedStates ApplyImpulses(const ImpulseProblem& problem, const ImpulseSolutio
 /// dm = m (1 - exp(-|dv| / (Isp g0))) (Tsiolkovsky).
 double PropellantForImpulse(double mass_kg, double dv_km_s, double isp_s);
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_IMPULSE_PROBLEM_H_
+}  // namespace ocplab::problems::formation

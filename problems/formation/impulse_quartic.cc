@@ -7,7 +7,7 @@
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/vector3.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 struct QuarticData {
@@ -77,4 +77,4 @@ std::vector<double> QuarticRootsIn(const Quartic& quartic, double lower, double 
   return roots;
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

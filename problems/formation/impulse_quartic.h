@@ -20,15 +20,14 @@
 // coefficients agree). Both are provided so that the tests can show that the derived quartic
 // has the root of g and the printed one does not. The quartic's other roots lie outside
 // (-2 beta, 2 alpha) (g has one root there); only finite weights are allowed.
-#ifndef OCPLAB_PROBLEMS_FORMATION_IMPULSE_QUARTIC_H_
-#define OCPLAB_PROBLEMS_FORMATION_IMPULSE_QUARTIC_H_
+#pragma once
 
 #include <array>
 #include <vector>
 
 #include "ocplab/problems/formation/impulse_problem.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 /// Coefficients {A, B, C, D, E} of A l^4 + B l^3 + C l^2 + D l + E [km^2/s^2].
 using Quartic = std::array<double, 5>;
@@ -46,6 +45,4 @@ double EvaluateQuartic(const Quartic& quartic, double lambda);
 /// with |imaginary part| <= 1e-6 |value|, each polished by Newton steps on the polynomial.
 std::vector<double> QuarticRootsIn(const Quartic& quartic, double lower, double upper);
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_IMPULSE_QUARTIC_H_
+}  // namespace ocplab::problems::formation

@@ -10,7 +10,7 @@
 #include "ocplab/problems/astro/two_body_propagation.h"
 #include "ocplab/problems/formation/energy_matching.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 double NormalisedEnergy(const astro::CartesianState<double>& chief,
@@ -180,4 +180,4 @@ ScenarioOneTrajectory SimulateScenarioOne(const ScenarioOneSetup& setup,
   return trajectory;
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -15,8 +15,7 @@
 // Both are offered (NominalRate); Table 2 hardly depends on it (the energy gap comes from the
 // position error). The normalised deputy energy of Fig. 3 is eps_d / (mu / a_c) with a_c
 // the chief's semi-major axis at the time (the chief thrusts too), -0.5 once matched.
-#ifndef OCPLAB_PROBLEMS_FORMATION_SCENARIO_ONE_H_
-#define OCPLAB_PROBLEMS_FORMATION_SCENARIO_ONE_H_
+#pragma once
 
 #include <vector>
 
@@ -24,7 +23,7 @@
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/formation/impulse_problem.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 /// The rate n of xdot0 = 0.0002 n a in eq. (21).
 enum class NominalRate {
@@ -104,6 +103,4 @@ ScenarioOneImpulse ScenarioOneImpulseFor(const ScenarioOneSetup& setup, double a
 ScenarioOneTrajectory SimulateScenarioOne(const ScenarioOneSetup& setup,
                                           const ScenarioOneImpulse& impulse);
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_SCENARIO_ONE_H_
+}  // namespace ocplab::problems::formation

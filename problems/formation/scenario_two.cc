@@ -8,7 +8,7 @@
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/two_body_propagation.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 astro::ClassicalElements Elements(double raan, double argp, double a, double i, double e,
@@ -154,4 +154,4 @@ ScenarioTwoResult SimulateScenarioTwo(const ScenarioTwoOptions& options) {
   return result;
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

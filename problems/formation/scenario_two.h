@@ -23,8 +23,7 @@
 // same impulse. With equal fuel the rule is the unweighted problem (eq. 11); the paper's
 // 0.6 / 0.4 is the rule with the chief holding 40 % of the fuel.
 // Fuel of an impulse: dm = m (1 - exp(-|dv| / (Isp g0))) with m the current wet mass.
-#ifndef OCPLAB_PROBLEMS_FORMATION_SCENARIO_TWO_H_
-#define OCPLAB_PROBLEMS_FORMATION_SCENARIO_TWO_H_
+#pragma once
 
 #include <functional>
 #include <vector>
@@ -34,7 +33,7 @@
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/formation/impulse_problem.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 
 enum class WeightRule {
   kFixed,          ///< alpha and beta as given
@@ -96,6 +95,4 @@ struct ScenarioTwoResult {
 /// more fuel than it has left.
 ScenarioTwoResult SimulateScenarioTwo(const ScenarioTwoOptions& options = {});
 
-}  // namespace ocplab::formation
-
-#endif  // OCPLAB_PROBLEMS_FORMATION_SCENARIO_TWO_H_
+}  // namespace ocplab::problems::formation

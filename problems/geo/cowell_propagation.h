@@ -33,8 +33,7 @@
 // tolerances 1e-10); impulses are added to the velocity at their epochs in the local
 // radial / along-track / normal frame. Earth shadow is not modelled here nor in the mean
 // model (eclipses of at most 72 min a day around the equinoxes).
-#ifndef OCPLAB_PROBLEMS_GEO_COWELL_PROPAGATION_H_
-#define OCPLAB_PROBLEMS_GEO_COWELL_PROPAGATION_H_
+#pragma once
 
 #include <vector>
 
@@ -91,5 +90,3 @@ astro::Vector3<double> InertialDeltaV(const astro::CartesianState<double>& state
                                       const Impulse& impulse);
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_COWELL_PROPAGATION_H_

@@ -15,8 +15,7 @@
 // which vanishes at the synchronous radius a_s = 42166.26 km. The same elements are
 // converted to and from an inertial Cartesian state through the classical elements
 // (orbital_elements.h), treating the mean elements as osculating.
-#ifndef OCPLAB_PROBLEMS_GEO_GEO_ELEMENTS_H_
-#define OCPLAB_PROBLEMS_GEO_GEO_ELEMENTS_H_
+#pragma once
 
 #include "ocplab/problems/astro/cartesian_state.h"
 
@@ -78,5 +77,3 @@ GeographicPosition GeographicFromInertial(const astro::Vector3<double>& position
                                           double julian_date);
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_GEO_ELEMENTS_H_

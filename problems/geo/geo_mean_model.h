@@ -38,8 +38,7 @@
 // dW/dt = (3/4) mu_b / (n r_b^3) (W.k)(W x k) of the spec, and keeping the body's actual
 // position keeps the half-yearly and half-monthly long-period terms and the 18.6-year
 // modulation by the regressing lunar node.
-#ifndef OCPLAB_PROBLEMS_GEO_GEO_MEAN_MODEL_H_
-#define OCPLAB_PROBLEMS_GEO_GEO_MEAN_MODEL_H_
+#pragma once
 
 #include <string>
 
@@ -116,5 +115,3 @@ GeoElements PropagateMean(const GeoElements& initial, double jd0, double days,
                           const GeoForceModel& model, double step_days = 0.25);
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_GEO_MEAN_MODEL_H_

@@ -11,8 +11,7 @@
 // These are Gauss' variational equations linearised in e and i, so they hold to first
 // order in dV and to relative O(e, i) in the coefficients. Lambda is taken as the mean
 // right ascension L + theta_G at the burn (it differs from the true one by 2 e < 0.03 deg).
-#ifndef OCPLAB_PROBLEMS_GEO_IMPULSE_H_
-#define OCPLAB_PROBLEMS_GEO_IMPULSE_H_
+#pragma once
 
 #include "ocplab/problems/geo/geo_elements.h"
 
@@ -30,5 +29,3 @@ GeoElements ApplyImpulse(const GeoElements& elements, double right_ascension_rad
                          const Impulse& impulse);
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_IMPULSE_H_

@@ -15,8 +15,7 @@
 // (ns_targeting_multiphase.h), through which `reproduce geo-station-keeping` solves MFT; this
 // NLP stays as the planner's statement of a targeting problem (geo::MftSolver), the "mft"
 // strategy's direct solve and the oracle the multi-phase statement is tested against (1e-8).
-#ifndef OCPLAB_PROBLEMS_GEO_MFT_TARGET_NLP_H_
-#define OCPLAB_PROBLEMS_GEO_MFT_TARGET_NLP_H_
+#pragma once
 
 #include <Eigen/Core>
 #include <vector>
@@ -69,5 +68,3 @@ class MftTargetNlp final : public Nlp {
 };
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_MFT_TARGET_NLP_H_

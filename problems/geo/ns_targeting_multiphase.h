@@ -36,8 +36,7 @@
 // ascension lines up with the track-back chord change, and a solve may still end at an edge of
 // the window (measured: none of the 27 cycles of 2008-2009 at 128.2 E with the trapezoidal
 // method on 8, 4 and 112 intervals; one with Hermite-Simpson on 16, 8 and 224).
-#ifndef OCPLAB_PROBLEMS_GEO_NS_TARGETING_MULTIPHASE_H_
-#define OCPLAB_PROBLEMS_GEO_NS_TARGETING_MULTIPHASE_H_
+#pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -201,5 +200,3 @@ class NsBurnWindow {
 };
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_NS_TARGETING_MULTIPHASE_H_

@@ -33,8 +33,7 @@
 //              the caller's ns_burn_solver and executed as returned (no re-planning).
 // The burn is dV_w = n a (i_t - i0).(cos Lambda, sin Lambda) at the first pass after the
 // planning epoch of Lambda = arg(i_t - i0) or Lambda + pi (eq. 3), re-planned at that pass.
-#ifndef OCPLAB_PROBLEMS_GEO_STATION_KEEPING_PLANNER_H_
-#define OCPLAB_PROBLEMS_GEO_STATION_KEEPING_PLANNER_H_
+#pragma once
 
 #include <Eigen/Core>
 #include <functional>
@@ -146,5 +145,3 @@ std::vector<GeoElements> ReplayMean(const GeoElements& x0, double jd0, double t0
                                     const GeoForceModel& model, double step_days);
 
 }  // namespace ocplab::problems::geo
-
-#endif  // OCPLAB_PROBLEMS_GEO_STATION_KEEPING_PLANNER_H_

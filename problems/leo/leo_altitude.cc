@@ -10,7 +10,7 @@
 #include "ocplab/core/model_checks.h"
 #include "ocplab/problems/leo/leo_altitude_averaged.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::leo {
 namespace {
 
 using Sample = std::array<double, 4>;  // t, a, m, theta
@@ -111,4 +111,4 @@ static_assert(CheckModel<LeoAltitudeAveraged>());
 static_assert(HasTerminalCost<LeoAltitudeAveraged> &&
               HasBoundaryConstraints<LeoAltitudeAveraged> && HasDerived<LeoAltitudeAveraged>);
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::leo

@@ -62,7 +62,7 @@
 #include "ocplab/problems/astro/constants.h"
 #include "ocplab/problems/astro/kennewell_atmosphere.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::leo {
 
 /// The paper's climb/coast cycle or the T = Drag baseline.
 enum class LeoStrategy { kCycle, kThrustEqualsDrag };
@@ -355,4 +355,4 @@ class LeoAltitude {
   double thrust_max_ = 0, drag_ref_ = 0;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::leo

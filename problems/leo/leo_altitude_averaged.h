@@ -30,7 +30,7 @@
 #include "ocplab/core/trajectory.h"
 #include "ocplab/problems/leo/leo_altitude.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::leo {
 
 class LeoAltitudeAveraged {
  public:
@@ -113,4 +113,4 @@ class LeoAltitudeAveraged {
   LeoAltitude full_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::leo

@@ -13,7 +13,7 @@
 
 #include "ocplab/core/model.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 class Brachistochrone {
  public:
@@ -87,4 +87,4 @@ inline PhaseSetup Brachistochrone::Setup() const {
   return setup;
 }
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

@@ -11,7 +11,7 @@
 
 #include "ocplab/core/model.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 class BrysonDenham {
  public:
@@ -62,4 +62,4 @@ class BrysonDenham {
   double l_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

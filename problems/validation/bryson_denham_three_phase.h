@@ -29,7 +29,7 @@
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 /// One arc of the three-phase problem: the double integrator with the data given.
 class BrysonDenhamArc {
@@ -119,4 +119,4 @@ class BrysonDenhamThreePhase {
   double l_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

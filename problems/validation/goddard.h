@@ -15,7 +15,7 @@
 #include "ocplab/core/model.h"
 #include "ocplab/core/trajectory.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 class Goddard {
  public:
@@ -89,4 +89,4 @@ class Goddard {
   double thrust_ratio_, final_mass_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

@@ -4,7 +4,7 @@
 
 #include "ocplab/core/angles.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 namespace {
 
 using D = LaunchData;
@@ -118,4 +118,4 @@ MultiPhaseProblem LaunchAscent::Setup() const {
   return problem;
 }
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

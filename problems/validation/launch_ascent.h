@@ -34,7 +34,7 @@
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 /// Constants of the launch problem (SI units).
 struct LaunchData {
@@ -167,4 +167,4 @@ class LaunchAscent {
   MultiPhaseProblem Setup() const;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

@@ -11,7 +11,7 @@
 
 #include "ocplab/core/model.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 class LqScalar {
  public:
@@ -65,4 +65,4 @@ class LqScalar {
   double x0_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

@@ -25,7 +25,7 @@
 #include "ocplab/core/model.h"
 #include "ocplab/core/trajectory.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 class OrbitRaising {
  public:
@@ -104,4 +104,4 @@ class OrbitRaising {
   double thrust_, mdot_, tf_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

@@ -29,7 +29,7 @@
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 /// A planar coast, r'' = -r / |r|^3, with the data given, lasting tf - t0 >= 0; with
 /// kOnCircle its initial state is also on the prograde circle of radius R and it lasts 1:
@@ -183,4 +183,4 @@ class TwoImpulseTransfer {
   double r2_;
 };
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

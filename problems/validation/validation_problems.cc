@@ -9,7 +9,7 @@
 #include "ocplab/problems/validation/orbit_raising.h"
 #include "ocplab/problems/validation/two_impulse_transfer.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 ProblemRegistry ValidationProblems() {
   ProblemRegistry registry;
@@ -32,4 +32,4 @@ ProblemRegistry ValidationProblems() {
   return registry;
 }
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

@@ -4,9 +4,9 @@
 
 #include "ocplab/core/problem_registry.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::validation {
 
 /// The validation problems in display order.
 ProblemRegistry ValidationProblems();
 
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::validation

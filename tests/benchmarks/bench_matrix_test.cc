@@ -49,7 +49,7 @@ TEST_CASE("bench: a 2 x 2 x 2 matrix writes results.csv, results.json and report
   request.repeats = 2;
   request.out_directory = directory.string();
   std::ostringstream out, err;
-  REQUIRE(RunBench(problems::ValidationProblems(), request, out, err) == 0);
+  REQUIRE(RunBench(problems::validation::ValidationProblems(), request, out, err) == 0);
 
   // 8 cells x 2 timed runs; one progress line per run.
   CHECK(CountLines(err.str()) == 16);
@@ -118,7 +118,7 @@ TEST_CASE("bench: a refused pair is listed with its reason and the matrix goes o
   request.nodes = {4};
   request.repeats = 1;
   std::ostringstream out, err;
-  CHECK(RunBench(problems::ValidationProblems(), request, out, err) == 0);
+  CHECK(RunBench(problems::validation::ValidationProblems(), request, out, err) == 0);
   CHECK(err.str().find("nlopt-mma | 4: refused (nlopt-mma cannot solve this problem: the NLP "
                        "has 4 equality constraints and this solver accepts none)") !=
         std::string::npos);
@@ -165,23 +165,23 @@ TEST_CASE("bench: bad input is InvalidInput before anything runs") {
     change(request);
     return request;
   };
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.problems = {"nope"}; }).Validate(problems::ValidationProblems()), InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.problems.clear(); }).Validate(problems::ValidationProblems()), InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.transcriptions = {"euler"}; }).Validate(problems::ValidationProblems()),
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.problems = {"nope"}; }).Validate(problems::validation::ValidationProblems()), InvalidInput);
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.problems.clear(); }).Validate(problems::validation::ValidationProblems()), InvalidInput);
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.transcriptions = {"euler"}; }).Validate(problems::validation::ValidationProblems()),
                   InvalidInput);
   CHECK_THROWS_AS(
       with([](BenchRequest& r) { r.transcriptions = {"multiple-shooting:stepper=rk5"}; })
-          .Validate(problems::ValidationProblems()),
+          .Validate(problems::validation::ValidationProblems()),
       InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.solvers = {"ipopt", "snopt"}; }).Validate(problems::ValidationProblems()),
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.solvers = {"ipopt", "snopt"}; }).Validate(problems::validation::ValidationProblems()),
                   InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.nodes = {10, 0}; }).Validate(problems::ValidationProblems()), InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.repeats = 0; }).Validate(problems::ValidationProblems()), InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.assignments = {"nope=1"}; }).Validate(problems::ValidationProblems()),
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.nodes = {10, 0}; }).Validate(problems::validation::ValidationProblems()), InvalidInput);
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.repeats = 0; }).Validate(problems::validation::ValidationProblems()), InvalidInput);
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.assignments = {"nope=1"}; }).Validate(problems::validation::ValidationProblems()),
                   InvalidInput);
-  CHECK_THROWS_AS(with([](BenchRequest& r) { r.warm_start = "ipopt"; }).Validate(problems::ValidationProblems()),
+  CHECK_THROWS_AS(with([](BenchRequest& r) { r.warm_start = "ipopt"; }).Validate(problems::validation::ValidationProblems()),
                   InvalidInput);
-  CHECK_NOTHROW(with([](BenchRequest&) {}).Validate(problems::ValidationProblems()));
+  CHECK_NOTHROW(with([](BenchRequest&) {}).Validate(problems::validation::ValidationProblems()));
 }
 
 }  // namespace

@@ -1,17 +1,11 @@
 // Must not compile: both RunningCost and RunningResiduals, which could disagree; the cost is
 // derived from the residuals.
 #include "ocplab/core/autodiff_problem.h"
+#include "tests/compile_failures/integrator.h"
 
 namespace {
 
-struct CostAndResiduals {
-  static constexpr ocplab::Dimensions kDimensions{.states = 1, .controls = 1};
-  ocplab::PhaseSetup Setup() const { return {}; }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
+struct CostAndResiduals : ocplab::test::Integrator {
   template <typename T>
   T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
     return 0.5 * u[0] * u[0];

@@ -1,17 +1,8 @@
 // Must not compile: an integrand whose Integrands is not const, wrapped by WithIntegrals.
 #include "ocplab/core/integral_constraints.h"
+#include "tests/compile_failures/integrator.h"
 
 namespace {
-
-struct Integrator {
-  static constexpr ocplab::Dimensions kDimensions{.states = 1, .controls = 1};
-  ocplab::PhaseSetup Setup() const { return {}; }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
-};
 
 struct NonConstIntegrands {
   static constexpr int kIntegrals = 1;
@@ -24,4 +15,4 @@ struct NonConstIntegrands {
 
 }  // namespace
 
-template class ocplab::WithIntegrals<Integrator, NonConstIntegrands>;
+template class ocplab::WithIntegrals<ocplab::test::Integrator, NonConstIntegrands>;

@@ -3,18 +3,12 @@
 #include <vector>
 
 #include "ocplab/core/problem_registry.h"
+#include "tests/compile_failures/integrator.h"
 
 namespace {
 
-struct NonStaticParameters {
-  static constexpr ocplab::Dimensions kDimensions{.states = 1, .controls = 1};
+struct NonStaticParameters : ocplab::test::Integrator {
   std::vector<ocplab::ParameterSpec> Parameters() const { return {}; }
-  ocplab::PhaseSetup Setup() const { return {}; }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
 };
 
 }  // namespace

@@ -3,17 +3,12 @@
 #include <vector>
 
 #include "ocplab/core/autodiff_problem.h"
+#include "tests/compile_failures/integrator.h"
 
 namespace {
 
-struct WrongBoundary {
+struct WrongBoundary : ocplab::test::Integrator {
   static constexpr ocplab::Dimensions kDimensions{.states = 1, .controls = 1, .boundary = 1};
-  ocplab::PhaseSetup Setup() const { return {}; }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
   template <typename T>
   void BoundaryConstraints(const T&, const std::vector<T>& x0, const T&, const std::vector<T>&,
                            const std::vector<T>&, std::vector<T>& b) const {

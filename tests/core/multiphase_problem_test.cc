@@ -222,18 +222,18 @@ TEST_CASE("multiphase_problem: continuity with jumps is t_b = t_a, x_b = x_a + E
 TEST_CASE("multiphase_problem: linkage and event derivatives against finite differences") {
   // The launch's stage separation, formation keeping's impulse and energy matching, GEO's
   // right-ascension burn: automatic differentiation through core/linkage.h.
-  const auto separation = MakeLinkageFunction(problems::StageSeparation(13680.0));
+  const auto separation = MakeLinkageFunction(problems::validation::StageSeparation(13680.0));
   std::vector<double> w(separation->inputs());
   for (size_t a = 0; a < w.size(); ++a) w[a] = 1.0 + 0.37 * a;
   // c holds the dry mass (1.4e4): rounding of the differences is about eps 1.4e4 / h = 2e-7.
   CheckDerivatives(*separation, w, 1e-6);
 
-  const auto impulse = MakeLinkageFunction(formation::ImpulseLinkage{});
+  const auto impulse = MakeLinkageFunction(problems::formation::ImpulseLinkage{});
   std::vector<double> v(impulse->inputs());
   for (size_t a = 0; a < v.size(); ++a) v[a] = std::sin(1.0 + a);
   CheckDerivatives(*impulse, v, 1e-8);
 
-  const auto energy = MakeEventFunction(formation::EnergyMatchingEvent{});
+  const auto energy = MakeEventFunction(problems::formation::EnergyMatchingEvent{});
   // Chief at 8000 km, deputy 8 km away: w = [t, r_c, v_c, rho, rho'].
   const std::vector<double> state = {0.0,  6000.0, 4000.0, 3000.0, -4.0, 5.0, 2.0,
                                      3.0,  -2.0,   5.0,    1e-3,   2e-3, -4e-3};
@@ -258,7 +258,7 @@ TEST_CASE("multiphase_problem: the jump costs' closed forms against finite diffe
 }
 
 TEST_CASE("multiphase_problem: the registry builds multi-phase entries and tells them apart") {
-  const ProblemRegistry registry = problems::ValidationProblems();
+  const ProblemRegistry registry = problems::validation::ValidationProblems();
   const ProblemEntry& three = registry.Find("bryson-denham-3-phase");
   REQUIRE(three.multiphase());
   const auto problem = three.Make({"l=0.1"});

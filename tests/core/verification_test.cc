@@ -211,8 +211,8 @@ TEST_CASE("Verify: a state's error scale floors its normaliser") {
   // gamma' = 0, problems/leo/leo_altitude.h).  The reported flight-path angle is off by
   // 1e-7 t / tf rad; its error scale is 1 rad (the velocity's direction), so E_gamma =
   // 1e-7 at tf, where the NLP scale 1e-5 would have made it 1e-2.
-  ParameterValues values(problems::LeoAltitude::Parameters());
-  const problems::LeoAltitude model(values);
+  ParameterValues values(problems::leo::LeoAltitude::Parameters());
+  const problems::leo::LeoAltitude model(values);
   const auto problem = test::MakeRegisteredProblem("leo-altitude");
   REQUIRE(problem->setup().scales.state_errors.at(2) == 1.0);
   const double r = model.reference_radius(), v = model.reference_speed(), n = model.MeanMotion();

@@ -89,11 +89,11 @@ TEST_CASE("README: the LEO cycle of 1.03 days by LGR and the T = Drag fuel") {
 }
 
 TEST_CASE("README: the formation paper's ydot0 under both readings of n") {
-  CheckPrinted(1e3 * formation::SetUpScenarioOne().along_track_rate_km_s,
+  CheckPrinted(1e3 * problems::formation::SetUpScenarioOne().along_track_rate_km_s,
                Quoted("ydot0: (-[0-9.]+) m/s with n = sqrt\\(mu/a\\^3\\)"));
-  formation::ScenarioOneOptions chief;
-  chief.rate = formation::NominalRate::kChiefAngularRate;
-  CheckPrinted(1e3 * formation::SetUpScenarioOne(chief).along_track_rate_km_s,
+  problems::formation::ScenarioOneOptions chief;
+  chief.rate = problems::formation::NominalRate::kChiefAngularRate;
+  CheckPrinted(1e3 * problems::formation::SetUpScenarioOne(chief).along_track_rate_km_s,
                Quoted("follows \\((-[0-9.]+)\\) with the chief's angular rate"));
 }
 

@@ -27,7 +27,7 @@ SweepRequest LqRequest() {
 
 std::string ErrorOf(const SweepRequest& request) {
   try {
-    request.Validate(problems::ValidationProblems());
+    request.Validate(problems::validation::ValidationProblems());
   } catch (const InvalidInput& e) {
     return e.what();
   }
@@ -49,7 +49,7 @@ TEST_CASE("each case is solved with the request's options and is the solve's row
   SweepRequest request = LqRequest();
   request.grid = {{"x0", {"1", "-2"}}};
   std::ostringstream progress;
-  const std::vector<SweepRow> rows = Sweep(request, problems::ValidationProblems(), &progress);
+  const std::vector<SweepRow> rows = Sweep(request, problems::validation::ValidationProblems(), &progress);
   REQUIRE(rows.size() == 2);
   CHECK(rows[0]["case"] == nlohmann::json{{"x0", "1"}});
   CHECK(rows[1]["case"] == nlohmann::json{{"x0", "-2"}});
@@ -67,7 +67,7 @@ TEST_CASE("each case is solved with the request's options and is the solve's row
   }
   // The same solve as Solve() on the same problem: the same double.
   const SolveResult single =
-      Solve(problems::ValidationProblems().Find("lq-scalar").MakePhase({"x0=-2"}), request.options);
+      Solve(problems::validation::ValidationProblems().Find("lq-scalar").MakePhase({"x0=-2"}), request.options);
   CHECK(rows[1]["objective"].get<double>() == single.objective());
 }
 
@@ -76,7 +76,7 @@ TEST_CASE("the request's assignments apply to every case, the case's after them"
   request.problem = "bryson-denham";
   request.assignments = {"l=0.5"};
   request.cases = {{"l=0.1"}};
-  const std::vector<SweepRow> rows = Sweep(request, problems::ValidationProblems());
+  const std::vector<SweepRow> rows = Sweep(request, problems::validation::ValidationProblems());
   REQUIRE(rows.size() == 1);
   CHECK(rows[0]["parameters"]["l"] == 0.1);
 }
@@ -105,7 +105,7 @@ TEST_CASE("bad sweeps are refused with a one-line error before any solve") {
   CHECK(ErrorOf(request).rfind("problem: invalid value 'nope'", 0) == 0);
   request.problem = "lq-scalar";
   request.options.intervals = -1;
-  CHECK_THROWS_AS(Sweep(request, problems::ValidationProblems()), InvalidInput);
+  CHECK_THROWS_AS(Sweep(request, problems::validation::ValidationProblems()), InvalidInput);
 }
 
 }  // namespace

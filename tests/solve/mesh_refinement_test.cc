@@ -27,7 +27,7 @@ ocplab::SolveOptions Options(const std::string& transcription, int intervals, in
 }
 
 ocplab::SolveResult Solve(const std::string& problem, const ocplab::SolveOptions& options) {
-  return ocplab::Solve(ocplab::problems::ValidationProblems().Find(problem).MakePhase(), options);
+  return ocplab::Solve(ocplab::problems::validation::ValidationProblems().Find(problem).MakePhase(), options);
 }
 
 int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {

@@ -29,7 +29,7 @@ namespace {
 
 std::shared_ptr<const MultiPhaseProblem> Validation(const std::string& name,
                                                     const std::vector<std::string>& set = {}) {
-  return problems::ValidationProblems().Find(name).Make(set);
+  return problems::validation::ValidationProblems().Find(name).Make(set);
 }
 
 /// `method` on `intervals` intervals (of `points` points each for a pseudospectral method).
@@ -121,7 +121,7 @@ TEST_CASE("solve: Bryson-Denham in three phases, objective and junctions") {
 TEST_CASE("solve: one phase and three phases give the same Bryson-Denham optimum") {
   // Single phase, Hermite-Simpson 100: J - 4 = -1.19e-6 (its junctions fall between nodes);
   // three phases put nodes on the junctions and are exact, so they agree to that error.
-  const SolveResult single = Solve(problems::ValidationProblems().Find("bryson-denham").MakePhase());
+  const SolveResult single = Solve(problems::validation::ValidationProblems().Find("bryson-denham").MakePhase());
   const SolveResult three =
       Solve(Validation("bryson-denham-3-phase"), Options("hermite-simpson", 10));
   REQUIRE(solvers::IsSuccess(single.status()));
@@ -135,16 +135,16 @@ TEST_CASE("solve: a model and its one-phase problem give the same result") {
   // by hand: one pipeline, the same JSON but for the clock, with refinement too.
   MultiPhaseProblem one;
   one.AddPhase("bryson-denham",
-               problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters())));
-  one.SetIdentity("bryson-denham", ParameterValues(problems::BrysonDenham::Parameters()));
-  one.reference = problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters()))
+               problems::validation::BrysonDenham(ParameterValues(problems::validation::BrysonDenham::Parameters())));
+  one.SetIdentity("bryson-denham", ParameterValues(problems::validation::BrysonDenham::Parameters()));
+  one.reference = problems::validation::BrysonDenham(ParameterValues(problems::validation::BrysonDenham::Parameters()))
                       .Setup()
                       .reference;
   const auto by_hand = std::make_shared<MultiPhaseProblem>(std::move(one));
   SolveOptions options = Options("lgr", 4, 5);
   options.refinement = MeshRefinementOptions{.tolerance = 1e-7};
   const SolveResult single =
-      Solve(problems::ValidationProblems().Find("bryson-denham").MakePhase(), options);
+      Solve(problems::validation::ValidationProblems().Find("bryson-denham").MakePhase(), options);
   const SolveResult multi = Solve(by_hand, options);
   REQUIRE(single.verdict().verified);
   CHECK(WithoutTimes(ToJson(single)) == WithoutTimes(ToJson(multi)));
@@ -236,7 +236,7 @@ TEST_CASE("solve: a refinement step that fails does not replace the solve before
   // the first mesh's solve, as in Solve (tests/solve/mesh_refinement_test.cc), and the note
   // says why.
   MultiPhaseProblem one;
-  one.AddPhase("goddard", problems::Goddard(ParameterValues(problems::Goddard::Parameters())));
+  one.AddPhase("goddard", problems::validation::Goddard(ParameterValues(problems::validation::Goddard::Parameters())));
   SolveOptions options = Options("hermite-simpson", 20);
   options.refinement = MeshRefinementOptions{.tolerance = 1e-7};
   options.solver_options.max_iterations = 35;

@@ -21,7 +21,7 @@ ocplab::SolveOptions OptionsFor(int nodes, const std::string& solver) {
 }
 
 ocplab::SolveResult SolveWith(const std::string& problem, int nodes, const std::string& solver) {
-  return ocplab::Solve(ocplab::problems::ValidationProblems().Find(problem).MakePhase(),
+  return ocplab::Solve(ocplab::problems::validation::ValidationProblems().Find(problem).MakePhase(),
                        OptionsFor(nodes, solver));
 }
 
@@ -54,7 +54,7 @@ TEST_CASE("solver_agreement: a Ceres warm start leads SLSQP to the same optimum"
   ocplab::SolveOptions options = OptionsFor(10, "nlopt-slsqp");
   options.feasibility_warm_start = true;
   const auto warm =
-      ocplab::Solve(ocplab::problems::ValidationProblems().Find("bryson-denham").MakePhase(), options);
+      ocplab::Solve(ocplab::problems::validation::ValidationProblems().Find("bryson-denham").MakePhase(), options);
   const auto ipopt = SolveWith("bryson-denham", 10, "ipopt");
   REQUIRE(warm.warm_start_result().has_value());
   CHECK(ocplab::solvers::IsSuccess(warm.warm_start_result()->status));

@@ -22,7 +22,7 @@ TEST_CASE("mumps_mutex: SCOTCH orders a large KKT matrix the same way every time
   // this same matrix took 513,001 to 515,814 entries from call to call; reset but with
   // SCOTCH_PTHREAD_NUMBER=2 in the environment it still varied (514,151 and 514,270).  With
   // both of LockMumps' settings it is 513,001 every time.
-  const auto launch = problems::ValidationProblems().Find("launch-ascent").Make({});
+  const auto launch = problems::validation::ValidationProblems().Find("launch-ascent").Make({});
   const transcriptions::PhaseTranscription phase{
       transcriptions::MakeTranscription("hermite-simpson"),
       transcriptions::MakeTranscription("hermite-simpson")->UniformMesh(100)};

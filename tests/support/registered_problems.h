@@ -14,7 +14,7 @@ namespace ocplab::test {
 
 /// The validation and paper problems.
 inline ProblemRegistry AllProblems() {
-  ProblemRegistry registry = problems::ValidationProblems();
+  ProblemRegistry registry = problems::validation::ValidationProblems();
   registry.Add(papers::PaperProblems());
   return registry;
 }

@@ -25,7 +25,7 @@ double ExactCostate(double t) { return std::tanh(1.0 - t) * std::cosh(1.0 - t) /
 /// Largest |lambda_j - lambda(t_j)| over the nodes with an estimate, and how many have none.
 std::pair<double, int> CostateError(const std::string& method, int nodes, int segments,
                                     bool interior_only = false) {
-  const auto problem = problems::ValidationProblems().Find("lq-scalar").MakePhase();
+  const auto problem = problems::validation::ValidationProblems().Find("lq-scalar").MakePhase();
   const Transcription& transcription = FindTranscription(method);
   const auto nlp = transcription.Transcribe(*problem, MeshOf(transcription, nodes, segments));
   solvers::SolverOptions options;
@@ -75,7 +75,7 @@ TEST_CASE("costate_estimate: local methods converge to the costate") {
 // [0, 3l] the Hamiltonian u^2/2 + lambda_x v + lambda_v u gives lambda_v = -u =
 // (2/(3l))(1 - t/(3l)) = 6 (1 - 3t) and lambda_x = 2/(9 l^2) = 18.
 TEST_CASE("costate_estimate: Bryson-Denham costates on the unconstrained arc") {
-  const auto problem = problems::ValidationProblems().Find("bryson-denham").MakePhase();
+  const auto problem = problems::validation::ValidationProblems().Find("bryson-denham").MakePhase();
   // Measured: Hermite-Simpson 100 intervals 1.0e-3 / 1.9e-4; LGR 10 x 10 2.2e-3 / 3.6e-4.
   for (const auto& [method, nodes, segments, tol_x, tol_v] :
        {std::tuple{"hermite-simpson", 100, 1, 3e-3, 6e-4}, std::tuple{"lgr", 10, 10, 6e-3, 1e-3}}) {
@@ -99,7 +99,7 @@ TEST_CASE("costate_estimate: Bryson-Denham costates on the unconstrained arc") {
 }
 
 TEST_CASE("costate_estimate: no multipliers, no costates") {
-  const auto problem = problems::ValidationProblems().Find("lq-scalar").MakePhase();
+  const auto problem = problems::validation::ValidationProblems().Find("lq-scalar").MakePhase();
   const Transcription& transcription = FindTranscription("trapezoidal");
   const auto nlp = transcription.Transcribe(*problem, transcription.UniformMesh(10));
   CHECK(nlp->Recover(AsSpan(nlp->initial_point())).nodes.costates.rows() == 0);

@@ -81,7 +81,7 @@ Errors CheckDerivatives(const MultiPhaseProgram& nlp, unsigned seed) {
 }
 
 std::shared_ptr<const MultiPhaseProblem> Validation(const std::string& name) {
-  return problems::ValidationProblems().Find(name).Make();
+  return problems::validation::ValidationProblems().Find(name).Make();
 }
 
 }  // namespace
@@ -180,8 +180,8 @@ TEST_CASE("multiphase_program: a linkage of two fixed times is checked once, wit
 
   // Phases whose fixed times disagree: refused at construction.
   MultiPhaseProblem gap;
-  gap.AddPhase("first", problems::BrysonDenham(ParameterValues(problems::BrysonDenham::Parameters())));
-  class Later : public problems::BrysonDenham {
+  gap.AddPhase("first", problems::validation::BrysonDenham(ParameterValues(problems::validation::BrysonDenham::Parameters())));
+  class Later : public problems::validation::BrysonDenham {
    public:
     Later() : BrysonDenham(ParameterValues(BrysonDenham::Parameters())) {}
     PhaseSetup Setup() const {

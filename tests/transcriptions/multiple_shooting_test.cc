@@ -52,7 +52,7 @@ struct Decay {
 constexpr double kT0 = 0.5, kTf = 2.5, kStateScale = 2.0, kControlScale = 3.0;
 
 std::unique_ptr<Problem> Make(const std::string& name) {
-  return problems::ValidationProblems().Find(name).MakePhase();
+  return problems::validation::ValidationProblems().Find(name).MakePhase();
 }
 
 /// The closed-form node states of Decay for per-interval controls, and the exact cost.

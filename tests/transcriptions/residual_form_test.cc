@@ -13,7 +13,7 @@ namespace ocplab::transcriptions {
 namespace {
 
 std::unique_ptr<Problem> Make(const std::string& name) {
-  return problems::ValidationProblems().Find(name).MakePhase();
+  return problems::validation::ValidationProblems().Find(name).MakePhase();
 }
 
 TEST_CASE("residual_form: 1/2 |r|^2 equals f, and dr/dx matches central differences") {

@@ -12,7 +12,7 @@ namespace ocplab::transcriptions {
 namespace {
 
 TEST_CASE("VariableLayout: columns, scales, bounds and the boundary point") {
-  const auto problem = problems::ValidationProblems().Find("brachistochrone").MakePhase();
+  const auto problem = problems::validation::ValidationProblems().Find("brachistochrone").MakePhase();
   const PhaseSetup& setup = problem->setup();
   const int nx = problem->dimensions().states, nu = problem->dimensions().controls;
   REQUIRE(setup.time.tf_free());

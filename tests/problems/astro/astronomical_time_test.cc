@@ -6,7 +6,7 @@
 #include "ocplab/core/angles.h"
 #include "ocplab/core/error.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 TEST_CASE("Julian date of published epochs") {
@@ -41,4 +41,4 @@ TEST_CASE("Calendar fields outside their ranges are rejected") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

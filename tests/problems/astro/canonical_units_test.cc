@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 TEST_CASE("canonical_units: Earth units match hand-computed values", "[astro]") {
@@ -42,4 +42,4 @@ TEST_CASE("canonical_units: invalid units throw", "[astro]") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 TEST_CASE("drag: magnitude in km/s^2 from SI inputs", "[astro]") {
@@ -66,4 +66,4 @@ TEST_CASE("drag: nested Jets with a plain-double mass", "[astro]") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

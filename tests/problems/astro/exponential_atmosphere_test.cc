@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 TEST_CASE("exponential_atmosphere: bands are chosen by altitude", "[astro]") {
@@ -78,4 +78,4 @@ TEST_CASE("exponential_atmosphere: negative altitude throws", "[astro]") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 // Point-mass plus J2 potential (positive convention, a = grad U):
@@ -73,4 +73,4 @@ TEST_CASE("gravity: nested Jets give second derivatives", "[astro]") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 TEST_CASE("kennewell_atmosphere: calibrated levels reproduce Park et al. Table 5", "[astro]") {
@@ -103,4 +103,4 @@ TEST_CASE("kennewell_atmosphere: Jet derivatives match finite differences", "[as
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

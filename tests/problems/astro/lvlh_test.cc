@@ -10,7 +10,7 @@
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/astro/two_body_propagation.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 // Mok et al. (2010), Table 3: chief and deputy of scenario 2.
@@ -143,4 +143,4 @@ TEST_CASE("lvlh: nested Jets through the energy-matching expression", "[astro]")
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

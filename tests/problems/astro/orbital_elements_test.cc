@@ -10,7 +10,7 @@
 
 #include "ocplab/core/angles.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 // |a - b| modulo 2 pi.
@@ -176,4 +176,4 @@ TEST_CASE("orbital_elements: invalid inputs throw", "[astro]") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -7,7 +7,7 @@
 #include "ocplab/core/angles.h"
 #include "ocplab/problems/astro/astronomical_time.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 double AngleDifference(double a, double b) {
@@ -69,4 +69,4 @@ TEST_CASE("Lunar node regresses once in 18.6 years") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -12,7 +12,7 @@
 #include "ocplab/problems/astro/kennewell_atmosphere.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 
-namespace ocplab::astro {
+namespace ocplab::problems::astro {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -147,4 +147,4 @@ TEST_CASE("two_body_propagation: invalid options throw", "[astro]") {
 }
 
 }  // namespace
-}  // namespace ocplab::astro
+}  // namespace ocplab::problems::astro

@@ -10,7 +10,7 @@
 #include "ocplab/papers/thruster_attitude_reproduction.h"
 #include "ocplab/problems/attitude/allocation_nlp.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 namespace {
 
 Eigen::VectorXd FirstColumn(int n) {
@@ -173,4 +173,4 @@ TEST_CASE("allocation NLP with an unreachable torque returns the least torque er
 }
 
 }  // namespace
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

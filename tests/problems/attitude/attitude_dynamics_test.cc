@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
@@ -140,4 +140,4 @@ TEST_CASE("Euler angles, B^-1 and B^-T are consistent") {
 }
 
 }  // namespace
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -9,7 +9,7 @@
 #include "tests/support/derivative_checks.h"
 #include "tests/support/registered_problems.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 namespace {
 
 TEST_CASE("recovery problem: AD derivatives of the point functions match finite differences") {
@@ -52,4 +52,4 @@ TEST_CASE("recovery problem: torque of the controls is D delta of Table 1") {
 }
 
 }  // namespace
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

@@ -5,7 +5,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::attitude {
+namespace ocplab::problems::attitude {
 namespace {
 
 Eigen::VectorXd FirstColumn() {
@@ -126,4 +126,4 @@ TEST_CASE("closed-loop options are validated") {
 }
 
 }  // namespace
-}  // namespace ocplab::attitude
+}  // namespace ocplab::problems::attitude

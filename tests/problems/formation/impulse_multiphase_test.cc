@@ -10,7 +10,7 @@
 #include "ocplab/core/error.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 // Chief at 8000 km, deputy offset by about 8 km: [r_c, v_c, rho, rho'] (km, km/s).
@@ -25,7 +25,7 @@ TEST_CASE("formation_multiphase: the offset dynamics are both satellites' two-bo
   coast.Dynamics(0.0, std::span<const double>(kState), {}, {}, std::span<double>(rate));
   const auto acceleration = [](double x, double y, double z) {
     const double r = std::sqrt(x * x + y * y + z * z);
-    const double f = -astro::kMuEarth / (r * r * r);
+    const double f = -problems::astro::kMuEarth / (r * r * r);
     return std::vector<double>{f * x, f * y, f * z};
   };
   const auto chief = acceleration(kState[0], kState[1], kState[2]);
@@ -40,14 +40,14 @@ TEST_CASE("formation_multiphase: the offset dynamics are both satellites' two-bo
 }
 
 TEST_CASE("formation_multiphase: the event is eps_d - eps_c without cancellation") {
-  astro::CartesianState<double> chief, deputy;
+  problems::astro::CartesianState<double> chief, deputy;
   for (int i = 0; i < 3; ++i) {
     chief.position_km[i] = kState[i];
     chief.velocity_km_s[i] = kState[3 + i];
     deputy.position_km[i] = kState[i] + kState[6 + i];
     deputy.velocity_km_s[i] = kState[3 + i] + kState[9 + i];
   }
-  const double gap = astro::SpecificOrbitalEnergy(deputy) - astro::SpecificOrbitalEnergy(chief);
+  const double gap = problems::astro::SpecificOrbitalEnergy(deputy) - problems::astro::SpecificOrbitalEnergy(chief);
   std::vector<double> c(1);
   EnergyMatchingEvent{}.Event(0.0, std::span<const double>(kState), {}, std::span<double>(c));
   // The direct difference of two energies of 25 km^2/s^2 is accurate to about 1e-14.
@@ -85,4 +85,4 @@ TEST_CASE("formation_multiphase: the problem's phases, jumps and reference") {
   CHECK_THROWS_AS(ImpulseMultiPhase(options), InvalidInput);
 }
 
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -14,7 +14,7 @@
 #include "ocplab/problems/formation/scenario_one.h"
 #include "tests/support/derivative_checks.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 TEST_CASE("impulse_nlp: derivatives match finite differences", "[formation]") {
@@ -94,4 +94,4 @@ TEST_CASE("impulse_nlp: unknown method is InvalidInput", "[formation]") {
 }
 
 }  // namespace
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -14,15 +14,15 @@
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/formation/scenario_one.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double RelativeMismatchAfter(const ImpulseProblem& problem, const ImpulseSolution& solution) {
   const ImpulsedStates after = ApplyImpulses(problem, solution);
-  const double chief = astro::SpecificOrbitalEnergy(after.chief);
-  return std::abs(astro::SpecificOrbitalEnergy(after.deputy) - chief) / std::abs(chief);
+  const double chief = problems::astro::SpecificOrbitalEnergy(after.chief);
+  return std::abs(problems::astro::SpecificOrbitalEnergy(after.deputy) - chief) / std::abs(chief);
 }
 
 // Both satellites at the same radius, velocities along +y with speeds vc and vd.
@@ -48,8 +48,8 @@ TEST_CASE("impulse_problem: equal radii end at the weighted mean speed", "[forma
     CHECK(solution.lambda == Approx(2.0 * alpha * beta * (vd - vc) / (alpha * vc + beta * vd)).epsilon(1e-13));
     const double mean = (alpha * vc + beta * vd) / (alpha + beta);
     const ImpulsedStates after = ApplyImpulses(problem, solution);
-    CHECK(astro::Norm(after.chief.velocity_km_s) == Approx(mean).epsilon(1e-14));
-    CHECK(astro::Norm(after.deputy.velocity_km_s) == Approx(mean).epsilon(1e-14));
+    CHECK(problems::astro::Norm(after.chief.velocity_km_s) == Approx(mean).epsilon(1e-14));
+    CHECK(problems::astro::Norm(after.deputy.velocity_km_s) == Approx(mean).epsilon(1e-14));
     CHECK(after.chief.velocity_km_s.x() == 0.0);  // parallel to v_c, eq. (20)
     CHECK(after.deputy.velocity_km_s.y() == 0.0);
   }
@@ -65,7 +65,7 @@ TEST_CASE("impulse_problem: energies agree to 1e-12 after the Table 2 impulses",
     CHECK(solution.lambda < 2.0 * problem.alpha);
     CHECK(solution.iterations <= 6);
     // First order: |dv_c| / |dv_d| = beta / alpha.
-    CHECK(astro::Norm(solution.chief_dv_km_s) / astro::Norm(solution.deputy_dv_km_s) ==
+    CHECK(problems::astro::Norm(solution.chief_dv_km_s) / problems::astro::Norm(solution.deputy_dv_km_s) ==
           Approx(problem.beta / problem.alpha).epsilon(1e-3));
   }
 }
@@ -89,28 +89,28 @@ TEST_CASE("impulse_problem: deputy-only is Gurfil's closed form", "[formation]")
   // of speed at fixed position is along v_d, to |v_d^+| = sqrt(2 (eps_c + mu / r_d)).
   ImpulseProblem problem = ScenarioOneProblem(SetUpScenarioOne(), kInf, 1.0);
   const ImpulseSolution solution = SolveImpulseAnalytically(problem);
-  CHECK(astro::Norm(solution.chief_dv_km_s) == 0.0);
-  const double target = std::sqrt(2.0 * (astro::SpecificOrbitalEnergy(problem.chief) +
-                                         astro::kMuEarth / astro::Norm(problem.deputy.position_km)));
+  CHECK(problems::astro::Norm(solution.chief_dv_km_s) == 0.0);
+  const double target = std::sqrt(2.0 * (problems::astro::SpecificOrbitalEnergy(problem.chief) +
+                                         problems::astro::kMuEarth / problems::astro::Norm(problem.deputy.position_km)));
   const ImpulsedStates after = ApplyImpulses(problem, solution);
-  CHECK(astro::Norm(after.deputy.velocity_km_s) == Approx(target).epsilon(1e-15));
-  CHECK(astro::Norm(solution.deputy_dv_km_s.cross(problem.deputy.velocity_km_s)) <=
-        1e-15 * astro::Norm(solution.deputy_dv_km_s) * astro::Norm(problem.deputy.velocity_km_s));
+  CHECK(problems::astro::Norm(after.deputy.velocity_km_s) == Approx(target).epsilon(1e-15));
+  CHECK(problems::astro::Norm(solution.deputy_dv_km_s.cross(problem.deputy.velocity_km_s)) <=
+        1e-15 * problems::astro::Norm(solution.deputy_dv_km_s) * problems::astro::Norm(problem.deputy.velocity_km_s));
   CHECK(RelativeMismatchAfter(problem, solution) <= 1e-12);
   // The multiplier is that of (20): dv_d = -lambda v_d / (2 beta + lambda).
   const ImpulseSolution from_lambda = ImpulsesOfMultiplier(problem, solution.lambda);
-  CHECK(astro::Norm(astro::Vector3<double>(from_lambda.deputy_dv_km_s - solution.deputy_dv_km_s)) <=
-        1e-9 * astro::Norm(solution.deputy_dv_km_s));
+  CHECK(problems::astro::Norm(problems::astro::Vector3<double>(from_lambda.deputy_dv_km_s - solution.deputy_dv_km_s)) <=
+        1e-9 * problems::astro::Norm(solution.deputy_dv_km_s));
   // A very large finite chief weight approaches it (dv_c ~ 1/alpha).
   problem.alpha = 1e6;
   const ImpulseSolution heavy = SolveImpulseAnalytically(problem);
-  CHECK(astro::Norm(astro::Vector3<double>(heavy.deputy_dv_km_s - solution.deputy_dv_km_s)) <=
-        1e-5 * astro::Norm(solution.deputy_dv_km_s));
+  CHECK(problems::astro::Norm(problems::astro::Vector3<double>(heavy.deputy_dv_km_s - solution.deputy_dv_km_s)) <=
+        1e-5 * problems::astro::Norm(solution.deputy_dv_km_s));
   // Chief-only, the mirror case.
   problem.alpha = 1.0;
   problem.beta = kInf;
   const ImpulseSolution chief_only = SolveImpulseAnalytically(problem);
-  CHECK(astro::Norm(chief_only.deputy_dv_km_s) == 0.0);
+  CHECK(problems::astro::Norm(chief_only.deputy_dv_km_s) == 0.0);
   CHECK(RelativeMismatchAfter(problem, chief_only) <= 1e-12);
 }
 
@@ -121,15 +121,15 @@ TEST_CASE("impulse_problem: unweighted is any equal pair of weights", "[formatio
   const ImpulseSolution one = SolveImpulseAnalytically(ScenarioOneProblem(setup, 1.0, 1.0));
   const ImpulseSolution half = SolveImpulseAnalytically(ScenarioOneProblem(setup, 0.5, 0.5));
   CHECK(one.lambda == Approx(2.0 * half.lambda).epsilon(1e-14));
-  CHECK(astro::Norm(astro::Vector3<double>(one.chief_dv_km_s - half.chief_dv_km_s)) <=
-        1e-13 * astro::Norm(half.chief_dv_km_s));
-  CHECK(astro::Norm(astro::Vector3<double>(one.deputy_dv_km_s - half.deputy_dv_km_s)) <=
-        1e-13 * astro::Norm(half.deputy_dv_km_s));
+  CHECK(problems::astro::Norm(problems::astro::Vector3<double>(one.chief_dv_km_s - half.chief_dv_km_s)) <=
+        1e-13 * problems::astro::Norm(half.chief_dv_km_s));
+  CHECK(problems::astro::Norm(problems::astro::Vector3<double>(one.deputy_dv_km_s - half.deputy_dv_km_s)) <=
+        1e-13 * problems::astro::Norm(half.deputy_dv_km_s));
 }
 
 TEST_CASE("impulse_problem: propellant from the rocket equation", "[formation]") {
   // dv = Isp g0 gives m (1 - 1/e).
-  CHECK(PropellantForImpulse(500.0, 300.0 * astro::kStandardGravity * 1e-3, 300.0) ==
+  CHECK(PropellantForImpulse(500.0, 300.0 * problems::astro::kStandardGravity * 1e-3, 300.0) ==
         Approx(500.0 * (1.0 - std::exp(-1.0))).epsilon(1e-14));
   CHECK(PropellantForImpulse(500.0, 0.0, 300.0) == 0.0);
 }
@@ -152,4 +152,4 @@ TEST_CASE("impulse_problem: bad input throws InvalidInput", "[formation]") {
 }
 
 }  // namespace
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -10,13 +10,13 @@
 #include "ocplab/problems/astro/orbital_elements.h"
 #include "ocplab/problems/formation/scenario_one.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 double MismatchOf(const ImpulseProblem& problem, double lambda) {
   const ImpulsedStates after = ApplyImpulses(problem, ImpulsesOfMultiplier(problem, lambda));
-  const double chief = astro::SpecificOrbitalEnergy(after.chief);
-  return std::abs(astro::SpecificOrbitalEnergy(after.deputy) - chief) / std::abs(chief);
+  const double chief = problems::astro::SpecificOrbitalEnergy(after.chief);
+  return std::abs(problems::astro::SpecificOrbitalEnergy(after.deputy) - chief) / std::abs(chief);
 }
 
 TEST_CASE("impulse_quartic: derived quartic has the bracketed root, eq. (16) does not", "[formation]") {
@@ -50,4 +50,4 @@ TEST_CASE("impulse_quartic: E is 16 alpha^2 beta^2 deps and the quartic is g tim
 }
 
 }  // namespace
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -12,7 +12,7 @@
 #include "ocplab/problems/astro/lvlh.h"
 #include "ocplab/problems/astro/orbital_elements.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 TEST_CASE("scenario_one: Table 2 within 1 % of the paper", "[formation]") {
@@ -40,10 +40,10 @@ TEST_CASE("scenario_one: Table 2 within 1 % of the paper", "[formation]") {
 
 TEST_CASE("scenario_one: ydot0 matches the energies, the paper's value needs thetadot_c", "[formation]") {
   const ScenarioOneSetup setup = SetUpScenarioOne();
-  const astro::CartesianState<double> nominal =
-      astro::DeputyStateFromLvlh(setup.chief_initial, setup.nominal_relative);
-  const double chief_energy = astro::SpecificOrbitalEnergy(setup.chief_initial);
-  CHECK(std::abs(astro::SpecificOrbitalEnergy(nominal) - chief_energy) <= 1e-12 * std::abs(chief_energy));
+  const problems::astro::CartesianState<double> nominal =
+      problems::astro::DeputyStateFromLvlh(setup.chief_initial, setup.nominal_relative);
+  const double chief_energy = problems::astro::SpecificOrbitalEnergy(setup.chief_initial);
+  CHECK(std::abs(problems::astro::SpecificOrbitalEnergy(nominal) - chief_energy) <= 1e-12 * std::abs(chief_energy));
   // Hand check: ydot0 ~ -(rdot xdot + xdot^2/2 + mu z^2 / (2 r^3)) / (thetadot r) = -0.1258 m/s.
   CHECK(1e3 * setup.along_track_rate_km_s == Approx(-0.12583).margin(5e-5));
   ScenarioOneOptions options;
@@ -77,4 +77,4 @@ TEST_CASE("scenario_one: bad options throw InvalidInput", "[formation]") {
 }
 
 }  // namespace
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -9,7 +9,7 @@
 
 #include "ocplab/core/error.h"
 
-namespace ocplab::formation {
+namespace ocplab::problems::formation {
 namespace {
 
 TEST_CASE("scenario_two: paper's weights, chief spends less, a matched", "[formation]") {
@@ -61,4 +61,4 @@ TEST_CASE("scenario_two: bad options throw InvalidInput", "[formation]") {
 }
 
 }  // namespace
-}  // namespace ocplab::formation
+}  // namespace ocplab::problems::formation

@@ -12,11 +12,11 @@ namespace {
 
 TEST_CASE("Sectorial acceleration is the gradient of U22 (central differences)") {
   const double jd = Table1JulianDate() + 0.3;
-  const astro::Vector3<double> r(30000.0, -28000.0, 900.0);
-  const astro::Vector3<double> a = SectorialAcceleration(r, jd);
+  const problems::astro::Vector3<double> r(30000.0, -28000.0, 900.0);
+  const problems::astro::Vector3<double> a = SectorialAcceleration(r, jd);
   const double h = 1e-2;  // [km]
   for (int k = 0; k < 3; ++k) {
-    astro::Vector3<double> plus = r, minus = r;
+    problems::astro::Vector3<double> plus = r, minus = r;
     plus[k] += h;
     minus[k] -= h;
     const double fd = (SectorialPotential(plus, jd) - SectorialPotential(minus, jd)) / (2.0 * h);
@@ -33,9 +33,9 @@ TEST_CASE("Along-track sectorial acceleration matches the J22 drift of the mean 
     x.semi_major_axis_km = SynchronousSemiMajorAxis();
     x.mean_longitude_rad = longitude_deg * kDegree;
     const double jd = Table1JulianDate();
-    const astro::CartesianState<double> s = StateFromGeoElements(x, jd);
-    const astro::Vector3<double> along = s.velocity_km_s / astro::Norm(s.velocity_km_s);
-    const double a_t = astro::Dot(SectorialAcceleration(s.position_km, jd), along);
+    const problems::astro::CartesianState<double> s = StateFromGeoElements(x, jd);
+    const problems::astro::Vector3<double> along = s.velocity_km_s / problems::astro::Norm(s.velocity_km_s);
+    const double a_t = problems::astro::Dot(SectorialAcceleration(s.position_km, jd), along);
     const double lambda2 = -3.0 / x.semi_major_axis_km * a_t * 86400.0 * 86400.0;
     CHECK(lambda2 == Approx(LongitudinalAcceleration(x.mean_longitude_rad, 0.0,
                                                      x.semi_major_axis_km, TesseralModel::kJ22))
@@ -45,11 +45,11 @@ TEST_CASE("Along-track sectorial acceleration matches the J22 drift of the mean 
 
 TEST_CASE("Degree-3 tesseral acceleration is the gradient of U3 (central differences)") {
   const double jd = Table1JulianDate() + 0.7;
-  const astro::Vector3<double> r(-31000.0, 27000.0, 6000.0);
-  const astro::Vector3<double> a = TesseralDegree3Acceleration(r, jd);
+  const problems::astro::Vector3<double> r(-31000.0, 27000.0, 6000.0);
+  const problems::astro::Vector3<double> a = TesseralDegree3Acceleration(r, jd);
   const double h = 1e-2;  // [km]
   for (int k = 0; k < 3; ++k) {
-    astro::Vector3<double> plus = r, minus = r;
+    problems::astro::Vector3<double> plus = r, minus = r;
     plus[k] += h;
     minus[k] -= h;
     const double fd =
@@ -68,12 +68,12 @@ TEST_CASE("J22 and degree-3 tesseral field of the Cowell model against eq. 5 aro
     GeoElements x;
     x.semi_major_axis_km = SynchronousSemiMajorAxis();
     x.mean_longitude_rad = longitude_deg * kDegree;
-    const astro::CartesianState<double> s = StateFromGeoElements(x, jd);
-    const astro::Vector3<double> along = s.velocity_km_s / astro::Norm(s.velocity_km_s);
-    const astro::Vector3<double> field = SectorialAcceleration(s.position_km, jd) +
+    const problems::astro::CartesianState<double> s = StateFromGeoElements(x, jd);
+    const problems::astro::Vector3<double> along = s.velocity_km_s / problems::astro::Norm(s.velocity_km_s);
+    const problems::astro::Vector3<double> field = SectorialAcceleration(s.position_km, jd) +
                                          TesseralDegree3Acceleration(s.position_km, jd);
     const double lambda2 =
-        -3.0 / x.semi_major_axis_km * astro::Dot(field, along) * 86400.0 * 86400.0;
+        -3.0 / x.semi_major_axis_km * problems::astro::Dot(field, along) * 86400.0 * 86400.0;
     return lambda2 - LongitudinalAcceleration(x.mean_longitude_rad, 0.0, x.semi_major_axis_km,
                                               TesseralModel::kPaperSeries);
   };
@@ -87,13 +87,13 @@ TEST_CASE("J22 and degree-3 tesseral field of the Cowell model against eq. 5 aro
 
 TEST_CASE("Impulse frame: radial, along-track and normal unit vectors") {
   const GeoElements x = Table1Elements(128.2);
-  const astro::CartesianState<double> s = StateFromGeoElements(x, Table1JulianDate());
-  const astro::Vector3<double> dr = InertialDeltaV(s, {1.0, 0.0, 0.0});
-  const astro::Vector3<double> dt = InertialDeltaV(s, {0.0, 1.0, 0.0});
-  const astro::Vector3<double> dn = InertialDeltaV(s, {0.0, 0.0, 1.0});
-  CHECK(astro::Dot(dr, s.position_km) / astro::Norm(s.position_km) == Approx(1.0));
-  CHECK(std::abs(astro::Dot(dt, dr)) < 1e-15);
-  CHECK(astro::Dot(dt, s.velocity_km_s) / astro::Norm(s.velocity_km_s) ==
+  const problems::astro::CartesianState<double> s = StateFromGeoElements(x, Table1JulianDate());
+  const problems::astro::Vector3<double> dr = InertialDeltaV(s, {1.0, 0.0, 0.0});
+  const problems::astro::Vector3<double> dt = InertialDeltaV(s, {0.0, 1.0, 0.0});
+  const problems::astro::Vector3<double> dn = InertialDeltaV(s, {0.0, 0.0, 1.0});
+  CHECK(problems::astro::Dot(dr, s.position_km) / problems::astro::Norm(s.position_km) == Approx(1.0));
+  CHECK(std::abs(problems::astro::Dot(dt, dr)) < 1e-15);
+  CHECK(problems::astro::Dot(dt, s.velocity_km_s) / problems::astro::Norm(s.velocity_km_s) ==
         Approx(1.0).epsilon(1e-6));
   CHECK(dn.z() == Approx(std::cos(Inclination(x))).epsilon(1e-12));
 }

@@ -22,7 +22,7 @@ double SemiMajorAxisRateMetresPerDay(double longitude_deg, TesseralModel model) 
   x.semi_major_axis_km = SynchronousSemiMajorAxis();
   x.mean_longitude_rad = longitude_deg * kDegree;
   // The Sun term of eq. 5 vanishes at a Sun right ascension of 0 (the 2009 March equinox).
-  return MeanRates(x, astro::JulianDate({2009, 3, 20, 11, 44, 0.0}), force).semi_major_axis_km *
+  return MeanRates(x, problems::astro::JulianDate({2009, 3, 20, 11, 44, 0.0}), force).semi_major_axis_km *
          1e3;
 }
 
@@ -71,19 +71,19 @@ TEST_CASE("J22 longitudinal acceleration: stable points and amplitude") {
 TEST_CASE("Solar radiation pressure: the natural eccentricity circle, perigee on the Sun") {
   GeoForceModel force;
   force.sun = force.moon = force.j2_pole = false;
-  const double jd0 = astro::JulianDate({2009, 1, 1, 0, 0, 0.0});
+  const double jd0 = problems::astro::JulianDate({2009, 1, 1, 0, 0, 0.0});
   const double r_n = NaturalEccentricityRadius(force, SynchronousSemiMajorAxis());
   // 3 P C_R (A/m) / (2 V n_s) with P = 4.56e-6 N/m^2, C_R = 1.4, A/m = 0.014 m^2/kg.
   CHECK(r_n == Approx(2.19e-4).epsilon(0.01));
   GeoElements x;
   x.semi_major_axis_km = SynchronousSemiMajorAxis();
-  const astro::Vector3<double> sun = astro::SunPosition(jd0);
+  const problems::astro::Vector3<double> sun = problems::astro::SunPosition(jd0);
   const double alpha0 = std::atan2(sun.y(), sun.x());
   x.e_c = r_n * std::cos(alpha0);
   x.e_s = r_n * std::sin(alpha0);
   for (double days : {91.0, 182.0, 273.0}) {
     const GeoElements y = PropagateMean(x, jd0, days, force);
-    const astro::Vector3<double> s = astro::SunPosition(jd0 + days);
+    const problems::astro::Vector3<double> s = problems::astro::SunPosition(jd0 + days);
     // Not an exact circle: the in-plane part of the force shrinks with the Sun's declination
     // (by up to cos 23.44 deg = 0.917) and with its distance (+-1.7 %), so the radius holds to
     // 15 % and the perigee follows the Sun to 5 deg.
@@ -105,7 +105,7 @@ TEST_CASE("Inclination drift over the 18.6-year lunar cycle") {
   double lowest = 10.0, highest = 0.0;
   int lowest_year = 0, highest_year = 0;
   for (int year = 2010; year <= 2028; ++year) {
-    const double jd = astro::JulianDate({year, 1, 1, 0, 0, 0.0});
+    const double jd = problems::astro::JulianDate({year, 1, 1, 0, 0, 0.0});
     GeoElements x;
     x.semi_major_axis_km = SynchronousSemiMajorAxis();
     const GeoElements y = PropagateMean(x, jd, 365.25, force, 0.5);

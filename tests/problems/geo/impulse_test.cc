@@ -13,7 +13,7 @@ namespace {
 
 // The elements after an exact impulse: to Cartesian, add the velocity change, and back.
 GeoElements ExactImpulse(const GeoElements& x, double jd, const Impulse& impulse) {
-  astro::CartesianState<double> state = StateFromGeoElements(x, jd);
+  problems::astro::CartesianState<double> state = StateFromGeoElements(x, jd);
   state.velocity_km_s += InertialDeltaV(state, impulse);
   return GeoElementsFromState(state, jd);
 }
@@ -35,7 +35,7 @@ TEST_CASE("Impulse equations (eq. 3) against finite differences of the element c
   const double h = 1e-6;  // [km/s]
   for (double longitude_deg : {128.2, 116.0, -40.0}) {
     x.mean_longitude_rad = longitude_deg * kDegree;
-    const astro::CartesianState<double> state = StateFromGeoElements(x, jd);
+    const problems::astro::CartesianState<double> state = StateFromGeoElements(x, jd);
     // Lambda: the satellite's right ascension at the burn.
     const double ra = std::atan2(state.position_km.y(), state.position_km.x());
     const double na = MeanMotion(x.semi_major_axis_km) * x.semi_major_axis_km;

@@ -16,7 +16,7 @@
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 
-namespace ocplab::problems {
+namespace ocplab::problems::leo {
 namespace {
 
 ParameterValues Values(const std::vector<std::string>& assignments) {
@@ -83,7 +83,7 @@ double RadiusError(const Problem& problem, const Trajectory& trajectory, double 
 
 TEST_CASE("leo-altitude: canonical units and reference orbit", "[leo]") {
   const LeoAltitude model(Values({"altitude_km=450"}));
-  using astro::CanonicalQuantity;
+  using problems::astro::CanonicalQuantity;
   // TU = sqrt(6378.137^3 / 398600.4418) s = 806.8110 s; force unit 800 kg x DU/TU^2.
   CHECK(model.units().UnitOf(CanonicalQuantity::kTime) == Approx(806.8110).epsilon(1e-6));
   const double force_n = 800.0 * 6378137.0 / (806.81099 * 806.81099);
@@ -200,7 +200,7 @@ TEST_CASE("leo-altitude: the climb-coast guess is the orbit-averaged optimum", "
         Approx(model.thrust_max() * profile.switch_time / model.exhaust_speed()).epsilon(1e-10));
   const auto averaged = Solve<LeoAltitudeAveraged>(a, 8, 20);
   REQUIRE(solvers::IsSuccess(averaged.result.status));
-  const double mass_kg = model.units().UnitOf(astro::CanonicalQuantity::kMass);
+  const double mass_kg = model.units().UnitOf(problems::astro::CanonicalQuantity::kMass);
   CHECK(averaged.Value("fuel_per_cycle_kg") == Approx(profile_fuel * mass_kg).epsilon(1e-4));
   // As a guess of the full model: thrust on the climb, off on the coast, on the orbit.
   std::vector<double> x(5), u(2);
@@ -213,4 +213,4 @@ TEST_CASE("leo-altitude: the climb-coast guess is the orbit-averaged optimum", "
 }
 
 }  // namespace
-}  // namespace ocplab::problems
+}  // namespace ocplab::problems::leo
