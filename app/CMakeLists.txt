@@ -5,7 +5,11 @@ ocplab_library(cli
           reproduce_command.cc solve_command.cc sweep_command.cc time_limit.cc
           validate_command.cc
   PUBLIC ocplab::bench ocplab::problems Threads::Threads)
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL arguments.h command_context.h flag_names.h interrupt_guard.h
+           jobs_option.h mesh_options.h option_values.h progress.h
+           reproduce_command.h solve_command.h sweep_command.h time_limit.h
+           validate_command.h)
 # `ocplab --version` prints the project's version.
 set_property(SOURCE cli.cc APPEND PROPERTY COMPILE_DEFINITIONS OCPLAB_VERSION="${PROJECT_VERSION}")
 

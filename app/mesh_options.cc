@@ -64,7 +64,7 @@ std::vector<std::string> PhaseMethods(const std::string& specification) {
 }
 
 MeshSize ReadMeshSize(const ParsedArguments& arguments,
-                      const transcriptions::Transcription& method) {
+                      const transcriptions::Transcription& method, bool among_pseudospectral) {
   const std::string name = method.specification();
   MeshSize size;
   if (method.pseudospectral()) {
@@ -84,7 +84,7 @@ MeshSize ReadMeshSize(const ParsedArguments& arguments,
     return size;
   }
   RefuseBoth(arguments, "--nodes", "--intervals", name);
-  if (const auto points = arguments.Value("--points")) {
+  if (const auto points = arguments.Value("--points"); points && !among_pseudospectral) {
     throw InvalidInput("--points", *points,
                        "no value for " + name + ", a local method (its mesh is --intervals "
                        "intervals)");
@@ -112,10 +112,15 @@ void ReadMethods(const ParsedArguments& arguments, int phases, SolveOptions& opt
                                   : "one transcription");
   }
   options.phases.clear();
+  std::vector<std::shared_ptr<const transcriptions::Transcription>> transcriptions;
+  bool pseudospectral = false;
   for (const std::string& method : methods) {
-    const std::shared_ptr<const transcriptions::Transcription> transcription =
-        transcriptions::MakeTranscription(method);
-    const MeshSize size = ReadMeshSize(arguments, *transcription);
+    transcriptions.push_back(transcriptions::MakeTranscription(method));
+    pseudospectral = pseudospectral || transcriptions.back()->pseudospectral();
+  }
+  for (const auto& transcription : transcriptions) {
+    // Among pseudospectral phases a local one leaves --points to them.
+    const MeshSize size = ReadMeshSize(arguments, *transcription, pseudospectral);
     if (methods.size() == 1) {
       options.transcription = transcription;
       options.intervals = size.intervals;

@@ -26,9 +26,10 @@ struct MeshSize {
 };
 
 /// The mesh size options read for `method` and checked against the ranges it accepts; throws
-/// InvalidInput naming the option.
+/// InvalidInput naming the option.  `among_pseudospectral`: other phases have a
+/// pseudospectral method, which take --points when `method` is local.
 MeshSize ReadMeshSize(const ParsedArguments& arguments,
-                      const transcriptions::Transcription& method);
+                      const transcriptions::Transcription& method, bool among_pseudospectral);
 
 /// `--transcription` and the mesh size options into `options` for a problem of `phases`
 /// phases: one method sets SolveOptions::transcription, intervals and points_per_interval,

@@ -4,4 +4,5 @@
 ocplab_library(bench
   SOURCES bench_matrix.cc gnuplot.cc paper_reproduction.cc
   PUBLIC ocplab::runs)
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL gnuplot.h)

@@ -64,11 +64,21 @@ function(ocplab_library name)
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-# Installs the headers of the current source folder (not its subfolders) under
-# include/ocplab/<its path from the project root>.
+# ocplab_install_headers([INTERNAL file.h ...]): installs the headers of the current source
+# folder (not its subfolders) under include/ocplab/<its path from the project root>, but for
+# the INTERNAL ones: the library's own pieces, which no installed header includes.  The
+# installed headers are the public API (docs/api.md lists them; the install test checks that
+# each includes installed headers only and that the page names exactly them).
 function(ocplab_install_headers)
+  cmake_parse_arguments(arg "" "" "INTERNAL" ${ARGN})
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  foreach(internal ${arg_INTERNAL})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${internal})
+      message(FATAL_ERROR "ocplab_install_headers: no internal header ${folder}/${internal}")
+    endif()
+    list(REMOVE_ITEM headers ${CMAKE_CURRENT_SOURCE_DIR}/${internal})
+  endforeach()
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ocplab/${folder})
 endfunction()
 

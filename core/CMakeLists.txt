@@ -14,4 +14,5 @@ get_target_property(ceres_include_directories Ceres::ceres INTERFACE_INCLUDE_DIR
 target_include_directories(ocplab_core SYSTEM PUBLIC
   $<BUILD_INTERFACE:${ceres_include_directories}>
   $<INSTALL_INTERFACE:$<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>>)
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL sparse_assembly.h)

@@ -1,5 +1,6 @@
 // ocplab as a library, without the command line: the lander solved by Hermite-Simpson with
-// mesh refinement, the result read from the SolveResult, and the hanging chain by LGL.
+// mesh refinement, the result read from the SolveResult, the hanging chain by LGL, and the
+// two-phase waypoint problem with a method per phase.
 #include <cstdio>
 
 #include <ocplab/solve/solve.h>
@@ -7,6 +8,7 @@
 
 #include "hanging_chain.h"
 #include "lander.h"
+#include "waypoint.h"
 
 int main() {
   ocplab::ParameterValues values(examples::Lander::Parameters());
@@ -34,7 +36,21 @@ int main() {
               std::string(ocplab::solvers::ToString(hanging.status())).c_str(),
               hanging.objective(), chain.Setup().reference->objective,
               hanging.verification().max_relative_state_error);
-  return ocplab::solvers::IsSuccess(result.status()) && ocplab::solvers::IsSuccess(hanging.status())
-             ? 0
-             : 1;
+
+  ocplab::ParameterValues waypoint_values(examples::Waypoint::Parameters());
+  waypoint_values.Set("d", 2.0);
+  const auto waypoint =
+      std::make_shared<ocplab::MultiPhaseProblem>(examples::Waypoint(waypoint_values).Setup());
+  ocplab::SolveOptions per_phase;
+  per_phase.phases = {{.transcription = ocplab::transcriptions::MakeTranscription("lgr"),
+                       .intervals = 1, .points_per_interval = 4},
+                      {.intervals = 4}};  // the second leg by the common Hermite-Simpson
+  const ocplab::SolveResult legs = ocplab::Solve(waypoint, per_phase);
+  std::printf("waypoint: %s, J = %.9f (exact %.9f), %s, x(1) = %.9f\n",
+              std::string(ocplab::solvers::ToString(legs.status())).c_str(), legs.objective(),
+              waypoint->reference->objective, legs.verdict().verified ? "verified" : "unverified",
+              legs.trajectory(0).nodes.states(legs.trajectory(0).nodes.times.size() - 1, 0));
+  const bool all = ocplab::solvers::IsSuccess(result.status()) &&
+                   ocplab::solvers::IsSuccess(hanging.status()) && legs.verdict().verified;
+  return all ? 0 : 1;
 }

@@ -13,4 +13,5 @@ if(MPI_CXX_FOUND)
 else()
   message(STATUS "ocplab: MPI not found: sweep runs on local worker processes only")
 endif()
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL sweep_journal.h)

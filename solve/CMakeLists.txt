@@ -4,4 +4,5 @@ ocplab_library(solve
           solution_verification.cc solve_report.cc solver_defaults.cc trajectory_guess.cc
           verdict.cc
   PUBLIC ocplab::transcriptions ocplab::solvers nlohmann_json::nlohmann_json)
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL output_directory.h report_fields.h warm_start.h)

@@ -11,4 +11,5 @@ ocplab_library(solvers
           solver_status.cc
   PUBLIC ocplab::core
   PRIVATE PkgConfig::IPOPT Ceres::ceres ${NLOPT_LIBRARIES} ${OCPLAB_DMUMPS_SEQ})
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL bound_distance.h ceres_linear_solver.h mumps_mutex.h)

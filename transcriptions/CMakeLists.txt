@@ -6,4 +6,5 @@ ocplab_library(transcriptions
           registry.cc transcription.cc
           trapezoidal.cc variable_layout.cc
   PUBLIC ocplab::core)
-ocplab_install_headers()
+ocplab_install_headers(
+  INTERNAL collocation_program.h)

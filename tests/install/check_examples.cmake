@@ -42,7 +42,8 @@ require("building the examples failed: ${out}${out_error}" code EQUAL 0)
 
 run(out code ${build}/examples list)
 require("examples list failed" code EQUAL 0)
-foreach(word "lander  -  " "v_max = 0.5" "hanging-chain  -  " "length = 4" "bryson-denham")
+foreach(word "lander  -  " "v_max = 0.5" "hanging-chain  -  " "length = 4" "bryson-denham"
+             "waypoint  -  " "phase 1 back: 2 states, 1 controls, from out")
   string(FIND "${out}" "${word}" found)
   require("examples list does not show '${word}': ${out}" NOT found EQUAL -1)
 endforeach()
@@ -60,6 +61,22 @@ endfunction()
 # Measured: lander 1.1e-7 (6 refinements to 328 intervals), chain 1.3e-14.
 check_solve(lander 1e-6 --transcription hermite-simpson --nodes 20 --mesh-tol 1e-7)
 check_solve(hanging-chain 1e-9 --transcription lgl --nodes 8 --segments 10)
+# Two cubic arcs: exact for Hermite-Simpson and LGR (examples/waypoint.h), J* = 12 d^2, so the
+# error left is the solver's tolerance, 1e-8 (measured 1.1e-9).
+check_solve(waypoint 1e-8 --transcription lgr,hermite-simpson --points 4 --intervals 2
+            --set d=2)
+
+# A multi-phase sweep: one verified row per case, J = 12 d^2 each (Hermite-Simpson on 4
+# intervals a phase, exact as above).
+run(out code ${build}/examples sweep waypoint --grid d=1,3 --intervals 4 --out ${WORK_DIR}/sweep
+    --jobs 1 --json --quiet)
+require("examples sweep waypoint exited ${code}: ${out}${out_error}" code EQUAL 0)
+foreach(row 0 1)
+  string(JSON verified GET "${out}" rows ${row} verdict verified)
+  string(JSON relative GET "${out}" rows ${row} reference relative_error)
+  require("examples sweep waypoint row ${row}: verified ${verified}, error ${relative}"
+          verified AND relative LESS 1e-8)
+endforeach()
 
 run(out code ${build}/examples bench lander --nodes 20,40 --repeat 1 --json)
 require("examples bench lander exited ${code}" code EQUAL 0)
@@ -74,8 +91,10 @@ endforeach()
 
 run(out code ${build}/examples_library_api)
 require("examples_library_api exited ${code}: ${out}" code EQUAL 0)
-string(FIND "${out}" "lander: converged" found)
-require("examples_library_api: ${out}" NOT found EQUAL -1)
+foreach(word "lander: converged" "waypoint: converged" "(exact 48.000000000), verified")
+  string(FIND "${out}" "${word}" found)
+  require("examples_library_api does not print '${word}': ${out}" NOT found EQUAL -1)
+endforeach()
 
 # The Python package from the prefix (its module finds the installed libraries by its RPATH).
 if(PYTHON)
