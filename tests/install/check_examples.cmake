@@ -32,6 +32,29 @@ foreach(file lib/cmake/ocplab/ocplabConfig.cmake lib/cmake/ocplab/ocplabConfigVe
   require("the install lacks ${file}" EXISTS ${prefix}/${file})
 endforeach()
 
+# The installed headers are the public API: each includes installed headers only, no internal
+# one is installed, and docs/api.md lists exactly them (scripts/api-page.sh writes it).
+file(GLOB_RECURSE installed RELATIVE ${prefix}/include/ocplab ${prefix}/include/ocplab/*.h)
+foreach(header ${installed})
+  file(STRINGS ${prefix}/include/ocplab/${header} includes REGEX "^#include \"ocplab/")
+  foreach(line ${includes})
+    string(REGEX REPLACE "^#include \"ocplab/([^\"]+)\".*" "\\1" included "${line}")
+    require("the installed ${header} includes ${included}, which is not installed"
+            EXISTS ${prefix}/include/ocplab/${included})
+  endforeach()
+endforeach()
+foreach(internal solvers/mumps_mutex.h solve/warm_start.h app/option_values.h)
+  require("the internal header ${internal} is installed"
+          NOT EXISTS ${prefix}/include/ocplab/${internal})
+endforeach()
+run(page code ${SOURCE_DIR}/scripts/api-page.sh ${prefix})
+require("scripts/api-page.sh failed: ${page_error}" code EQUAL 0)
+file(WRITE ${WORK_DIR}/api.md "${page}")
+file(SHA256 ${WORK_DIR}/api.md written)
+file(SHA256 ${SOURCE_DIR}/docs/api.md committed)
+require("docs/api.md is not the page of the installed headers: run scripts/api-page.sh PREFIX > docs/api.md"
+        written STREQUAL committed)
+
 # find_package(ocplab) and one target_link_libraries line per program.
 set(build ${WORK_DIR}/examples)
 run(out code ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples -B ${build} -DCMAKE_BUILD_TYPE=Release
