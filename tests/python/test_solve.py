@@ -28,6 +28,7 @@ EXACT_FIELDS = ["problem", "transcription", "solver", "nodes", "segments", "stat
                        "--set", "l=0.2"],
      {"options": ocplab.SolveOptions(transcription="lgr", points_per_interval=8, intervals=4),
       "params": {"l": 0.2}}),
+    ("bryson-denham-3-phase", [], {}),
     ("bryson-denham-3-phase", ["--transcription", "lgr,hermite-simpson,lgr", "--nodes", "4"],
      {"options": ocplab.SolveOptions(
          transcription="lgr",
