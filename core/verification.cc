@@ -15,13 +15,56 @@ namespace {
 
 using State = std::vector<double>;
 
-double BoundViolation(const Bounds& bounds, std::span<const double> v) {
+/// Largest excess of v over its bounds, each divided by its normaliser (header comment, 2).
+double BoundViolation(const Bounds& bounds, std::span<const double> v,
+                      std::span<const double> normalisers) {
   double violation = 0.0;
   for (int i = 0; i < bounds.size(); ++i) {
     if (std::isnan(v[i])) return kInfinity;
-    violation = std::max({violation, bounds.lower[i] - v[i], v[i] - bounds.upper[i]});
+    violation = std::max(
+        violation, std::max(bounds.lower[i] - v[i], v[i] - bounds.upper[i]) / normalisers[i]);
   }
   return violation;
+}
+
+/// Largest excess of the function values `values` (rows `first`... of the dense Jacobian
+/// `jacobian`, `inputs` columns) over `bounds`, each divided by its sensitivity
+/// max_j |dF_r/dz_j| N_j: the normalised change of the inputs that would remove it, to first
+/// order (header comment, 2); an excess of a row that depends on no input stays as it is.
+double FunctionViolation(const Bounds& bounds, std::span<const double> values,
+                         std::span<const double> jacobian, int first, int inputs,
+                         std::span<const double> normalisers) {
+  double violation = 0.0;
+  for (int k = 0; k < bounds.size(); ++k) {
+    const double v = values[first + k];
+    if (std::isnan(v)) return kInfinity;
+    const double excess = std::max(bounds.lower[k] - v, v - bounds.upper[k]);
+    if (!(excess > 0.0)) continue;
+    double sensitivity = 0.0;
+    for (int j = 0; j < inputs; ++j) {
+      sensitivity = std::max(sensitivity, std::abs(jacobian[(first + k) * inputs + j]) * normalisers[j]);
+    }
+    violation = std::max(violation, sensitivity > 0.0 && std::isfinite(sensitivity)
+                                        ? excess / sensitivity
+                                        : excess);
+  }
+  return violation;
+}
+
+/// For each of `count` quantities, max(max |values|, the bound width where finite, `scale`):
+/// what a control or parameter is judged against (1 where all are 0 or none is known).
+std::vector<double> Normalisers(int count, const Eigen::MatrixXd& values, const Bounds& bounds,
+                                const std::vector<double>& scales) {
+  std::vector<double> normalisers(count, 0.0);
+  for (int i = 0; i < count; ++i) {
+    double n = values.rows() > 0 && i < values.cols() ? values.col(i).cwiseAbs().maxCoeff() : 0.0;
+    if (i < bounds.size() && std::isfinite(bounds.upper[i] - bounds.lower[i])) {
+      n = std::max(n, bounds.upper[i] - bounds.lower[i]);
+    }
+    if (i < static_cast<Eigen::Index>(scales.size())) n = std::max(n, scales[i]);
+    normalisers[i] = n > 0.0 && std::isfinite(n) ? n : 1.0;
+  }
+  return normalisers;
 }
 
 /// Sample times, piece by piece: `first[k]` is the index of piece k's first sample, and
@@ -86,8 +129,29 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
     e.time = trajectory.t0;
   }
 
-  // Path constraints and bounds of one point, in the problem's units.
-  State z(problem.point_size()), values(problem.point_outputs());
+  // The normalisers of the constraints' inputs (header comment, 2): the states' n_i, the
+  // controls' and parameters' magnitudes, the duration.
+  const NodeValues& nodes = trajectory.nodes;
+  std::vector<double> state_normalisers(dims.states);
+  for (int i = 0; i < dims.states; ++i) state_normalisers[i] = report.state_errors[i].scale;
+  const std::vector<double> control_normalisers =
+      Normalisers(dims.controls, nodes.controls, setup.control, setup.scales.controls);
+  const std::vector<double> parameter_normalisers = Normalisers(
+      dims.parameters,
+      Eigen::Map<const Eigen::RowVectorXd>(p.data(), static_cast<Eigen::Index>(p.size())),
+      setup.parameter, setup.scales.parameters);
+  const double duration = trajectory.tf - trajectory.t0;
+  const double time_normaliser = duration > 0.0 ? duration : std::max(setup.scales.time, 1e-300);
+  std::vector<double> point_normalisers = state_normalisers;
+  point_normalisers.insert(point_normalisers.end(), control_normalisers.begin(),
+                           control_normalisers.end());
+  point_normalisers.insert(point_normalisers.end(), parameter_normalisers.begin(),
+                           parameter_normalisers.end());
+  point_normalisers.push_back(time_normaliser);
+
+  // Path constraints and control bounds of one point, normalised.
+  State z(problem.point_size()), values(problem.point_outputs()),
+      jacobian(problem.point_outputs() * problem.point_size());
   const auto point_violation = [&](double t, std::span<const double> x,
                                    std::span<const double> u) {
     std::copy(x.begin(), x.end(), z.begin());
@@ -95,17 +159,24 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
     std::copy(p.begin(), p.end(), z.begin() + dims.states + dims.controls);
     z[problem.point_time_index()] = t;
     problem.PointValues(z, values);
-    return std::max({BoundViolation(setup.control, u),
-                     BoundViolation(setup.path,
-                                    std::span<const double>(values).subspan(dims.states + 1))});
+    const std::span<const double> g = std::span<const double>(values).subspan(dims.states + 1);
+    double path = 0.0;
+    for (int k = 0; k < dims.path; ++k) {
+      if (!(g[k] >= setup.path.lower[k] && g[k] <= setup.path.upper[k])) {
+        problem.PointJacobian(z, values, jacobian);  // only where a row is violated
+        path = FunctionViolation(setup.path, values, jacobian, dims.states + 1,
+                                 problem.point_size(), point_normalisers);
+        break;
+      }
+    }
+    return std::max(BoundViolation(setup.control, u, control_normalisers), path);
   };
   // At the nodes, where the NLP imposes them.
-  const NodeValues& nodes = trajectory.nodes;
   State node_x(dims.states), node_u(dims.controls);
   for (size_t j = 0; j < nodes.times.size(); ++j) {
     for (int i = 0; i < dims.states; ++i) node_x[i] = nodes.states(j, i);
     for (int i = 0; i < dims.controls; ++i) node_u[i] = nodes.controls(j, i);
-    double violation = BoundViolation(setup.state, node_x);
+    double violation = BoundViolation(setup.state, node_x, state_normalisers);
     if (nodes.enforced.empty() || nodes.enforced[j]) {
       violation = std::max(violation, point_violation(nodes.times[j], node_x, node_u));
     }
@@ -116,7 +187,8 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
   for (size_t s = 0; s < times.size(); ++s) {
     trajectory.Control(times[s], u);
     report.max_interpolation_overshoot =
-        std::max({report.max_interpolation_overshoot, BoundViolation(setup.state, reported[s]),
+        std::max({report.max_interpolation_overshoot,
+                  BoundViolation(setup.state, reported[s], state_normalisers),
                   point_violation(times[s], reported[s], u)});
   }
 
@@ -190,12 +262,23 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
   w[1 + dims.states] = trajectory.tf;
   std::copy(x.begin(), x.end(), w.begin() + 2 + dims.states);
   std::copy(p.begin(), p.end(), w.begin() + 2 + 2 * dims.states);
-  problem.BoundaryValues(w, boundary);
+  std::vector<double> boundary_jacobian(problem.boundary_outputs() * problem.boundary_size());
+  problem.BoundaryJacobian(w, boundary, boundary_jacobian);
+  std::vector<double> boundary_normalisers{time_normaliser};
+  boundary_normalisers.insert(boundary_normalisers.end(), state_normalisers.begin(),
+                              state_normalisers.end());
+  boundary_normalisers.push_back(time_normaliser);
+  boundary_normalisers.insert(boundary_normalisers.end(), state_normalisers.begin(),
+                              state_normalisers.end());
+  boundary_normalisers.insert(boundary_normalisers.end(), parameter_normalisers.begin(),
+                              parameter_normalisers.end());
   const Bounds& initial = setup.initial_state.size() > 0 ? setup.initial_state : setup.state;
   const Bounds& final = setup.final_state.size() > 0 ? setup.final_state : setup.state;
   report.max_boundary_violation =
-      std::max({BoundViolation(setup.boundary, std::span<const double>(boundary).subspan(1)),
-                BoundViolation(initial, reported.front()), BoundViolation(final, x)});
+      std::max({FunctionViolation(setup.boundary, boundary, boundary_jacobian, 1,
+                                  problem.boundary_size(), boundary_normalisers),
+                BoundViolation(initial, reported.front(), state_normalisers),
+                BoundViolation(final, x, state_normalisers)});
   return report;
 }
 

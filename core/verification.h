@@ -15,12 +15,21 @@
 //    Samples: each control piece is split into max(samples_per_piece, 2 m) equal parts, m the
 //    number of samples of its state or control polynomial, so that a single high-degree
 //    pseudospectral interval is sampled as densely as many low-degree pieces.
-// 2. Constraints, in the problem's units: path constraints g and the state and control
-//    bounds at the nodes where the NLP imposes them (NodeValues::enforced), which is what a
-//    solution must meet; the same on the dense grid of the interpolated solution, reported
-//    apart as the interpolation overshoot (a polynomial through a bang-bang control's nodes
-//    leaves its bounds between them even when every node is exact); boundary constraints b
-//    and the initial/final state bounds evaluated with the propagated final state.
+// 2. Constraints, in the problem's own scales, so that a problem stated in feet and the same
+//    problem in scaled units get the same figures: a bound on state i is violated by its
+//    excess over n_i (the normaliser of item 1), a bound on control j by its excess over
+//    m_j = max(max_nodes |u_j|, the bound width where finite, its scale), and a path or
+//    boundary constraint c_k by its excess over its sensitivity
+//      s_k = max_j |dc_k/dz_j| N_j,
+//    N_j the normaliser of input j (n_i for states, m_j for controls, the same form for
+//    parameters, tf - t0 for times): to first order, the largest normalised change of one
+//    input that removes the excess (a constraint that depends on no input keeps its excess).
+//    Judged: path constraints g and the state and control bounds at the nodes where the NLP
+//    imposes them (NodeValues::enforced), which is what a solution must meet; reported apart:
+//    the same on the dense grid of the interpolated solution, the interpolation overshoot (a
+//    polynomial through a bang-bang control's nodes leaves its bounds between them even when
+//    every node is exact); and boundary constraints b and the initial/final state bounds
+//    evaluated with the propagated final state.
 #pragma once
 
 #include <chrono>
@@ -56,7 +65,8 @@ struct VerificationReport {
   std::vector<StateError> state_errors;  ///< One per state, in the problem's order.
   double max_relative_state_error = 0.0;  ///< max_i E_i.
   int worst_state = 0;                    ///< The i of max_i E_i.
-  /// g and the state and control bounds at the nodes where the NLP imposes them.
+  /// g and the state and control bounds at the nodes where the NLP imposes them (item 2:
+  /// relative to the constraints' normalised sensitivities).
   double max_path_violation = 0.0;
   /// g and the bounds on the dense grid of the interpolated solution (includes the nodes).
   double max_interpolation_overshoot = 0.0;

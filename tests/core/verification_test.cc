@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ocplab/core/autodiff_problem.h"
 #include "ocplab/problems/leo/leo_altitude.h"
 #include "tests/support/registered_problems.h"
 
@@ -57,6 +58,52 @@ Trajectory Build(double t0, double tf, int pieces, int samples, int nx, const Fu
   return trajectory;
 }
 
+/// A descent stated with lengths in units of `unit` metres (1: metres, 0.3048: feet): x and
+/// y in length units, v in length units per second, the angle theta in radians,
+///   x' = v sin(theta), y' = -v cos(theta), v' = g cos(theta),   g = 9.81 / unit,
+/// a speed limit v <= 6 m/s (a path constraint) and the end point (10 m, -5 m) as boundary
+/// constraints.  The same motion in two units is the same problem.
+struct Descent {
+  static constexpr Dimensions kDimensions{.states = 3, .controls = 1, .path = 1, .boundary = 2};
+  double unit = 1.0;
+  PhaseSetup Setup() const {
+    PhaseSetup setup;
+    setup.state_names = {"x", "y", "v"};
+    setup.control_names = {"theta"};
+    setup.path_names = {"speed"};
+    setup.boundary_names = {"x_end", "y_end"};
+    setup.time = {0.0, 0.0, 0.1, 10.0};
+    setup.state = Bounds::Free(3);
+    setup.initial_state = Bounds::Fixed({0.0, 0.0, 0.0});
+    setup.control = {{0.0}, {3.2}};
+    setup.path = {{-kInfinity}, {6.0 / unit}};
+    setup.boundary = Bounds::Fixed({0.0, 0.0});
+    setup.guess = InitialGuess::Linear(0.0, 1.6, {0.0, 0.0, 0.0}, {10.0 / unit, -5.0 / unit, 14.0 / unit},
+                                       {1.0}, {1.0});
+    return setup;
+  }
+  template <typename T>
+  void Dynamics(const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> xdot) const {
+    using std::cos;
+    using std::sin;
+    xdot[0] = x[2] * sin(u[0]);
+    xdot[1] = -x[2] * cos(u[0]);
+    xdot[2] = (9.81 / unit) * cos(u[0]);
+  }
+  template <typename T>
+  void PathConstraints(const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
+                       std::span<T> g) const {
+    g[0] = x[2];
+  }
+  template <typename T>
+  void BoundaryConstraints(const T&, std::span<const T>, const T&, std::span<const T> xf,
+                           std::span<const T>, std::span<T> b) const {
+    b[0] = xf[0] - 10.0 / unit;
+    b[1] = xf[1] + 5.0 / unit;
+  }
+};
+
 // lq-scalar, x0 = 1: x(t) = cosh(1 - t)/cosh(1), u(t) = -tanh(1 - t) x(t).
 double LqState(double t) { return std::cosh(1.0 - t) / std::cosh(1.0); }
 double LqControl(double t) { return -std::tanh(1.0 - t) * LqState(t); }
@@ -100,9 +147,10 @@ TEST_CASE("Verify: Bryson-Denham's unconstrained arc exceeds l by 1/4 - 1/9") {
       [](double) { return std::vector<double>{-2.0}; });
   const VerificationReport report = Verify(*problem, trajectory);
   CHECK(report.samples == 10 * 8 + 1);  // 8 parts per piece: t = 1/2 is sample 40
-  // t = 1/2 is a node, so the violation is one at the nodes, and on the dense grid too.
-  CHECK(report.max_path_violation == Approx(0.25 - 1.0 / 9.0).epsilon(1e-12));
-  CHECK(report.max_interpolation_overshoot == Approx(0.25 - 1.0 / 9.0).epsilon(1e-12));
+  // t = 1/2 is a node, so the violation is one at the nodes, and on the dense grid too: the
+  // excess 1/4 - 1/9 over x's normaliser max(max |x|, e_x) = max(1/4, l) = 1/4.
+  CHECK(report.max_path_violation == Approx((0.25 - 1.0 / 9.0) / 0.25).epsilon(1e-12));
+  CHECK(report.max_interpolation_overshoot == Approx((0.25 - 1.0 / 9.0) / 0.25).epsilon(1e-12));
   CHECK(report.max_boundary_violation < 1e-12);
   CHECK(report.max_relative_state_error < 1e-10);
 }
@@ -148,40 +196,45 @@ TEST_CASE("Verify: Bryson-Denham's optimum with its boundary arc meets every con
 }
 
 TEST_CASE("Verify: a wrong end state is a boundary violation") {
-  // u = -1.9: x = t - 0.95 t^2, v = 1 - 1.9 t end at (0.05, -0.9) instead of (0, -1).
+  // u = -1.9: x = t - 0.95 t^2, v = 1 - 1.9 t end at (0.05, -0.9) instead of (0, -1): x's
+  // excess 0.05 over its normaliser max |x| = x(1/1.9) = 1/3.8 is 0.19, v's 0.1 over
+  // max(max |v|, 1) = 1 is 0.1.
   const auto problem = test::MakeRegisteredProblem("bryson-denham");
   const Trajectory trajectory = Build(
       0.0, 1.0, 10, 3, 2,
       [](double t) { return std::vector<double>{t - 0.95 * t * t, 1 - 1.9 * t}; }, 1,
       [](double) { return std::vector<double>{-1.9}; });
   const VerificationReport report = Verify(*problem, trajectory);
-  CHECK(report.max_boundary_violation == Approx(0.1).epsilon(1e-9));
+  // (the grid samples x near its peak: t = 42/80 = 0.525 for 1/1.9 = 0.5263)
+  CHECK(report.max_boundary_violation == Approx(0.05 * 3.8).epsilon(1e-5));
   CHECK(report.max_relative_state_error < 1e-10);
 }
 
 TEST_CASE("Verify: a control outside its bounds is a path violation") {
-  // Goddard thrust in [0, 3.5]; T = 4 everywhere, state inside its bounds.
+  // Goddard thrust in [0, 3.5]; T = 4 everywhere, state inside its bounds: the excess 0.5
+  // over the control's normaliser max(max |T|, the bound width 3.5) = 4.
   const auto problem = test::MakeRegisteredProblem("goddard");
   const Trajectory trajectory =
       Build(0.0, 0.2, 4, 2, 3, [](double) { return std::vector<double>{1.01, 0.1, 0.8}; }, 1,
             [](double) { return std::vector<double>{4.0}; });
   const VerificationReport report = Verify(*problem, trajectory);
-  CHECK(report.max_path_violation == Approx(0.5).epsilon(1e-12));
-  CHECK(report.max_interpolation_overshoot == Approx(0.5).epsilon(1e-12));
+  CHECK(report.max_path_violation == Approx(0.5 / 4.0).epsilon(1e-12));
+  CHECK(report.max_interpolation_overshoot == Approx(0.5 / 4.0).epsilon(1e-12));
 }
 
 TEST_CASE("Verify: an interpolated control that overshoots between exact nodes is not a node "
           "violation") {
   // Goddard thrust in [0, 3.5], one quadratic piece through (0, 3.5), (0.1, 3.5), (0.2, 0):
   // every node on the bounds, the polynomial 3.5 - 7 s (s - 1/2) (s = t / 0.2) peaks at
-  // s = 1/4 (a grid sample) with 3.5 + 7/16, as a bang-bang switch between nodes does.
+  // s = 1/4 (a grid sample) with 3.5 + 7/16, as a bang-bang switch between nodes does: 7/16
+  // over the control's normaliser max(max_nodes |T|, the bound width) = 3.5.
   const auto problem = test::MakeRegisteredProblem("goddard");
   Trajectory trajectory =
       Build(0.0, 0.2, 1, 3, 3, [](double) { return std::vector<double>{1.01, 0.1, 0.8}; }, 1,
             [](double t) { return std::vector<double>{t < 0.15 ? 3.5 : 0.0}; });
   const VerificationReport report = Verify(*problem, trajectory);
   CHECK(report.max_path_violation == 0.0);
-  CHECK(report.max_interpolation_overshoot == Approx(7.0 / 16.0).epsilon(1e-12));
+  CHECK(report.max_interpolation_overshoot == Approx(7.0 / 16.0 / 3.5).epsilon(1e-12));
 }
 
 TEST_CASE("Verify: each state's error with its time, scale and the propagated end state") {
@@ -229,6 +282,38 @@ TEST_CASE("Verify: a state's error scale floors its normaliser") {
   CHECK(gamma.time == Approx(tf));
   CHECK(report.state_errors[0].error < 1e-10);  // the radius stays on the orbit
   CHECK(report.worst_state == 2);
+}
+
+TEST_CASE("Verify: a problem stated in feet and in metres gets the same figures") {
+  // Not an exact solution: the constant angle 1 rad for 1.6 s, a speed that exceeds the
+  // limit, an end point that misses (10 m, -5 m).  The same trajectory in feet: every state
+  // divided by 0.3048.  The state errors are relative, and the violations are measured in the
+  // problem's own scales (core/verification.h, item 2), so the figures agree to rounding.
+  const auto in_units = [](double unit) {
+    return std::make_shared<AutoDiffProblem<Descent>>("descent", Descent{unit}, ParameterValues({}));
+  };
+  const auto motion = [](double unit) {
+    return [unit](double t) {
+      const double v = 9.81 * std::cos(1.0) * t;
+      return std::vector<double>{0.5 * v * std::sin(1.0) * t / unit * 1.01,
+                                 -0.5 * v * std::cos(1.0) * t / unit, v / unit};
+    };
+  };
+  const auto angle = [](double) { return std::vector<double>{1.0}; };
+  const Trajectory metres = Build(0.0, 1.6, 8, 4, 3, motion(1.0), 1, angle);
+  const Trajectory feet = Build(0.0, 1.6, 8, 4, 3, motion(0.3048), 1, angle);
+  const VerificationReport m = Verify(*in_units(1.0), metres);
+  const VerificationReport f = Verify(*in_units(0.3048), feet);
+  REQUIRE(m.max_relative_state_error > 1e-3);  // the x of the trajectory is 1 % off
+  REQUIRE(m.max_boundary_violation > 1e-2);
+  REQUIRE(m.max_path_violation > 1e-2);  // v(1.6) = 8.5 m/s above the limit 6 m/s
+  CHECK(f.max_relative_state_error == Approx(m.max_relative_state_error).epsilon(1e-9));
+  CHECK(f.max_path_violation == Approx(m.max_path_violation).epsilon(1e-9));
+  CHECK(f.max_interpolation_overshoot == Approx(m.max_interpolation_overshoot).epsilon(1e-9));
+  CHECK(f.max_boundary_violation == Approx(m.max_boundary_violation).epsilon(1e-9));
+  // The end point missed by 10 - x(1.6) = 0.74 m of x's normaliser max |x| = 9.26 m.
+  const double x_end = motion(1.0)(1.6)[0];
+  CHECK(m.max_boundary_violation >= (10.0 - x_end) / x_end * (1 - 1e-9));
 }
 
 }  // namespace

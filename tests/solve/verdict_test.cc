@@ -103,7 +103,7 @@ TEST_CASE(
     "unverified, exit 3") {
   // The brachistochrone on 4 trapezoidal intervals, like a hanging chain on too coarse a
   // mesh: the NLP converges, but the propagated descent misses its end point (measured: state
-  // error 4.2e-2 in y, boundary violation 0.42).
+  // error 4.2e-2 in y, the end point missed by 0.42 in y, 4.2e-2 of y's normaliser 10).
   SolveOptions options;
   options.transcription = transcriptions::MakeTranscription("trapezoidal");
   options.intervals = 4;
@@ -111,7 +111,7 @@ TEST_CASE(
   CHECK(coarse.status() == SolverStatus::kConverged);
   CHECK_FALSE(coarse.verdict().verified);
   CHECK(coarse.verification().max_relative_state_error > 1e-2);
-  CHECK(coarse.verification().max_boundary_violation > 0.1);
+  CHECK(coarse.verification().max_boundary_violation > 1e-2);
   const nlohmann::json json = ToJson(coarse);
   CHECK(json["verdict"]["verified"] == false);
   CHECK(json["verdict"]["tolerance"] == 1e-6);

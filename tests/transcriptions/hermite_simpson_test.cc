@@ -130,12 +130,14 @@ TEST_CASE("Hermite-Simpson: the validation problems reach their references") {
   //                         1.01283 (+-5e-6) and the singular arc's slow convergence.
   // Path violations between nodes are the method's: orbit-raising's quadratic control leaves
   // the unit circle by 8.4e-4; Goddard's quadratic control overshoots the thrust bound by at
-  // most T_max / 8 = 0.4375 across the switch from full thrust (samples 3.5, 3.5, 0).
+  // most T_max / 8 = 0.4375 across the switch from full thrust (samples 3.5, 3.5, 0), 1/8 of
+  // the thrust's normaliser 3.5; Bryson-Denham's x exceeds l by 1.1e-7 between nodes, 1e-6 of
+  // x's normaliser l (core/verification.h).
   const std::vector<test::ReferenceCase> cases{
-      {"bryson-denham", 100, 1e-5, 1e-6, 1e-6, 1e-12},
+      {"bryson-denham", 100, 1e-5, 1e-6, 3e-6, 1e-12},
       {"brachistochrone", 50, 1e-8, 2e-7, 1e-12, 5e-8},
       {"orbit-raising", 200, 1e-7, 2e-7, 2e-3, 1e-9},
-      {"goddard", 100, 3e-5, 5e-4, 3.5 / 8 + 1e-9, 3e-5},
+      {"goddard", 100, 3e-5, 5e-4, 1.0 / 8 + 1e-9, 2e-4},
   };
   test::CheckReferences(HermiteSimpson(), cases);
 }

@@ -170,10 +170,12 @@ inline void CheckReferences(const transcriptions::Transcription& method,
     CHECK(s.result.status == solvers::SolverStatus::kConverged);
     // At the nodes, at most Ipopt's bound relaxation: it relaxes each bound by
     // bound_relax_factor max(1, |bound|) = 1e-8 max(1, |bound|) (the largest active bound
-    // here is Goddard's T_max = 3.5) and returns the point it converged on.
+    // here is Goddard's T_max = 3.5) and returns the point it converged on; the verification
+    // judges it relative to the bounded quantity's normaliser (core/verification.h), the
+    // smallest of which is Bryson-Denham's x <= l: 1e-8 / l = 9e-8.
     constexpr double kRelaxation = 1e-8 * 3.5 * 1.001;
     CHECK(s.result.max_constraint_violation <= kRelaxation);
-    CHECK(s.report.max_path_violation <= kRelaxation);
+    CHECK(s.report.max_path_violation <= 1e-8 * 9.0 * 1.001);
     CHECK(std::abs(s.error) < c.objective_tolerance);
     CHECK(s.report.max_relative_state_error < c.state_tolerance);
     CHECK(s.report.max_interpolation_overshoot < c.overshoot_tolerance);

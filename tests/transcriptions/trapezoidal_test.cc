@@ -113,7 +113,7 @@ TEST_CASE("Trapezoidal: the validation problems reach their references") {
   //                         the linear control stays within its nodes' values, which lie on
   //                         T >= 0 relaxed by Ipopt (7.9e-9 below it)
   const std::vector<test::ReferenceCase> cases{
-      {"bryson-denham", 100, 5e-3, 1e-3, 2e-6, 1e-12},
+      {"bryson-denham", 100, 5e-3, 1e-3, 1.8e-5, 1e-12},  // overshoot 6e-7 over x's l = 1/9
       {"brachistochrone", 50, 2e-4, 1e-3, 1e-12, 5e-3},
       {"orbit-raising", 200, 1e-4, 1e-4, 5e-2, 2e-5},
       {"goddard", 100, 3e-5, 5e-4, 1e-8, 1e-8},
