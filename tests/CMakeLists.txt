@@ -2,7 +2,9 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # One Catch2 executable per tested folder (tests/<folder>/**/*_test.cc, one file per unit),
-# each case a ctest test named "<folder>: <case>".  Tests may reach every layer.
+# each case a ctest test named "<folder>: <case>".  Every executable links every library;
+# which folders a test may include is scripts/check-layering.sh's (the ctest test
+# `layering`): the library's tests reach the library, only tests/app the command line.
 if(NOT OCPLAB_BUILD_PAPERS)
   message(FATAL_ERROR "OCPLAB_BUILD_TESTS needs OCPLAB_BUILD_PAPERS (the tests cover the papers)")
 endif()
@@ -25,8 +27,11 @@ foreach(folder ${test_folders})
                        ${sanitizer_spec})
 endforeach()
 
-# The README's quoted numbers are checked against the code (tests/papers/readme_numbers_test.cc).
+# The README's quoted numbers are checked against the code (tests/support/readme.h: the
+# papers' in tests/papers/readme_numbers_test.cc, the validation table in
+# tests/app/validate_command_test.cc).
 target_compile_definitions(papers_tests PRIVATE OCPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(app_tests PRIVATE OCPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The app tests also run the `ocplab` program as a child process (tests/support/child_process.h).
 target_compile_definitions(app_tests PRIVATE OCPLAB_PROGRAM_PATH="$<TARGET_FILE:ocplab>")

@@ -1,13 +1,7 @@
-// The numbers the README quotes, recomputed: a few per paper and the validation table, each
-// compared at the precision the README prints it, so that the README and the code cannot
-// drift apart silently.  The README is read from the source tree; its whitespace is
-// collapsed, so a quoted sentence may wrap anywhere.
+// The numbers the README quotes, recomputed: a few per paper, each compared at the precision
+// the README prints it, so that the README and the code cannot drift apart silently (the
+// validation table, which `ocplab validate` measures: tests/app/validate_command_test.cc).
 #include <catch2/catch.hpp>
-#include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <regex>
-#include <sstream>
 #include <string>
 
 #include "ocplab/papers/leo_reproduction.h"
@@ -15,68 +9,11 @@
 #include "ocplab/problems/geo/station_keeping_planner.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/transcriptions/registry.h"
-#include "tests/support/cli_run.h"
+#include "tests/support/readme.h"
 #include "tests/support/registered_problems.h"
 
 namespace ocplab::test {
 namespace {
-
-/// README.md with every run of whitespace made one space.
-const std::string& Readme() {
-  static const std::string text = [] {
-    std::ifstream in(std::string(OCPLAB_SOURCE_DIR) + "/README.md");
-    std::stringstream raw;
-    raw << in.rdbuf();
-    return std::regex_replace(raw.str(), std::regex("\\s+"), " ");
-  }();
-  return text;
-}
-
-/// The first capture of `pattern` in the README; fails the test when it is not there.
-std::string Quoted(const std::string& pattern) {
-  std::smatch match;
-  const bool found = std::regex_search(Readme(), match, std::regex(pattern));
-  INFO("README pattern: " << pattern);
-  REQUIRE(found);
-  return match[1].str();
-}
-
-/// `ours` equals the README's `text` to the precision it is printed with: half a unit in
-/// the last digit of the mantissa.
-void CheckPrinted(double ours, const std::string& text) {
-  std::string mantissa = text.substr(0, text.find_first_of("eE"));
-  const size_t point = mantissa.find('.');
-  const int decimals =
-      point == std::string::npos ? 0 : static_cast<int>(mantissa.size() - point - 1);
-  const double exponent = text.find_first_of("eE") == std::string::npos
-                              ? 0.0
-                              : std::stod(text.substr(text.find_first_of("eE") + 1));
-  const double half_unit = 0.5 * std::pow(10.0, exponent - decimals);
-  INFO("README " << text << ", computed " << ours);
-  CHECK(std::abs(ours - std::stod(text)) <= half_unit * (1.0 + 1e-9));
-}
-
-TEST_CASE("README: the validation table is what `ocplab validate` measures") {
-  // The table's problems: every reference problem but the launch and formation-impulse (the
-  // README says why).
-  const CliRun run = Cli({"validate", "--json", "--quiet", "--problems",
-                          "bryson-denham,brachistochrone,lq-scalar,orbit-raising,goddard,"
-                          "bryson-denham-3-phase,two-impulse-transfer"});
-  const nlohmann::json rows = nlohmann::json::parse(run.out).at("validation");
-  REQUIRE(rows.size() == 7);
-  for (const auto& row : rows) {
-    const std::string name = row["problem"];
-    INFO(name);
-    const std::string line = "\\| " + name + " \\| ([-0-9.]+) \\|";
-    CheckPrinted(row["objective"].get<double>(), Quoted(line));
-    CheckPrinted(
-        row["verification"]["max_relative_state_error"].get<double>(),
-        Quoted("\\| " + name + " \\| [-0-9.]+ \\| [-0-9.]+ \\| [-0-9.e]+ \\| ([0-9.e-]+) \\|"));
-    const std::string verdict =
-        Quoted("\\| " + name + " \\| [-0-9.]+ \\| [-0-9.]+ \\| [-0-9.e]+ \\| [0-9.e-]+ \\| (\\w+)");
-    CHECK(verdict == (row["verdict"]["verified"].get<bool>() ? "verified" : "unverified"));
-  }
-}
 
 TEST_CASE("README: the LEO cycle of 1.03 days by LGR and the T = Drag fuel") {
   const papers::LeoReproductionOptions options;

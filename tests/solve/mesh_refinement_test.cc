@@ -1,10 +1,9 @@
-// The a-posteriori interval error estimate and the refinement loop (solve/mesh_refinement.h).
+// The a-posteriori interval error estimate and the refinement loop (solve/mesh_refinement.h);
+// `solve --mesh-tol` on the command line: tests/app/solve_command_test.cc.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "ocplab/app/cli.h"
 #include "ocplab/solve/mesh_refinement.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/solve/solve.h"
@@ -28,10 +27,6 @@ ocplab::SolveOptions Options(const std::string& transcription, int intervals, in
 
 ocplab::SolveResult Solve(const std::string& problem, const ocplab::SolveOptions& options) {
   return ocplab::Solve(ocplab::problems::validation::ValidationProblems().Find(problem).MakePhase(), options);
-}
-
-int RunCli(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
-  return ocplab::RunCli(arguments, out, err, ocplab::DefaultCatalogue());
 }
 
 }  // namespace
@@ -178,52 +173,6 @@ TEST_CASE("mesh refinement: goddard with lgr, 4 intervals of 10 nodes, to 1e-7")
   // Measured 1.4e-8 relative.
   CHECK(std::abs(outcome.objective() + 1.01283) < 1e-5);
   CHECK(std::abs(outcome.objective() + 1.0128369283) / 1.0128369283 < 1e-7);
-}
-
-TEST_CASE("mesh refinement: --mesh-tol adds mesh and mesh_history, bad values exit 2") {
-  const auto run = [](const std::vector<std::string>& arguments, std::string* err = nullptr) {
-    std::ostringstream out, error;
-    const int code = RunCli(arguments, out, error);
-    if (err) *err = error.str();
-    return std::make_pair(code, out.str());
-  };
-  const auto [code, text] = run({"solve", "lq-scalar", "--transcription", "lgr", "--nodes", "6",
-                                 "--mesh-tol", "1e-8", "--json"});
-  REQUIRE(code == 0);
-  const auto json = nlohmann::json::parse(text);
-  REQUIRE(json.contains("mesh"));
-  REQUIRE(json["mesh_history"].size() == json["mesh"]["iterations"].get<size_t>() + 1);
-  CHECK(json["mesh"]["estimated_error"].get<double>() < 1e-8);
-  CHECK(json["mesh"]["intervals"].get<int>() >= 1);
-  CHECK(json["objective"].get<double>() == Approx(std::tanh(1.0) / 2).epsilon(1e-9));
-  const auto [plain_code, plain] = run({"solve", "lq-scalar", "--json"});
-  REQUIRE(plain_code == 0);
-  CHECK(!nlohmann::json::parse(plain).contains("mesh"));
-
-  for (const auto& bad : std::vector<std::vector<std::string>>{
-           {"--mesh-tol", "0"}, {"--mesh-tol", "-1e-6"}, {"--mesh-tol", "nan"},
-           {"--mesh-iterations", "0"}}) {
-    std::vector<std::string> arguments{"solve", "lq-scalar"};
-    arguments.insert(arguments.end(), bad.begin(), bad.end());
-    std::string err;
-    INFO(bad[0] << " " << bad[1]);
-    CHECK(run(arguments, &err).first == ocplab::kExitBadInput);
-    CHECK(err.find(bad[0]) != std::string::npos);
-  }
-}
-
-TEST_CASE("mesh refinement: iterations count every solve, the last one's count is in mesh") {
-  std::ostringstream out, err;
-  REQUIRE(RunCli({"solve", "orbit-raising", "--nodes", "20", "--mesh-tol", "1e-7", "--json"},
-                 out, err) == ocplab::kExitSuccess);
-  const auto json = nlohmann::json::parse(out.str());
-  REQUIRE(json["mesh_history"].size() >= 2);
-  int sum = 0;
-  for (const auto& step : json["mesh_history"]) sum += step["solver_iterations"].get<int>();
-  CHECK(json["iterations"] == sum);
-  const int kept = json["mesh"]["kept_iteration"];
-  CHECK(json["mesh"]["solver_iterations"] == json["mesh_history"][kept]["solver_iterations"]);
-  CHECK(json["mesh_history"][kept]["verified"] == true);
 }
 
 TEST_CASE("mesh refinement: a step that fails does not replace the solution it started from") {

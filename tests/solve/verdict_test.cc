@@ -1,6 +1,7 @@
 // The verdict (solve/verdict.h): each criterion alone decides, with its reason; and through
 // ocplab::Solve, a solve that converges to a solution that does not re-propagate is
-// unverified, at every problem alike.
+// unverified, at every problem alike (the command line's exit code for it:
+// tests/app/solve_command_test.cc).
 #include "ocplab/solve/verdict.h"
 
 #include <catch2/catch.hpp>
@@ -10,7 +11,6 @@
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/transcriptions/registry.h"
-#include "tests/support/cli_run.h"
 #include "tests/support/registered_problems.h"
 
 namespace ocplab {
@@ -100,7 +100,7 @@ TEST_CASE("verdict: --verify-tol is checked") {
 
 TEST_CASE(
     "verdict: a solve that converges to a solution that does not re-propagate is "
-    "unverified, exit 3") {
+    "unverified") {
   // The brachistochrone on 4 trapezoidal intervals, like a hanging chain on too coarse a
   // mesh: the NLP converges, but the propagated descent misses its end point (measured: state
   // error 4.2e-2 in y, the end point missed by 0.42 in y, 4.2e-2 of y's normaliser 10).
@@ -120,19 +120,6 @@ TEST_CASE(
   // The same numbers pass a tolerance above them.
   options.verdict.tolerance = 0.5;
   CHECK(Solve(test::MakeRegisteredProblem("brachistochrone"), options).verdict().verified);
-
-  // The command line: Goddard's default solve converges, its interpolated bang-singular-bang
-  // thrust does not re-propagate to its state (2e-4): exit 3, the reason first in the summary.
-  const test::CliRun run = test::Cli({"solve", "goddard", "--json"});
-  CHECK(run.code == kExitUnverified);
-  const auto goddard = nlohmann::json::parse(run.out);
-  CHECK(goddard["status"] == "converged");
-  CHECK(goddard["verdict"]["verified"] == false);
-  const test::CliRun text = test::Cli({"solve", "goddard"});
-  CHECK(text.out.find("  verdict     UNVERIFIED: state error") != std::string::npos);
-  CHECK(text.out.find("verdict") < text.out.find("status"));
-  // --verify-tol above its error verifies it.
-  CHECK(test::Cli({"solve", "goddard", "--verify-tol", "1e-3"}).code == kExitSuccess);
 }
 
 }  // namespace
