@@ -13,6 +13,18 @@ endif()
 if(OCPLAB_SANITIZE)
   set(sanitizer_spec TEST_SPEC "~[long]")
 endif()
+# A test that cannot run here, because what it needs is not installed, is reported SKIPPED,
+# not passed: it prints one line that starts with this marker and the Debian packages that
+# provide what is missing (tests/support/skip.h), and every test below has the marker as its
+# SKIP_REGULAR_EXPRESSION.  A line, not an exit code (SKIP_RETURN_CODE): a Catch2 executable
+# exits with its number of failed assertions, so any code could be a failure's too.
+# scripts/test.sh fails on a skip whose package scripts/install-dependencies.sh installs.
+set(skip_marker "ocplab test skipped, needs: ")
+# A test registered in place of one that cannot run: it only reports the skip.
+function(ocplab_skipped_test name packages reason)
+  add_test(NAME "${name}" COMMAND ${CMAKE_COMMAND} -E echo "${skip_marker}${packages}: ${reason}")
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "${skip_marker}")
+endfunction()
 set(test_folders core transcriptions solvers problems solve runs benchmarks papers app)
 foreach(folder ${test_folders})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
@@ -21,10 +33,11 @@ foreach(folder ${test_folders})
   target_include_directories(${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${folder}_tests PRIVATE ocplab::cli ocplab::papers Catch2::Catch2WithMain)
   ocplab_compile_options(${folder}_tests)
+  target_compile_definitions(${folder}_tests PRIVATE OCPLAB_TEST_SKIP_MARKER="${skip_marker}")
   # A ctest test whose name matches no case (a name that CMake split at a ";") fails instead
   # of passing with nothing run.
   catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: " EXTRA_ARGS --warn NoTests
-                       ${sanitizer_spec})
+                       ${sanitizer_spec} PROPERTIES SKIP_REGULAR_EXPRESSION "${skip_marker}")
 endforeach()
 
 # The README's quoted numbers are checked against the code (tests/support/readme.h: the
@@ -108,50 +121,66 @@ if(NOT OCPLAB_SANITIZE)
 endif()
 
 # Install to a scratch prefix, build and run the example project against it
-# (tests/install/check_examples.cmake).  Not under the sanitizers: their shared libraries
+# (tests/install/check_examples.cmake), and import the installed Python package from it
+# (tests/install/check_python.cmake).  Not under the sanitizers: their shared libraries
 # need the runtime in programs built outside this project too.
 if(NOT OCPLAB_SANITIZE)
-  set(python_check "")
-  if(TARGET ocplab_python)
-    set(python_check -DPYTHON=${ocplab_python_interpreter} -DPYTHON_SITE=${OCPLAB_PYTHON_INSTALL_DIR})
-  endif()
   add_test(NAME "install: the examples build and solve against the installed package"
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install-check
-                   ${python_check} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_examples.cmake)
+  set(name "install: the installed Python package imports from the prefix and solves")
+  if(TARGET ocplab_python)
+    add_test(NAME "${name}"
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DWORK_DIR=${PROJECT_BINARY_DIR}/install-check-python
+                     -DPYTHON=${ocplab_python_interpreter}
+                     -DPYTHON_SITE=${OCPLAB_PYTHON_INSTALL_DIR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_python.cmake)
+  else()
+    ocplab_skipped_test("${name}" "python3-dev pybind11-dev python3-pybind11 python3-numpy"
+                        "the Python module is not built (the configure step says what it lacks)")
+  endif()
 endif()
 
 # The Python module's tests (tests/python, pytest with the module's interpreter), one ctest
 # test per file; the examples' lander in a shared library of its own is the out-of-tree
 # problem that test_out_of_tree.py loads.  Without the module (python/CMakeLists.txt: no
-# pybind11 or NumPy, or OCPLAB_SANITIZE, whose instrumented module an uninstrumented
-# interpreter cannot load) there are none.
-# Without pytest there are none either, and without matplotlib no test of the example script;
-# the configure step says so.
-if(TARGET ocplab_python)
+# pybind11, NumPy or Python headers), without pytest, and without matplotlib for the test of
+# the example script, those tests are reported skipped.  The sanitizer build has none: its
+# instrumented module cannot be loaded by an uninstrumented interpreter (python/CMakeLists.txt),
+# so they are not a part of that suite, as the [long] cases are not.
+file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+if(OCPLAB_SANITIZE)
+  set(python_tests "")
+elseif(TARGET ocplab_python)
   execute_process(COMMAND ${ocplab_python_interpreter} -c "import pytest"
                   RESULT_VARIABLE pytest_code OUTPUT_QUIET ERROR_QUIET)
   execute_process(COMMAND ${ocplab_python_interpreter} -c "import matplotlib"
                   RESULT_VARIABLE matplotlib_code OUTPUT_QUIET ERROR_QUIET)
-endif()
-if(TARGET ocplab_python AND NOT pytest_code EQUAL 0)
-  message(STATUS "ocplab: no Python tests: pytest for ${ocplab_python_interpreter} "
-                 "(python3-pytest) not found")
-elseif(TARGET ocplab_python)
-  add_library(python_test_lander MODULE python/lander_problem.cc)
-  target_include_directories(python_test_lander PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-  target_link_libraries(python_test_lander PRIVATE ocplab::core)
-  ocplab_compile_options(python_test_lander)
-  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
-  if(NOT matplotlib_code EQUAL 0)
-    message(STATUS "ocplab: no test of examples/python: matplotlib (python3-matplotlib) not found")
-    list(FILTER python_tests EXCLUDE REGEX "test_example[.]py$")
+  if(pytest_code EQUAL 0)
+    add_library(python_test_lander MODULE python/lander_problem.cc)
+    target_include_directories(python_test_lander PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+    target_link_libraries(python_test_lander PRIVATE ocplab::core)
+    ocplab_compile_options(python_test_lander)
   endif()
-  foreach(test_file ${python_tests})
-    get_filename_component(test_name ${test_file} NAME_WE)
-    add_test(NAME "python: ${test_name}"
-             COMMAND ${ocplab_python_interpreter} -m pytest -q -p no:cacheprovider ${test_file})
-    set_tests_properties("python: ${test_name}" PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;OCPLAB_PROGRAM=$<TARGET_FILE:ocplab>;OCPLAB_TEST_LIBRARY=$<TARGET_FILE:python_test_lander>;OCPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  endforeach()
 endif()
+foreach(test_file ${python_tests})
+  get_filename_component(test_name ${test_file} NAME_WE)
+  set(name "python: ${test_name}")
+  if(NOT TARGET ocplab_python)
+    ocplab_skipped_test("${name}" "python3-dev pybind11-dev python3-pybind11 python3-numpy"
+                        "the Python module is not built (the configure step says what it lacks)")
+  elseif(NOT pytest_code EQUAL 0)
+    ocplab_skipped_test("${name}" "python3-pytest"
+                        "pytest for ${ocplab_python_interpreter} not found when CMake configured")
+  elseif(test_name STREQUAL "test_example" AND NOT matplotlib_code EQUAL 0)
+    ocplab_skipped_test("${name}" "python3-matplotlib"
+                        "matplotlib for ${ocplab_python_interpreter} not found when CMake configured")
+  else()
+    add_test(NAME "${name}"
+             COMMAND ${ocplab_python_interpreter} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties("${name}" PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;OCPLAB_PROGRAM=$<TARGET_FILE:ocplab>;OCPLAB_TEST_LIBRARY=$<TARGET_FILE:python_test_lander>;OCPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endforeach()

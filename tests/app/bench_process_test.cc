@@ -60,10 +60,7 @@ const std::set<std::string> kTiming = {"time_s", "median_time_s", "total_s"};
 
 TEST_CASE("bench process: mpirun -n 2 gives the cells of --jobs 1 but for timings, and says "
           "they mislead") {
-  if (!MpirunAvailable()) {
-    WARN("skipped: this build has no MPI or /usr/bin/mpirun is missing");
-    return;
-  }
+  if (SkippedWithoutMpirun()) return;
   const fs::path scratch = ScratchDirectory("bench_process_mpi");
   const ChildResult serial = RunChild(ProgramPath(), SmallMatrix(scratch / "serial", "1"));
   std::vector<std::string> words = SmallMatrix(scratch / "mpi", "1");

@@ -9,6 +9,7 @@
 #include "ocplab/app/exit_codes.h"
 #include "tests/support/child_process.h"
 #include "tests/support/scratch_directory.h"
+#include "tests/support/skip.h"
 
 namespace ocplab::test {
 namespace {
@@ -24,12 +25,13 @@ std::set<std::string> Tree(const fs::path& root) {
   return paths;
 }
 
-TEST_CASE(
-    "program: an --out directory named with quotes, semicolons, $(), backquotes and newlines "
-    "is written to and executes nothing") {
-  const fs::path scratch = ScratchDirectory("program_injection");
-  // Each piece would create a file named PWNED if a shell saw the path.
-  const std::string name = "q'; touch PWNED; echo '$(touch PWNED)`touch PWNED`\n\"; touch PWNED";
+// Each piece would create a file named PWNED if a shell saw the path.
+const char* const kHostileName =
+    "q'; touch PWNED; echo '$(touch PWNED)`touch PWNED`\n\"; touch PWNED";
+
+/// `bench` and `reproduce formation-keeping` with --out kHostileName, run in `scratch`.
+void RunIntoHostileName(const fs::path& scratch) {
+  const std::string name = kHostileName;
   ChildLimits limits;
   limits.directory = scratch.string();
   const ChildResult bench = RunChild(
@@ -41,21 +43,43 @@ TEST_CASE(
       RunChild(ProgramPath(), {"reproduce", "formation-keeping", "--out", name, "--quiet"}, limits);
   INFO(reproduce.err);
   REQUIRE(reproduce.exit_code == kExitSuccess);
-  const fs::path out = scratch / name;
-  CHECK(fs::exists(out / "results.csv"));
-  CHECK(fs::exists(out / "report.md"));
-  CHECK(fs::exists(out / "formation-keeping" / "tables.csv"));
-  // gnuplot ran in that directory (when it is installed, it drew the plots there).
-  if (fs::exists("/usr/bin/gnuplot")) {
-    CHECK(fs::exists(out / "profile.png"));
-    CHECK(fs::exists(out / "formation-keeping" / "fig4_fuel_vs_alpha.png"));
-  }
-  // Nothing outside that directory, and no PWNED anywhere.
+}
+
+/// Nothing outside the directory named kHostileName in `scratch`, and no PWNED anywhere.
+void CheckOnlyHostileName(const fs::path& scratch) {
+  const std::string name = kHostileName;
   for (const std::string& path : Tree(scratch)) {
     INFO(path);
     CHECK(path.rfind(name, 0) == 0);
     CHECK(fs::path(path).filename() != "PWNED");
   }
+}
+
+TEST_CASE(
+    "program: an --out directory named with quotes, semicolons, $(), backquotes and newlines "
+    "is written to and executes nothing") {
+  const fs::path scratch = ScratchDirectory("program_injection");
+  RunIntoHostileName(scratch);
+  const fs::path out = scratch / kHostileName;
+  CHECK(fs::exists(out / "results.csv"));
+  CHECK(fs::exists(out / "report.md"));
+  CHECK(fs::exists(out / "formation-keeping" / "tables.csv"));
+  CheckOnlyHostileName(scratch);
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("program: gnuplot draws the plots in such a directory and executes nothing either") {
+  if (!fs::exists("/usr/bin/gnuplot")) {
+    SkipCase("gnuplot-nox", "/usr/bin/gnuplot is missing");
+    return;
+  }
+  const fs::path scratch = ScratchDirectory("program_injection_plots");
+  RunIntoHostileName(scratch);
+  // gnuplot ran in that directory and drew the plots there.
+  const fs::path out = scratch / kHostileName;
+  CHECK(fs::exists(out / "profile.png"));
+  CHECK(fs::exists(out / "formation-keeping" / "fig4_fuel_vs_alpha.png"));
+  CheckOnlyHostileName(scratch);
   fs::remove_all(scratch);
 }
 

@@ -384,10 +384,7 @@ TEST_CASE("reproduce process: --resume, --out holding a run and --cases refused 
 
 TEST_CASE("reproduce process: mpirun -n 2 shares the solves and writes the files of --jobs 1 "
           "but for timings") {
-  if (!MpirunAvailable()) {
-    WARN("skipped: this build has no MPI or /usr/bin/mpirun is missing");
-    return;
-  }
+  if (SkippedWithoutMpirun()) return;
   const fs::path scratch = ScratchDirectory("reproduce_process_mpi");
   const ChildResult serial =
       RunChild(ProgramPath(), ShortReproduce(scratch / "serial", {"--jobs", "1", "--quiet"}));

@@ -12,6 +12,7 @@
 #include "ocplab/app/exit_codes.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/scratch_directory.h"
+#include "tests/support/skip.h"
 #include "tests/support/sweep_files.h"
 
 namespace ocplab::test {
@@ -53,7 +54,18 @@ TEST_CASE("sweep: a grid's rows are the solves in case order, J = x0^2 tanh(1) /
   while (std::getline(csv, line)) CHECK(line.rfind(std::to_string(lines++) + ",", 0) == 0);
   CHECK(lines == 3);
   CHECK(JournalCounts(dir) == std::map<int, int>{{0, 1}, {1, 1}, {2, 1}});
-  if (fs::exists("/usr/bin/gnuplot")) CHECK(fs::exists(dir / "objective.png"));
+}
+
+TEST_CASE("sweep: --plot draws the objective against the first parameter") {
+  if (!fs::exists("/usr/bin/gnuplot")) {
+    SkipCase("gnuplot-nox", "/usr/bin/gnuplot is missing");
+    return;
+  }
+  const fs::path dir = ScratchDirectory("sweep_plot");
+  const CliRun run = Cli(With(kLqSweep, {"--out", dir.string(), "--plot"}));
+  INFO(run.err);
+  REQUIRE(run.code == kExitSuccess);
+  CHECK(fs::exists(dir / "objective.png"));
 }
 
 TEST_CASE("sweep: a cases file gives one row per line, in the file's order") {

@@ -117,10 +117,7 @@ TEST_CASE("sweep process: --jobs 1 and --jobs 2 write the same results but for t
 }
 
 TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but for timings") {
-  if (!MpirunAvailable()) {
-    WARN("skipped: this build has no MPI or /usr/bin/mpirun is missing");
-    return;
-  }
+  if (SkippedWithoutMpirun()) return;
   const fs::path scratch = ScratchDirectory("sweep_process_mpi");
   const ChildResult serial = RunChild(ProgramPath(), LqSweep(scratch / "serial", "1"));
   REQUIRE(serial.exit_code == kExitSuccess);

@@ -3,10 +3,9 @@
 # the same example project beside the source tree by add_subdirectory, which must not define
 # the paper libraries.  Every program runs with an argument vector (no shell).
 #
-#   cmake -DBUILD_DIR=<ocplab build> -DSOURCE_DIR=<ocplab source> -DWORK_DIR=<scratch>
-#         [-DPYTHON=<interpreter> -DPYTHON_SITE=<site directory under the prefix>] -P ...
+#   cmake -DBUILD_DIR=<ocplab build> -DSOURCE_DIR=<ocplab source> -DWORK_DIR=<scratch> -P ...
 #
-# With PYTHON, the installed Python package is imported from the prefix alone and solves.
+# The installed Python package: tests/install/check_python.cmake.
 
 function(run output_variable code_variable)  # run(<output> <exit code> command args...)
   execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE output ERROR_VARIABLE error
@@ -118,18 +117,6 @@ foreach(word "lander: converged" "waypoint: converged" "(exact 48.000000000), ve
   string(FIND "${out}" "${word}" found)
   require("examples_library_api does not print '${word}': ${out}" NOT found EQUAL -1)
 endforeach()
-
-# The Python package from the prefix (its module finds the installed libraries by its RPATH).
-if(PYTHON)
-  set(ENV{PYTHONPATH} ${prefix}/${PYTHON_SITE})
-  run(out code ${PYTHON} -c
-      "import ocplab\nr = ocplab.solve('lq-scalar', nodes=20)\nprint(ocplab.__file__, r.status)")
-  require("the installed Python package failed: ${out}${out_error}" code EQUAL 0)
-  string(FIND "${out}" "${prefix}/${PYTHON_SITE}/ocplab/__init__.py converged" found)
-  require("the Python package did not come from the prefix or did not solve: ${out}"
-          NOT found EQUAL -1)
-  unset(ENV{PYTHONPATH})
-endif()
 
 # add_subdirectory: the examples beside the source tree, without the paper libraries.
 set(wrapper ${WORK_DIR}/wrapper)

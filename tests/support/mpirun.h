@@ -10,12 +10,23 @@
 
 #include "ocplab/runs/mpi_world.h"
 #include "tests/support/child_process.h"
+#include "tests/support/skip.h"
 
 namespace ocplab::test {
 
-/// Whether this build has MPI and /usr/bin/mpirun exists (else the MPI tests are skipped).
+/// Whether this build has MPI and /usr/bin/mpirun exists.
 inline bool MpirunAvailable() {
   return runs::MpiBuilt() && std::filesystem::exists("/usr/bin/mpirun");
+}
+
+/// True, with the running case reported skipped (tests/support/skip.h), when MPI is not
+/// available; the case returns at once: `if (SkippedWithoutMpirun()) return;`.
+inline bool SkippedWithoutMpirun() {
+  if (MpirunAvailable()) return false;
+  SkipCase("libopenmpi-dev openmpi-bin",
+           runs::MpiBuilt() ? "/usr/bin/mpirun is missing"
+                             : "this build has no MPI (CMake found none when it configured it)");
+  return true;
 }
 
 /// Runs `ranks` copies of the program with `arguments` under mpirun.
