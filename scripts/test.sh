@@ -19,4 +19,25 @@ fi
 [ -f "$build_dir/CMakeCache.txt" ] || options+=(-G Ninja)
 cmake -S . -B "$build_dir" "${options[@]}" > /dev/null
 cmake --build "$build_dir" -j2
-ctest --test-dir "$build_dir" --output-on-failure -j2
+results="$PWD/$build_dir/ctest-results.xml"
+ctest --test-dir "$build_dir" --output-on-failure -j2 --output-junit "$results"
+# ctest counts a skipped test as passed.  A test that cannot run here names the Debian
+# packages that provide what it lacks ("ocplab test skipped, needs: PACKAGES: reason",
+# tests/support/skip.h); install-dependencies.sh, run above, installed its list, so a skip
+# that names one of those packages means the quick start is broken (the package went
+# missing, or CMake did not find it): fail.  A skip that names none of them stays a skip.
+# The sanitizer build's Python tests are not skips: that suite has none (tests/CMakeLists.txt).
+installed=" $(sed -n '/^packages=(/,/^)/p' scripts/install-dependencies.sh | sed 's/#.*//' |
+              tr -s '()\n' ' ') "
+status=0
+while IFS= read -r skip; do
+  needs=${skip#*needs: }
+  for package in ${needs%%:*}; do
+    if [[ "$installed" == *" $package "* ]]; then
+      echo "error: a test was skipped for $package, which install-dependencies.sh installs ($skip)" >&2
+      status=1
+      break
+    fi
+  done
+done < <(grep -o 'ocplab test skipped, needs: [^<]*' "$results" | sort -u)
+exit $status
