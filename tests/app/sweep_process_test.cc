@@ -1,8 +1,7 @@
 // `ocplab sweep --jobs N` and `mpirun -n 2 ocplab sweep` as a user runs them (the program as
 // a child process, its workers copies of it): merged results independent of the number of
-// workers and ranks, a killed worker
-// losing only its case (retried), a killed sweep resumed with every case exactly once, and
-// SIGINT keeping the finished cases.
+// workers and ranks, a killed worker losing only its case (retried), a killed sweep resumed
+// with every case exactly once, and SIGINT keeping the finished cases.
 #include <signal.h>
 
 #include <catch2/catch.hpp>
@@ -11,7 +10,10 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "ocplab/app/exit_codes.h"
 #include "ocplab/app/sweep_command.h"
@@ -46,13 +48,19 @@ void WaitForJournal(const fs::path& directory, int lines) {
   }
 }
 
-void RequireEveryCaseOnce(const fs::path& directory, int cases) {
+/// The results hold every case once, in order, verified.
+void RequireEveryRow(const fs::path& directory, int cases) {
   const nlohmann::json rows = ReadJson(directory / "results.json")["rows"];
   REQUIRE(static_cast<int>(rows.size()) == cases);
   for (int i = 0; i < cases; ++i) {
     CHECK(rows[i]["index"] == i);
     CHECK(rows[i]["verdict"]["verified"] == true);
   }
+}
+
+/// The results hold every case once, and the journal has one line for each.
+void RequireEveryCaseOnce(const fs::path& directory, int cases) {
+  RequireEveryRow(directory, cases);
   std::map<int, int> once;
   for (int i = 0; i < cases; ++i) once[i] = 1;
   CHECK(JournalCounts(directory) == once);
@@ -132,15 +140,53 @@ TEST_CASE("sweep process: mpirun -n 2 writes the same results as --jobs 1 but fo
         WithoutTiming(ReadJson(scratch / "mpi" / "results.json")));
 }
 
+/// The ID of the worker process `pid` (its `--worker ID`, the name of its journal shard),
+/// once it has started the program (or 20 s pass: "").
+std::string WorkerId(pid_t pid) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
+    std::vector<std::string> words;
+    std::string word;
+    while (std::getline(in, word, '\0')) words.push_back(word);
+    for (size_t i = 0; i + 1 < words.size(); ++i) {
+      if (words[i] == "--worker") return words[i + 1];
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return "";
+}
+
 TEST_CASE("sweep process: a killed worker loses only its case, which runs again") {
   const fs::path out = ScratchDirectory("sweep_process_kill_worker") / "out";
   const pid_t sweep = StartProgram(LqSweep(out, "2"));
   WaitForJournal(out, 2);
   const std::vector<pid_t> workers = ChildrenOf(sweep);
   REQUIRE(!workers.empty());
+  const std::string killed = WorkerId(workers.front());
+  REQUIRE(!killed.empty());
   kill(workers.front(), SIGKILL);
   CHECK(WaitForExit(sweep) == kExitSuccess);
-  RequireEveryCaseOnce(out, 16);
+  RequireEveryRow(out, 16);
+  // Every case is journaled once, but one: a worker journals its case (JournalWriter::Append)
+  // before it answers the sweep on its pipe (runs/case_pool.h), and one killed between
+  // the two leaves the line of a case that the sweep, never answered, runs again on a fresh
+  // worker.  That case is the killed worker's last line, journaled twice, and the merge keeps
+  // one row of it (ReadJournal, checked above); any other case journaled twice, or none, is
+  // a bug.
+  const std::vector<int> shard = ShardIndices(out / ("journal-" + killed + ".jsonl"));
+  CHECK(std::set<int>(shard.begin(), shard.end()).size() == shard.size());
+  const int last = shard.empty() ? -1 : shard.back();
+  const std::map<int, int> counts = JournalCounts(out);
+  for (int i = 0; i < 16; ++i) {
+    INFO("case " << i << ", the killed worker's last " << last);
+    const int lines = counts.count(i) ? counts.at(i) : 0;
+    if (i == last) {
+      CHECK((lines == 1 || lines == 2));
+    } else {
+      CHECK(lines == 1);
+    }
+  }
 }
 
 TEST_CASE("sweep process: a killed sweep resumed runs every case exactly once") {

@@ -1,5 +1,6 @@
-// The files of a sweep's directory as the tests read them: a JSON file, and how many
-// journal lines each case index has over every shard (journal-*.jsonl).
+// The files of a sweep's directory as the tests read them: a JSON file, the case indices of
+// a journal shard, and how many journal lines each case index has over every shard
+// (journal-*.jsonl).
 #pragma once
 
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace ocplab::test {
 
@@ -15,17 +17,24 @@ inline nlohmann::json ReadJson(const std::filesystem::path& path) {
   return nlohmann::json::parse(in);
 }
 
+/// The case indices of one journal shard's lines, in order (torn lines left out).
+inline std::vector<int> ShardIndices(const std::filesystem::path& shard) {
+  std::vector<int> indices;
+  std::ifstream in(shard);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto record = nlohmann::json::parse(line, nullptr, false);
+    if (record.is_object()) indices.push_back(record["index"].get<int>());
+  }
+  return indices;
+}
+
 /// Journal lines per case index, over all shards (torn lines not counted).
 inline std::map<int, int> JournalCounts(const std::filesystem::path& directory) {
   std::map<int, int> counts;
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
     if (entry.path().filename().string().rfind("journal-", 0) != 0) continue;
-    std::ifstream in(entry.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto record = nlohmann::json::parse(line, nullptr, false);
-      if (record.is_object()) ++counts[record["index"].get<int>()];
-    }
+    for (const int index : ShardIndices(entry.path())) ++counts[index];
   }
   return counts;
 }
