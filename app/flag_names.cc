@@ -8,7 +8,7 @@ namespace ocplab::cli {
 namespace {
 
 /// The library's members that a flag sets.
-constexpr std::array<std::pair<const char*, const char*>, 14> kFlags{{
+constexpr std::array<std::pair<const char*, const char*>, 15> kFlags{{
     {"SolverOptions::tolerance", "--tol"},
     {"SolverOptions::max_iterations", "--max-iter"},
     {"SolverOptions::max_seconds", "--max-seconds"},
@@ -23,6 +23,7 @@ constexpr std::array<std::pair<const char*, const char*>, 14> kFlags{{
     {"MeshRefinementOptions::max_iterations", "--mesh-iterations"},
     {"VerdictOptions::tolerance", "--verify-tol"},
     {"VerdictOptions::accept_acceptable", "--accept-acceptable"},
+    {"VerdictOptions::check_objective", "--check-objective"},
 }};
 
 /// `text` with every member of kFlags written "FLAG (MEMBER)".

@@ -93,6 +93,10 @@ CommandSpec SolveCommandSpec() {
         false, FormatNumber(kDefaultVerificationTolerance)},
        {"--accept-acceptable", "", "count Ipopt's acceptable stop as converged when verified",
         false, ""},
+       {"--check-objective", "",
+        "verified also needs the objective within the verification tolerance of its value on a "
+        "finer mesh (the next refinement, or a solve with every interval split in two)",
+        false, ""},
        {"--json", "", "print one JSON object instead of the summary", false, ""},
        {"--out", "DIR", "write trajectory.csv and solution.json in DIR", false, ""},
        {"--quiet", "", "no progress lines on stderr", false, ""}}};
@@ -130,6 +134,7 @@ SolveOptions ReadSolveOptions(const ParsedArguments& arguments, int phases) {
   options.verdict.tolerance =
       RealOption(arguments, "--verify-tol", options.verdict.tolerance, kVerifyToleranceRange);
   options.verdict.accept_acceptable = arguments.Has("--accept-acceptable");
+  options.verdict.check_objective = arguments.Has("--check-objective");
   return options;
 }
 

@@ -488,6 +488,10 @@ void BindOptions(py::module_& module) {
           "accept_acceptable", [](const SolveOptions& o) { return o.verdict.accept_acceptable; },
           [](SolveOptions& o, bool v) { o.verdict.accept_acceptable = v; },
           "Count Ipopt's acceptable stop as converged when the solution verifies.")
+      .def_property(
+          "check_objective", [](const SolveOptions& o) { return o.verdict.check_objective; },
+          [](SolveOptions& o, bool v) { o.verdict.check_objective = v; },
+          "Verified also needs the objective converged against a finer mesh.")
       .def_readwrite("memory_limit_bytes", &SolveOptions::memory_limit_bytes,
                      "Most memory an NLP may need by its size estimate; 0: the machine's.")
       .def("__repr__", [](const SolveOptions& o) {

@@ -159,4 +159,15 @@ transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
   return refined;
 }
 
+transcriptions::Mesh SplitEveryInterval(const transcriptions::Mesh& mesh) {
+  transcriptions::Mesh finer;
+  finer.breaks.push_back(mesh.breaks.front());
+  for (int k = 0; k < mesh.intervals(); ++k) {
+    finer.breaks.push_back(0.5 * (mesh.breaks[k] + mesh.breaks[k + 1]));
+    finer.breaks.push_back(mesh.breaks[k + 1]);
+    if (!mesh.degrees.empty()) finer.degrees.insert(finer.degrees.end(), 2, mesh.degrees[k]);
+  }
+  return finer;
+}
+
 }  // namespace ocplab

@@ -77,6 +77,11 @@ transcriptions::Mesh RefineMesh(const transcriptions::Mesh& mesh,
                                 const std::vector<double>& errors, int order,
                                 const MeshRefinementOptions& options);
 
+/// `mesh` with every interval split in two equal ones (a pseudospectral interval's halves
+/// keep its number of nodes): the finer mesh on which the objective's accuracy is measured
+/// (solve/verdict.h, item 5).
+transcriptions::Mesh SplitEveryInterval(const transcriptions::Mesh& mesh);
+
 /// One solve of the refinement loop, as reported in `mesh_history`.
 struct MeshIteration {
   int iteration = 0;  ///< 0: the request's mesh.
@@ -89,6 +94,8 @@ struct MeshIteration {
   std::string status;
   int solver_iterations = 0;
   double verification_error = 0.0;  ///< The verification's max_relative_state_error.
+  /// Against the previous mesh's objective (solve/verdict.h, item 5); NaN for the first.
+  double objective_accuracy = 0.0;
   bool verified = false;            ///< Verdict::verified.
   double seconds = 0.0;  ///< Transcription, solve, verification and estimate.
 };

@@ -53,7 +53,9 @@ nlohmann::json NlpJson(const Nlp& nlp) {
 nlohmann::json VerdictJson(const Verdict& verdict) {
   return {{"verified", verdict.verified},
           {"reason", verdict.reason},
-          {"tolerance", verdict.tolerance}};
+          {"tolerance", verdict.tolerance},
+          {"feasible", verdict.feasible},
+          {"objective_accuracy", Number(verdict.objective_accuracy)}};
 }
 
 nlohmann::json ParametersJson(const ParameterValues& values) {

@@ -42,7 +42,7 @@ nlohmann::json WarmStartJson(const std::optional<solvers::SolverResult>& warm_st
 /// {variables, constraints, jacobian_nonzeros, hessian_nonzeros}.
 nlohmann::json NlpJson(const Nlp& nlp);
 
-/// {verified, reason, tolerance}.
+/// {verified, reason, tolerance, feasible, objective_accuracy}.
 nlohmann::json VerdictJson(const Verdict& verdict);
 
 /// {name: value} of every parameter, a choice by its text.

@@ -91,10 +91,12 @@ std::string KeptSolveNote(int kept, int last, bool verified, double verification
 
 /// Why the loop stops after the solve of mesh `iteration`, or "" when it goes on to refine.
 std::string RefinementStop(int iteration, bool converged, const std::string& status,
-                           bool below_tolerance, bool past_deadline,
-                           const MeshRefinementOptions& options) {
+                           bool done, bool past_deadline, const MeshRefinementOptions& options) {
   if (!converged) return "mesh " + std::to_string(iteration) + " did not converge (" + status + ")";
-  if (below_tolerance) return "the estimated error is below the mesh tolerance";
+  if (done) {
+    return "mesh " + std::to_string(iteration) +
+           " is verified and its estimated error is below the mesh tolerance";
+  }
   if (iteration >= options.max_iterations) {
     return "the most mesh iterations (" + std::to_string(options.max_iterations) + ") are done";
   }
@@ -243,17 +245,23 @@ class SolveRun {
     for (int k = 0; k < problem.num_phases(); ++k) phases.push_back(options_.Phase(k));
     const auto loop_start = std::chrono::steady_clock::now();
     std::optional<WarmStart> previous;  // the last solve's, which starts the next one
+    std::optional<double> previous_objective;  // the last converged solve's
     std::vector<MeshIteration> history;
     SolveTimes times;
     int total_iterations = 0;
     std::string note;
+    bool budget = false;  // the loop ended by its budget, not by a verdict or a failure
     for (int iteration = 0;; ++iteration) {
       const auto start = std::chrono::steady_clock::now();
       SolveResult attempt = SolveOn(phases, previous ? &*previous : nullptr);
       total_iterations += attempt.solver_result_.iterations;
       Add(times, attempt.times_);
       if (!options_.refinement) {
+        if (options_.verdict.check_objective && attempt.verdict_.feasible) {
+          ConfirmObjective(attempt, phases, times);
+        }
         attempt.total_iterations_ = total_iterations;
+        attempt.times_ = times;
         attempt.times_.wall = SecondsSince(loop_start);
         return attempt;
       }
@@ -275,16 +283,25 @@ class SolveRun {
         step.nodes += static_cast<int>(phase.trajectory.nodes.times.size());
       }
       times.verification += SecondsSince(estimate_start);
+      // The objective against the previous mesh's (solve/verdict.h, item 5).
+      const bool converged = attempt.verdict_.converged;
+      const double accuracy =
+          converged && previous_objective
+              ? ObjectiveAccuracy(*previous_objective, attempt.objective(), problem.objective_scale)
+              : std::numeric_limits<double>::quiet_NaN();
+      attempt.verdict_ = JudgeSolution(attempt.solver_result_.status, attempt.verification_,
+                                       options_.verdict, accuracy);
+      if (converged) previous_objective = attempt.objective();
       step.estimated_error = *std::max_element(step.phase_estimated_errors.begin(),
                                                step.phase_estimated_errors.end());
       step.objective = attempt.objective();
       step.status = std::string(solvers::ToString(attempt.solver_result_.status));
       step.solver_iterations = attempt.solver_result_.iterations;
       step.verification_error = attempt.verification_.max_relative_state_error;
+      step.objective_accuracy = accuracy;
       step.verified = attempt.verdict_.verified;
       step.seconds = SecondsSince(start);
       history.push_back(step);
-      const bool converged = attempt.verdict_.converged;
       const MeshRefinementOptions step_refinement =
           StepRefinement(refinement, step.estimated_error, step.verification_error,
                          options_.verdict.tolerance);
@@ -293,24 +310,43 @@ class SolveRun {
         previous->guesses.push_back(GuessFrom(phase.trajectory));
       }
       previous->globals = attempt.globals_;
-      Offer(std::move(attempt), step.verified, converged, step.verification_error);
+      const bool verified = step.verified;
+      Offer(std::move(attempt), verified, converged, step.verification_error);
       const bool past_deadline =
           options_.deadline && std::chrono::steady_clock::now() > *options_.deadline;
       note = RefinementStop(iteration, converged, step.status,
-                            step.estimated_error < step_refinement.tolerance, past_deadline,
-                            refinement);
-      if (!note.empty()) break;
+                            verified && step.estimated_error < step_refinement.tolerance,
+                            past_deadline, refinement);
+      if (!note.empty()) {
+        budget = converged && !verified;
+        break;
+      }
+      // The next mesh: the intervals whose estimates exceed the step's tolerance refined; where
+      // none does, yet the verdict refuses (the state error accumulated from intervals each
+      // within it, or the objective not converged), the worst of them: those within a tenth
+      // of the largest estimate.
+      MeshRefinementOptions next_refinement = step_refinement;
+      if (!(step.estimated_error >= step_refinement.tolerance)) {
+        next_refinement.tolerance = 0.1 * step.estimated_error;
+      }
       std::vector<transcriptions::PhaseTranscription> next = phases;
-      bool too_large = false;
+      bool too_large = false, refined = false;
       for (int k = 0; k < problem.num_phases(); ++k) {
-        if (step.phase_estimated_errors[k] < step_refinement.tolerance) continue;
+        if (!(step.phase_estimated_errors[k] > next_refinement.tolerance)) continue;
         next[k].mesh = RefineMesh(phases[k].mesh, interval_errors[k],
-                                  phases[k].transcription->order(), step_refinement);
-        too_large = too_large || next[k].mesh.intervals() > refinement.max_intervals;
+                                  phases[k].transcription->order(), next_refinement);
+        refined = true;
+      }
+      if (!refined) {  // every estimate zero (exact intervals): nothing to choose among
+        for (auto& phase : next) phase.mesh = SplitEveryInterval(phase.mesh);
+      }
+      for (const auto& phase : next) {
+        too_large = too_large || phase.mesh.intervals() > refinement.max_intervals;
       }
       if (too_large) {
         note = "the next mesh would exceed " + std::to_string(refinement.max_intervals) +
                " intervals" + (problem.num_phases() > 1 ? " in a phase" : "");
+        budget = true;
         break;
       }
       phases = std::move(next);
@@ -319,6 +355,15 @@ class SolveRun {
     const MeshIteration& kept = history[result.kept_iteration_];
     result.refinement_note_ = note + KeptSolveNote(kept.iteration, history.back().iteration,
                                                    kept.verified, kept.verification_error);
+    if (budget && !result.verdict_.verified) {
+      // The budget that ended the loop is the status (the kept solve's own is in the history).
+      const bool timed_out =
+          options_.deadline && std::chrono::steady_clock::now() > *options_.deadline;
+      result.solver_result_.status =
+          timed_out ? solvers::SolverStatus::kTimeLimit : solvers::SolverStatus::kRefinementLimit;
+      result.solver_result_.message = "refinement ended unverified: " + result.refinement_note_;
+      result.verdict_.converged = false;
+    }
     result.mesh_history_ = std::move(history);
     result.total_iterations_ = total_iterations;
     result.times_ = times;
@@ -327,6 +372,45 @@ class SolveRun {
   }
 
  private:
+  /// Solves `attempt`'s problem once more on its meshes with every interval split in two and
+  /// judges `attempt` with the objective's accuracy against that finer solve (solve/verdict.h,
+  /// item 5); the finer solve is verification work.  It starts where the first did (the
+  /// problem's guess, or the options'), an independent solve on the finer mesh: started from
+  /// the coarse solution, Ipopt's barrier moved it to other local optima (the 1.03-day LEO
+  /// cycle by LGR 32 x 6: J 2.0e-4 higher on 64 intervals, 3.2e-4 with a small initial
+  /// barrier, where cold solves on 32 to 256 intervals agree to 4e-8).
+  void ConfirmObjective(SolveResult& attempt,
+                        const std::vector<transcriptions::PhaseTranscription>& phases,
+                        SolveTimes& times) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<transcriptions::PhaseTranscription> finer = phases;
+    for (auto& phase : finer) phase.mesh = SplitEveryInterval(phase.mesh);
+    ObjectiveCheck check;
+    for (const auto& phase : finer) check.intervals += phase.mesh.intervals();
+    try {
+      CheckMeshesFit(*problem_, options_, finer);
+    } catch (const InvalidInput& e) {
+      check.status = "refused";
+      check.message = e.what();
+      attempt.objective_check_ = check;
+      return;
+    }
+    const SolveResult fine = SolveOn(finer, nullptr);
+    check.objective = fine.objective();
+    check.iterations = fine.solver_result_.iterations;
+    check.status = std::string(solvers::ToString(fine.solver_result_.status));
+    check.message = fine.solver_result_.message;
+    const double accuracy = fine.verdict_.converged
+                                ? ObjectiveAccuracy(attempt.objective(), fine.objective(),
+                                                    problem_->objective_scale)
+                                : std::numeric_limits<double>::quiet_NaN();
+    check.seconds = SecondsSince(start);
+    attempt.objective_check_ = check;
+    attempt.verdict_ = JudgeSolution(attempt.solver_result_.status, attempt.verification_,
+                                     options_.verdict, accuracy);
+    times.verification += check.seconds;
+  }
+
   static void Add(SolveTimes& sum, const SolveTimes& one) {
     sum.total += one.total;
     sum.setup += one.setup;

@@ -61,6 +61,7 @@ nlohmann::json MeshIterationJson(const MeshIteration& step) {
           {"status", step.status},
           {"solver_iterations", step.solver_iterations},
           {"verification_error", Number(step.verification_error)},
+          {"objective_accuracy", Number(step.objective_accuracy)},
           {"verified", step.verified},
           {"time_s", step.seconds}};
 }
@@ -108,6 +109,16 @@ nlohmann::json ToJson(const SolveResult& outcome) {
   json["iterations"] = outcome.total_iterations();
   json["kkt_factorisations"] = report::CountJson(result.kkt_factorisations);
   json["warm_start"] = report::WarmStartJson(outcome.warm_start_result());
+  if (const auto& check = outcome.objective_check()) {
+    json["objective_check"] = {{"intervals", check->intervals},
+                               {"objective", Number(check->objective)},
+                               {"iterations", check->iterations},
+                               {"status", check->status},
+                               {"message", check->message},
+                               {"time_s", check->seconds}};
+  } else {
+    json["objective_check"] = nullptr;
+  }
   const SolveTimes& times = outcome.times();
   json["time_s"] = {{"total", times.total},           {"setup", times.setup},
                     {"evaluation", times.evaluation}, {"solver", times.solver},

@@ -4,9 +4,11 @@
 //
 // JSON: problem, transcription (the phases' specifications joined by ',' where they differ),
 // solver, intervals and points_per_interval (phase 0's first mesh; nodes and segments are
-// their old names), hessian, status, message, verdict {verified, reason, tolerance}, objective
+// their old names), hessian, status, message, verdict {verified, reason, tolerance, feasible,
+// objective_accuracy}, objective
 // (in the problem's units), scaled_objective (the solver's), objective_minimised, reference,
-// solver_options, iterations (every solve's), kkt_factorisations, warm_start, time_s (summed
+// solver_options, iterations (every solve's), kkt_factorisations, warm_start, objective_check
+// (the finer solve behind a fixed mesh's objective accuracy, or null), time_s (summed
 // over every solve), nlp, max_constraint_violation_scaled and _problem_units, verification
 // (the whole solution's, solve/solution_verification.h, with state_errors), parameters,
 // derived, and always

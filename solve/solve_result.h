@@ -33,13 +33,25 @@ struct PhaseSolution {
   int variables = 0, constraints = 0;   ///< Its block of the NLP.
 };
 
+/// The finer solve that measured the objective's accuracy of a solve on a fixed mesh
+/// (solve/verdict.h, item 5).
+struct ObjectiveCheck {
+  int intervals = 0;       ///< Of every phase together: each interval split in two.
+  double objective = 0.0;  ///< In the problem's units.
+  int iterations = 0;
+  std::string status;      ///< Its solver's, or "refused" when its mesh would not fit.
+  std::string message;
+  double seconds = 0.0;
+};
+
 /// Seconds spent, summed over every solve of the refinement loop (one solve without it).
 struct SolveTimes {
   double total = 0.0;         ///< Solving: building the NLPs, the warm starts, the solvers.
   double setup = 0.0;         ///< Of which building the NLPs, warm starts, solvers' set-up.
   double evaluation = 0.0;    ///< Of which the NLP's functions and derivatives.
   double solver = 0.0;        ///< Of which the solvers' own work.
-  double verification = 0.0;  ///< Recovery, re-propagation, derived values, error estimates.
+  double verification = 0.0;  ///< Recovery, re-propagation, derived values, error estimates,
+                              ///< the finer solve of the objective check.
   double wall = 0.0;          ///< The whole Solve call: all of the above.
 };
 
@@ -93,6 +105,9 @@ class SolveResult {
   int total_iterations() const { return total_iterations_; }
   /// The problem's derived values (MultiPhaseProblem::derived), then each phase's.
   const std::vector<DerivedValue>& derived() const { return derived_; }
+  /// On a fixed mesh whose solution is feasible: the finer solve behind the verdict's
+  /// objective accuracy (with refinement the accuracy is against the previous mesh).
+  const std::optional<ObjectiveCheck>& objective_check() const { return objective_check_; }
   /// With a feasibility warm start: the solve whose final point started solver_result().
   const std::optional<solvers::SolverResult>& warm_start_result() const { return warm_start_; }
   const SolveTimes& times() const { return times_; }
@@ -113,6 +128,7 @@ class SolveResult {
   std::unique_ptr<transcriptions::MultiPhaseProgram> nlp_;
   solvers::SolverResult solver_result_;
   std::optional<solvers::SolverResult> warm_start_;
+  std::optional<ObjectiveCheck> objective_check_;
   std::vector<PhaseSolution> phases_;
   std::vector<double> globals_;
   SolutionVerification verification_;

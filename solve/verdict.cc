@@ -1,5 +1,6 @@
 #include "ocplab/solve/verdict.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -24,8 +25,14 @@ void VerdictOptions::Validate() const {
   }
 }
 
+double ObjectiveAccuracy(double objective, double finer, double scale) {
+  const double size = std::max({std::abs(objective), std::abs(finer), std::abs(scale)});
+  const double accuracy = std::abs(objective - finer) / size;
+  return std::isfinite(accuracy) ? accuracy : kInfinity;
+}
+
 Verdict JudgeSolution(solvers::SolverStatus status, const VerificationReport& report,
-                      const VerdictOptions& options) {
+                      const VerdictOptions& options, double objective_accuracy) {
   Verdict verdict;
   verdict.tolerance = options.tolerance;
   verdict.converged = status == solvers::SolverStatus::kConverged ||
@@ -56,11 +63,24 @@ Verdict JudgeSolution(solvers::SolverStatus status, const VerificationReport& re
   if (!(report.max_boundary_violation <= tol)) {
     failures.push_back("boundary violation " + Short(report.max_boundary_violation) + above);
   }
+  verdict.feasible = failures.empty();
+  verdict.objective_accuracy = objective_accuracy;
+  const std::string objective_text =
+      "objective accuracy " + Short(objective_accuracy) + " (against a finer mesh)";
+  if (options.check_objective && verdict.feasible) {
+    if (std::isnan(objective_accuracy)) {
+      failures.push_back("the objective's accuracy was not measured (no finer mesh solved)");
+    } else if (!(objective_accuracy <= tol)) {
+      failures.push_back(objective_text + " above " + Short(tol) +
+                         ": the objective is not converged in the mesh");
+    }
+  }
   verdict.verified = failures.empty();
   if (verdict.verified) {
     verdict.reason = state_text + ", path violation at the nodes " +
                      Short(report.max_path_violation) + ", boundary violation " +
-                     Short(report.max_boundary_violation) + ": within " + Short(tol);
+                     Short(report.max_boundary_violation) + ": within " + Short(tol) +
+                     (options.check_objective ? ", " + objective_text : "");
     return verdict;
   }
   for (size_t i = 0; i < failures.size(); ++i) verdict.reason += (i > 0 ? "; " : "") + failures[i];

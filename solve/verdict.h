@@ -1,12 +1,30 @@
-// The verdict on a solve: is the solution the solver returned a solution of the problem?
+// The verdict on a solve: is the solution the solver returned a solution of the problem, and
+// is its objective converged in the mesh?
 //
 // A solve is `verified` when
 //   1. the solver converged (an "acceptable" stop only with VerdictOptions::accept_acceptable),
 //   2. the re-propagation error max_i E_i (core/verification.h: each state relative to
 //      max(max_t |x_i|, e_i)) is at most `tolerance`,
 //   3. the path constraints and bounds at the nodes, and the boundary constraints with the
-//      propagated end state, are violated by at most `tolerance` (in the problem's units),
-//   4. the verification covered the whole horizon (it was not stopped by a time limit).
+//      propagated end state, are violated by at most `tolerance` (in the problem's own scales,
+//      core/verification.h, item 2),
+//   4. the verification covered the whole horizon (it was not stopped by a time limit),
+//   5. with VerdictOptions::check_objective (off by default, on with `--check-objective`),
+//      the objective is converged in the mesh: its accuracy
+//        a = |J - J'| / max(|J|, |J'|, s),
+//      J' the objective of the same problem solved on a finer mesh (the next mesh of a
+//      refinement loop, or a confirmation solve on the mesh with every interval split in two,
+//      solve/solve.h) and s the problem's objective scale, is at most `tolerance`.
+//      Items 1 to 4 judge feasibility: a feasible control that re-propagates exactly can still
+//      be far from optimal when the mesh cannot place its switches (a bang-bang lander on LGL
+//      10 x 5 is feasible to 1e-9 and 8.4e-4 above its optimum); item 5 measures that, as the
+//      error of J that the mesh leaves, up to the finer mesh's own (for a method of order p
+//      the coarse mesh's error is a (2^p / (2^p - 1)) to first order).  The accuracy is
+//      measured and reported with refinement whether it is judged or not.  Off by default
+//      while its cost and the refinement loop's warm starts are what they are: the finer solve
+//      of a fixed mesh is a cold solve (about twice the work), and on the LEO cycles the
+//      loop's warm-started re-solves reach other local optima (J 1e-3 apart on the 450 km
+//      cycle), so that the objective of a refined mesh jumps rather than converges.
 // The interpolation overshoot between nodes is reported but not judged: a correct bang-bang
 // solution's interpolated control overshoots its bounds between nodes.  The default
 // tolerance, 1e-6, was chosen by measuring every registered problem and the paper
@@ -15,6 +33,7 @@
 // (goddard's bang-singular-bang thrust, 2e-4 at 100 Hermite-Simpson intervals).
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "ocplab/core/verification.h"
@@ -29,6 +48,9 @@ struct VerdictOptions {
   double tolerance = kDefaultVerificationTolerance;
   /// True: a verified point at which the solver stopped "acceptable" counts as converged.
   bool accept_acceptable = false;
+  /// True: `verified` needs the objective's accuracy (item 5 of the header comment); false:
+  /// feasibility alone is judged.
+  bool check_objective = false;
 
   /// Throws InvalidInput (field "VerdictOptions::tolerance") unless 0 < tolerance < 1.
   void Validate() const;
@@ -41,10 +63,19 @@ struct Verdict {
   double tolerance = kDefaultVerificationTolerance;
   /// True when the solver's status counts as converged under the options.
   bool converged = false;
+  /// Items 1 to 4 of the header comment hold.
+  bool feasible = false;
+  /// a of item 5; NaN when not measured.
+  double objective_accuracy = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The verdict on a solve that ended with `status` and was verified as `report` says.
+/// The verdict on a solve that ended with `status`, was verified as `report` says and whose
+/// objective has `objective_accuracy` (NaN: not measured).
 Verdict JudgeSolution(solvers::SolverStatus status, const VerificationReport& report,
-                      const VerdictOptions& options);
+                      const VerdictOptions& options,
+                      double objective_accuracy = std::numeric_limits<double>::quiet_NaN());
+
+/// a of item 5: |objective - finer| / max(|objective|, |finer|, scale).
+double ObjectiveAccuracy(double objective, double finer, double scale);
 
 }  // namespace ocplab

@@ -13,6 +13,7 @@ std::string_view ToString(SolverStatus status) {
     case SolverStatus::kEvaluationError: return "evaluation_error";
     case SolverStatus::kNumericalFailure: return "numerical_failure";
     case SolverStatus::kInvalidProblem: return "invalid_problem";
+    case SolverStatus::kRefinementLimit: return "refinement_limit";
     case SolverStatus::kUnknown: return "unknown";
   }
   return "unknown";

@@ -16,6 +16,9 @@ enum class SolverStatus {
   kEvaluationError,    ///< Functions could not be evaluated (NaN, domain error) and recovery failed.
   kNumericalFailure,   ///< Restoration, line-search or factorisation failure.
   kInvalidProblem,     ///< The NLP or the options were rejected by the solver.
+  /// A mesh refinement loop used its budget (mesh iterations or intervals) unverified
+  /// (solve/solve.h); the solves of the loop converged or not as its history says.
+  kRefinementLimit,
   kUnknown,            ///< Anything else; see the message.
 };
 

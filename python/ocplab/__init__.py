@@ -39,7 +39,7 @@ _ALIASES = {"tol": "tolerance", "max_iter": "max_iterations", "verbose": "verbos
 _FIELDS = ("transcription", "intervals", "points_per_interval", "phases", "solver", "tolerance",
            "max_iterations", "max_seconds", "hessian", "verbosity", "solver_options",
            "feasibility_warm_start", "mesh_tolerance", "mesh_iterations", "verify_tolerance",
-           "accept_acceptable", "memory_limit_bytes")
+           "accept_acceptable", "check_objective", "memory_limit_bytes")
 # The solver options that bench() takes beside its lists (those of `ocplab bench`).
 _BENCH_OPTIONS = ("tol", "tolerance", "max_iter", "max_iterations", "max_seconds", "hessian",
                   "warm_start", "feasibility_warm_start")
@@ -50,7 +50,7 @@ class SolveOptions(_ocplab.SolveOptions):
     transcription, intervals, points_per_interval, phases (PhaseOptions, one per phase),
     solver, tolerance, max_iterations, max_seconds, hessian, verbosity, solver_options
     ([(name, value)]), feasibility_warm_start, mesh_tolerance, mesh_iterations,
-    verify_tolerance, accept_acceptable, memory_limit_bytes."""
+    verify_tolerance, accept_acceptable, check_objective, memory_limit_bytes."""
 
     def __init__(self, **fields):
         super().__init__()

@@ -109,9 +109,20 @@ TEST_CASE("mesh refinement: bryson-denham with lgr from one interval of 100 node
   CHECK(history.front().estimated_error > 1e-6);
   CHECK(history.back().estimated_error < 1e-7);
   CHECK(outcome.verdict().verified);
-  // Bryson and Ho (1975): J = 4/(9 l) = 4 for l = 1/9; measured 4.2e-8 relative, against
-  // 5.8e-6 on the first mesh.
+  // Bryson and Ho (1975): J = 4/(9 l) = 4 for l = 1/9; measured 5.4e-8 relative, against
+  // 5.8e-6 on the first mesh.  The objective's accuracy against the previous mesh is
+  // measured (2.1e-6: J moves by 1e-6 to 4e-6 from mesh to mesh as the junctions fall between
+  // other nodes), but not judged by default.
   CHECK(std::abs(outcome.objective() - 4.0) / 4.0 < 1e-7);
+  CHECK(outcome.verdict().objective_accuracy > 0.0);
+  // Judged (VerdictOptions::check_objective), the loop goes on until J is within 1e-6 of the
+  // previous mesh's too (measured: mesh 5, 6.1e-7, J 3.6e-7 from 4).
+  options.verdict.check_objective = true;
+  const auto checked = Solve("bryson-denham", options);
+  CHECK(checked.verdict().verified);
+  CHECK(checked.verdict().objective_accuracy <= 1e-6);
+  CHECK(checked.mesh_history().size() > history.size());
+  CHECK(std::abs(checked.objective() - 4.0) / 4.0 < 1e-6);
 }
 
 TEST_CASE("mesh refinement: orbit-raising with lgr from 4 intervals of 5 nodes to 1e-7") {
@@ -193,4 +204,21 @@ TEST_CASE("mesh refinement: a step that fails does not replace the solution it s
         outcome.mesh_history()[0].solver_iterations + outcome.mesh_history()[1].solver_iterations);
   CHECK(outcome.refinement_note().find("mesh 1 did not converge (iteration_limit); kept the "
                                        "solution of mesh 0") != std::string::npos);
+}
+
+TEST_CASE("mesh refinement: a budget that ends the loop unverified is the status") {
+  // Goddard's switching thrust on 20 Hermite-Simpson intervals is unverified (1e-3); one
+  // refinement to 1e-7 is not enough: the loop ends by its budget, which the status says,
+  // the kept solve's own status staying in the history.
+  ocplab::SolveOptions options = Options("hermite-simpson", 20);
+  options.refinement = MeshRefinementOptions{};
+  options.refinement->tolerance = 1e-7;
+  options.refinement->max_iterations = 1;
+  const auto outcome = Solve("goddard", options);
+  REQUIRE(outcome.mesh_history().size() == 2);
+  CHECK_FALSE(outcome.verdict().verified);
+  CHECK(outcome.status() == ocplab::solvers::SolverStatus::kRefinementLimit);
+  CHECK(outcome.mesh_history()[outcome.kept_iteration()].status == "converged");
+  CHECK(outcome.solver_result().message.find("refinement ended unverified: the most mesh "
+                                             "iterations (1) are done") != std::string::npos);
 }

@@ -5,12 +5,15 @@
 #include "ocplab/solve/verdict.h"
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "ocplab/core/error.h"
 #include "ocplab/solve/solve.h"
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/transcriptions/registry.h"
+#include "examples/lander.h"
 #include "tests/support/registered_problems.h"
 
 namespace ocplab {
@@ -31,12 +34,41 @@ VerificationReport Clean() {
 }
 
 TEST_CASE("verdict: a converged solve within the tolerance is verified, whatever it overshoots") {
-  const Verdict verdict = JudgeSolution(SolverStatus::kConverged, Clean(), VerdictOptions{});
+  VerdictOptions options;
+  options.check_objective = true;
+  const Verdict verdict = JudgeSolution(SolverStatus::kConverged, Clean(), options, 4e-8);
   CHECK(verdict.verified);
+  CHECK(verdict.feasible);
   CHECK(verdict.converged);
   CHECK(verdict.tolerance == kDefaultVerificationTolerance);
-  CHECK_THAT(verdict.reason,
-             Contains("state error 3e-08 (v at t = 0.25)") && Contains("within 1e-06"));
+  CHECK(verdict.objective_accuracy == 4e-8);
+  CHECK_THAT(verdict.reason, Contains("state error 3e-08 (v at t = 0.25)") &&
+                                 Contains("within 1e-06") && Contains("objective accuracy 4e-08"));
+}
+
+TEST_CASE("verdict: a feasible solution whose objective is not converged is unverified") {
+  // Feasible to 3e-8, but the objective moves by 8.4e-4 on a finer mesh: a bang-bang control
+  // whose switches the mesh cannot place (solve/verdict.h, item 5).
+  VerdictOptions options;
+  options.check_objective = true;
+  Verdict v = JudgeSolution(SolverStatus::kConverged, Clean(), options, 8.4e-4);
+  CHECK(v.feasible);
+  CHECK_FALSE(v.verified);
+  CHECK_THAT(v.reason, Contains("objective accuracy 0.00084 (against a finer mesh) above 1e-06: "
+                                "the objective is not converged in the mesh"));
+  // Not measured is not verified either ...
+  v = JudgeSolution(SolverStatus::kConverged, Clean(), options);
+  CHECK(v.feasible);
+  CHECK_FALSE(v.verified);
+  CHECK(std::isnan(v.objective_accuracy));
+  CHECK_THAT(v.reason, Contains("the objective's accuracy was not measured"));
+  // ... unless the check is off (the default), where feasibility alone decides.
+  v = JudgeSolution(SolverStatus::kConverged, Clean(), VerdictOptions{});
+  CHECK(v.verified);
+  CHECK(std::isnan(v.objective_accuracy));
+  // a = |J - J'| / max(|J|, |J'|, s).
+  CHECK(ObjectiveAccuracy(2.0, 2.002, 1.0) == Approx(0.002 / 2.002).epsilon(1e-12));
+  CHECK(ObjectiveAccuracy(1e-9, 2e-9, 1e-3) == Approx(1e-9 / 1e-3).epsilon(1e-14));
 }
 
 TEST_CASE("verdict: each criterion alone makes it unverified, and says so") {
@@ -90,7 +122,7 @@ TEST_CASE("verdict: an acceptable stop converges only when asked, and only verif
   CHECK_FALSE(v.verified);
 }
 
-TEST_CASE("verdict: --verify-tol is checked") {
+TEST_CASE("verdict: the tolerance is checked") {
   for (const double bad : {0.0, 1.0, -1e-6}) {
     VerdictOptions options;
     options.tolerance = bad;
@@ -120,6 +152,34 @@ TEST_CASE(
   // The same numbers pass a tolerance above them.
   options.verdict.tolerance = 0.5;
   CHECK(Solve(test::MakeRegisteredProblem("brachistochrone"), options).verdict().verified);
+}
+
+TEST_CASE("verdict: a feasible bang-bang lander on a mesh that cannot place its switches is "
+          "unverified when the objective is checked") {
+  // examples/lander.h: tf* = h0 / v_max + v_max = 2.5.  LGL on 10 intervals of 5 points
+  // re-propagates to 1e-9 and meets every constraint, but its switches fall inside intervals
+  // and tf is 4.9e-3 above the optimum; on 20 intervals (the confirmation solve) tf moves by
+  // 3.7e-3 (measured), which the objective's accuracy reports.
+  ParameterValues values(examples::Lander::Parameters());
+  const auto lander = MakeProblem(examples::Lander(values), "lander");
+  SolveOptions options;
+  options.transcription = transcriptions::MakeTranscription("lgl");
+  options.intervals = 10;
+  options.points_per_interval = 5;
+  const SolveResult feasible = Solve(lander, options);
+  CHECK(feasible.verdict().verified);  // feasibility alone, the default
+  CHECK(feasible.objective() > 2.5 * (1 + 1e-3));
+  options.verdict.check_objective = true;
+  const SolveResult checked = Solve(lander, options);
+  CHECK(checked.verdict().feasible);
+  CHECK_FALSE(checked.verdict().verified);
+  CHECK(checked.verdict().objective_accuracy > 1e-3);
+  REQUIRE(checked.objective_check());
+  CHECK(checked.objective_check()->intervals == 20);
+  CHECK(checked.objective_check()->status == "converged");
+  CHECK_THAT(checked.verdict().reason, Contains("the objective is not converged in the mesh"));
+  CHECK(ToJson(checked)["verdict"]["objective_accuracy"].get<double>() ==
+        checked.verdict().objective_accuracy);
 }
 
 }  // namespace
