@@ -9,18 +9,30 @@
 
 namespace ocplab::transcriptions {
 
-/// Physical point, and the point and boundary functions evaluated at it.
-class CollocationProgram::Workspace final : public NlpWorkspace {
+namespace {
+
+/// The scheme's nodes: controls and F at the evaluated nodes, each point with its own control.
+std::vector<PhaseProgram::Node> SchemeNodes(const CollocationScheme& scheme) {
+  scheme.CheckConsistency();
+  std::vector<PhaseProgram::Node> nodes(scheme.num_nodes());
+  for (int j = 0; j < scheme.num_nodes(); ++j) {
+    nodes[j] = {.tau = scheme.tau[j],
+                .has_control = static_cast<bool>(scheme.evaluated[j]),
+                .guess_tau = scheme.tau[j],
+                .evaluated = static_cast<bool>(scheme.evaluated[j]),
+                .control_of_point = j,
+                .path = static_cast<bool>(scheme.path[j])};
+  }
+  return nodes;
+}
+
+}  // namespace
+
+/// The node and boundary functions, and the scratch of the Hessian and the residual form.
+class CollocationProgram::Workspace final : public PhaseWorkspace {
  public:
   Workspace(const CollocationProgram& program, int variables)
-      : point(variables, 0.0),
-        cached(variables, std::numeric_limits<double>::quiet_NaN()),
-        values(program.evaluated_nodes_.size() * program.point_outputs_, 0.0),
-        jacobians(values.size() * program.point_size_, 0.0),
-        boundary_values(program.boundary_outputs_, 0.0),
-        boundary_jacobian(program.boundary_outputs_ * program.boundary_size_, 0.0),
-        z(program.point_size_),
-        w(program.boundary_size_),
+      : PhaseWorkspace(program, variables),
         phi_weights(program.point_outputs_),
         psi_weights(program.point_outputs_),
         phi_gradient(program.point_size_),
@@ -34,13 +46,8 @@ class CollocationProgram::Workspace final : public NlpWorkspace {
         rho(program.problem().running_residuals(), 0.0),
         rho_jacobian(rho.size() * program.point_size_, 0.0) {}
 
-  std::vector<double> point;   ///< Physical variables.
-  std::vector<double> cached;  ///< NLP point the evaluations below belong to.
-  bool have_values = false, have_jacobians = false;
-  std::vector<double> values, jacobians;  ///< Per evaluated node: F and dF/dz.
-  std::vector<double> boundary_values, boundary_jacobian;
   // Scratch for the Hessian.
-  std::vector<double> z, w, phi_weights, psi_weights, phi_gradient, psi_gradient;
+  std::vector<double> phi_weights, psi_weights, phi_gradient, psi_gradient;
   std::vector<double> phi_hessian, psi_hessian;
   std::vector<double> boundary_weights, boundary_gradient, boundary_hessian;
   std::vector<double> lambda;  ///< Physical multipliers.
@@ -49,111 +56,23 @@ class CollocationProgram::Workspace final : public NlpWorkspace {
 };
 
 CollocationProgram::CollocationProgram(const Problem& problem, CollocationScheme scheme)
-    : TranscribedNlp(problem),
-      scheme_(std::move(scheme)),
-      layout_(problem, std::vector<bool>(scheme_.evaluated.begin(), scheme_.evaluated.end())) {
-  scheme_.CheckConsistency();
-  const Dimensions& dims = problem.dimensions();
-  nx_ = dims.states;
-  nu_ = dims.controls;
-  np_ = dims.parameters;
-  ng_ = dims.path;
-  nb_ = dims.boundary;
-  point_size_ = problem.point_size();
-  point_outputs_ = problem.point_outputs();
-  boundary_size_ = problem.boundary_size();
-  boundary_outputs_ = problem.boundary_outputs();
-  BuildLayout();
-  BuildBounds();
+    : PhaseProgram(problem, SchemeNodes(scheme), scheme.num_defect_rows),
+      scheme_(std::move(scheme)) {
+  rates_by_node_.assign(scheme_.num_nodes(), {});
+  for (const auto& c : scheme_.rate_coefficients) rates_by_node_[c.node].push_back({c.row, c.value});
   phi_inputs_ = problem.point_pattern().JacobianUnion(0, nx_ + 1);
-  initial_point_ = CollocationProgram::InitialPointFrom(problem.setup().guess);
   BuildPatterns();
   BuildResiduals();
-}
-
-void CollocationProgram::BuildLayout() {
-  const int n = scheme_.num_nodes();
-  const PhaseSetup& setup = problem().setup();
-  evaluated_index_.assign(n, -1);
-  rates_by_node_.assign(n, {});
-  for (int j = 0; j < n; ++j) {
-    if (scheme_.evaluated[j]) {
-      evaluated_index_[j] = static_cast<int>(evaluated_nodes_.size());
-      evaluated_nodes_.push_back(j);
-    }
-  }
-  for (const auto& c : scheme_.rate_coefficients) rates_by_node_[c.node].push_back({c.row, c.value});
-
-  int row = scheme_.num_defect_rows * nx_;
-  path_row_.assign(n, -1);
-  for (int j = 0; j < n; ++j) {
-    if (scheme_.path[j] && ng_ > 0) {
-      path_row_[j] = row;
-      row += ng_;
-    }
-  }
-  boundary_row_ = row;
-  row += nb_;
-
-  variable_lower_ = layout_.lower();
-  variable_upper_ = layout_.upper();
-  constraint_lower_.resize(row);
-  constraint_upper_.resize(row);
-  constraint_scale_ = Eigen::VectorXd::Ones(row);
-  const Scales& scales = setup.scales;
-  for (int r = 0; r < scheme_.num_defect_rows && !scales.states.empty(); ++r) {
-    for (int i = 0; i < nx_; ++i) constraint_scale_[r * nx_ + i] = 1.0 / scales.states[i];
-  }
-  objective_scale_ = scales.objective;
-}
-
-void CollocationProgram::BuildBounds() {
-  const PhaseSetup& setup = problem().setup();
-  const int n = scheme_.num_nodes();
-  constraint_lower_.setZero();
-  constraint_upper_.setZero();
-  for (int j = 0; j < n; ++j) {
-    for (int k = 0; k < ng_ && path_row_[j] >= 0; ++k) {
-      constraint_lower_[path_row_[j] + k] = setup.path.lower[k];
-      constraint_upper_[path_row_[j] + k] = setup.path.upper[k];
-    }
-  }
-  for (int k = 0; k < nb_; ++k) {
-    constraint_lower_[boundary_row_ + k] = setup.boundary.lower[k];
-    constraint_upper_[boundary_row_ + k] = setup.boundary.upper[k];
-  }
-}
-
-Eigen::VectorXd CollocationProgram::InitialPointFrom(const InitialGuess& guess) const {
-  Eigen::VectorXd point(num_variables());
-  std::vector<double> x(nx_), u(nu_);
-  for (int j = 0; j < scheme_.num_nodes(); ++j) {
-    guess.at(guess.t0 + scheme_.tau[j] * (guess.tf - guess.t0), x, u);
-    for (int i = 0; i < nx_; ++i) point[layout_.state_column(j) + i] = x[i];
-    for (int i = 0; i < nu_ && layout_.control_column(j) >= 0; ++i) {
-      point[layout_.control_column(j) + i] = u[i];
-    }
-  }
-  for (int i = 0; i < np_; ++i) point[layout_.parameter_column() + i] = guess.parameters[i];
-  if (layout_.t0_column() >= 0) point[layout_.t0_column()] = guess.t0;
-  if (layout_.tf_column() >= 0) point[layout_.tf_column()] = guess.tf;
-  return layout_.ToNlp(point);
 }
 
 void CollocationProgram::BuildPatterns() {
   Workspace work(*this, num_variables());
   PatternRecorder jacobian;
   EmitJacobian(work, jacobian);
-  jacobian_pattern_ = jacobian.Finish(jacobian_slots_);
+  SetJacobianPattern(jacobian);
   PatternRecorder hessian;
   EmitHessian(work, 1.0, /*structural=*/true, hessian);
   hessian_pattern_ = hessian.Finish(hessian_slots_);
-
-  jacobian_factor_.resize(jacobian_pattern_.nonzeros());
-  for (int k = 0; k < jacobian_pattern_.nonzeros(); ++k) {
-    jacobian_factor_[k] = constraint_scale_[jacobian_pattern_.rows[k]] *
-                          layout_.scale()[jacobian_pattern_.cols[k]];
-  }
   hessian_factor_.resize(hessian_pattern_.nonzeros());
   for (int k = 0; k < hessian_pattern_.nonzeros(); ++k) {
     hessian_factor_[k] =
@@ -165,82 +84,22 @@ std::unique_ptr<NlpWorkspace> CollocationProgram::MakeWorkspace() const {
   return std::make_unique<Workspace>(*this, num_variables());
 }
 
-double CollocationProgram::Duration(const Workspace& work) const {
-  return layout_.Tf(work.point) - layout_.T0(work.point);
-}
-
-double CollocationProgram::NodeTime(int node, const Workspace& work) const {
-  return layout_.T0(work.point) + scheme_.tau[node] * Duration(work);
-}
-
-void CollocationProgram::Prepare(std::span<const double> x, bool jacobians,
-                                 Workspace& work) const {
-  const bool same = std::equal(x.begin(), x.end(), work.cached.begin());
-  if (same && work.have_values && (!jacobians || work.have_jacobians)) return;
-  if (!same) {
-    std::copy(x.begin(), x.end(), work.cached.begin());
-    layout_.ToPhysical(x, work.point);
-    work.have_values = work.have_jacobians = false;
-  }
-  const std::vector<double>& y = work.point;
-  for (size_t k = 0; k < evaluated_nodes_.size(); ++k) {
-    const int j = evaluated_nodes_[k];
-    std::copy_n(y.begin() + layout_.state_column(j), nx_, work.z.begin());
-    std::copy_n(y.begin() + layout_.control_column(j), nu_, work.z.begin() + nx_);
-    std::copy_n(y.begin() + layout_.parameter_column(), np_, work.z.begin() + nx_ + nu_);
-    work.z[point_size_ - 1] = NodeTime(j, work);
-    const std::span<double> values(work.values.data() + k * point_outputs_, point_outputs_);
-    if (jacobians) {
-      problem().PointJacobian(
-          work.z, values,
-          std::span<double>(work.jacobians.data() + k * point_outputs_ * point_size_,
-                            point_outputs_ * point_size_));
-    } else {
-      problem().PointValues(work.z, values);
-    }
-  }
-  layout_.BoundaryPoint(y, work.w);
-  if (jacobians) {
-    problem().BoundaryJacobian(work.w, work.boundary_values, work.boundary_jacobian);
-  } else {
-    problem().BoundaryValues(work.w, work.boundary_values);
-  }
-  work.have_values = true;
-  work.have_jacobians = work.have_jacobians || jacobians;
-}
-
-template <typename Visit>
-void CollocationProgram::ForPointColumns(int node, int a, Visit&& visit) const {
-  if (a < nx_) {
-    visit(layout_.state_column(node) + a, 1.0);
-  } else if (a < nx_ + nu_) {
-    visit(layout_.control_column(node) + a - nx_, 1.0);
-  } else if (a < nx_ + nu_ + np_) {
-    visit(layout_.parameter_column() + a - nx_ - nu_, 1.0);
-  } else {
-    if (layout_.t0_column() >= 0) visit(layout_.t0_column(), 1.0 - scheme_.tau[node]);
-    if (layout_.tf_column() >= 0) visit(layout_.tf_column(), scheme_.tau[node]);
-  }
-}
-
 template <typename Sink>
-void CollocationProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
+void CollocationProgram::EmitJacobian(const PhaseWorkspace& work, Sink& sink) const {
   const double duration = Duration(work);
   const DerivativePattern& point = problem().point_pattern();
   for (const auto& c : scheme_.state_coefficients) {
     for (int i = 0; i < nx_; ++i) sink.Add(c.row * nx_ + i, layout_.state_column(c.node) + i, c.value);
   }
-  // Rate terms -T B_rj f_i(z_j) and, at path nodes, g(z_j).
-  for (int j = 0; j < scheme_.num_nodes(); ++j) {
-    const int k = evaluated_index_[j];
-    if (k < 0) continue;
-    const double* f = work.values.data() + k * point_outputs_;
-    const double* jac = work.jacobians.data() + k * point_outputs_ * point_size_;
+  // Rate terms -T B_rj f_i(z_j).
+  for (const int j : evaluated_nodes_) {
+    const double* f = ValuesAt(j, work);
+    const double* jac = JacobianAt(j, work);
     for (const auto& [row, b] : rates_by_node_[j]) {
       for (int i = 0; i < nx_; ++i) {
         const int r = row * nx_ + i;
         for (const int a : point.JacobianRow(i)) {
-          ForPointColumns(j, a, [&](int column, double m) {
+          ForNodeColumns(j, a, [&](int column, double m) {
             sink.Add(r, column, -duration * b * jac[i * point_size_ + a] * m);
           });
         }
@@ -248,21 +107,13 @@ void CollocationProgram::EmitJacobian(const Workspace& work, Sink& sink) const {
         if (layout_.tf_column() >= 0) sink.Add(r, layout_.tf_column(), -b * f[i]);
       }
     }
-    for (int g = 0; g < ng_ && path_row_[j] >= 0; ++g) {
-      const double* row = jac + (nx_ + 1 + g) * point_size_;
-      for (const int a : point.JacobianRow(nx_ + 1 + g)) {
-        ForPointColumns(j, a, [&](int column, double m) {
-          sink.Add(path_row_[j] + g, column, row[a] * m);
-        });
-      }
-    }
   }
-  for (int g = 0; g < nb_; ++g) {
-    const double* row = work.boundary_jacobian.data() + (1 + g) * boundary_size_;
-    for (const int a : problem().boundary_pattern().JacobianRow(1 + g)) {
-      layout_.ForBoundaryColumn(a, [&](int column) { sink.Add(boundary_row_ + g, column, row[a]); });
-    }
-  }
+  EmitPathAndBoundaryJacobian(work, sink);
+}
+
+void CollocationProgram::EmitJacobianValues(const PhaseWorkspace& work,
+                                            ValueAccumulator& sink) const {
+  EmitJacobian(work, sink);
 }
 
 template <typename Sink>
@@ -273,9 +124,7 @@ void CollocationProgram::EmitHessian(Workspace& work, double sigma, bool structu
   const auto add_lower = [&](int row, int column, double value) {
     if (row >= column) sink.Add(row, column, value);
   };
-  const std::vector<double>& y = work.point;
-  for (int j = 0; j < scheme_.num_nodes(); ++j) {
-    if (evaluated_index_[j] < 0) continue;
+  for (const int j : evaluated_nodes_) {
     if (!structural) {
       // phi = -sum_r lambda_r B_rj . f + sigma q_j L;  psi = mu_j . g.
       std::fill(work.phi_weights.begin(), work.phi_weights.end(), 0.0);
@@ -289,10 +138,7 @@ void CollocationProgram::EmitHessian(Workspace& work, double sigma, bool structu
         work.psi_weights[nx_ + 1 + g] = work.lambda[path_row_[j] + g];
         has_psi = has_psi || work.lambda[path_row_[j] + g] != 0.0;
       }
-      std::copy_n(y.begin() + layout_.state_column(j), nx_, work.z.begin());
-      std::copy_n(y.begin() + layout_.control_column(j), nu_, work.z.begin() + nx_);
-      std::copy_n(y.begin() + layout_.parameter_column(), np_, work.z.begin() + nx_ + nu_);
-      work.z[point_size_ - 1] = NodeTime(j, work);
+      GatherPoint(j, work);
       problem().PointHessian(work.z, work.phi_weights, work.phi_gradient, work.phi_hessian);
       if (has_psi) {
         problem().PointHessian(work.z, work.psi_weights, work.psi_gradient, work.psi_hessian);
@@ -304,15 +150,15 @@ void CollocationProgram::EmitHessian(Workspace& work, double sigma, bool structu
     for (const auto& [a, b] : point.HessianEntries()) {
       const double h = duration * work.phi_hessian[a * point_size_ + b] +
                        work.psi_hessian[a * point_size_ + b];
-      ForPointColumns(j, a, [&](int row, double ma) {
-        ForPointColumns(j, b, [&](int column, double mb) { add_lower(row, column, ma * mb * h); });
+      ForNodeColumns(j, a, [&](int row, double ma) {
+        ForNodeColumns(j, b, [&](int column, double mb) { add_lower(row, column, ma * mb * h); });
       });
     }
     // e (M^T grad phi)^T + (M^T grad phi) e^T, with e = dT/dy: -1 at t0, +1 at tf.
     for (const auto& [time_column, e] : {std::pair{layout_.t0_column(), -1.0}, std::pair{layout_.tf_column(), 1.0}}) {
       if (time_column < 0) continue;
       for (const int a : phi_inputs_) {
-        ForPointColumns(j, a, [&](int column, double m) {
+        ForNodeColumns(j, a, [&](int column, double m) {
           const double value = e * m * work.phi_gradient[a];
           add_lower(time_column, column, value);
           add_lower(column, time_column, value);
@@ -360,7 +206,7 @@ void CollocationProgram::BuildResiduals() {
   for (const int k : residual_nodes_) {
     for (int i = 0; i < m; ++i, ++row) {
       for (int a = 0; a < point_size_; ++a) {
-        ForPointColumns(evaluated_nodes_[k], a, [&](int column, double) {
+        ForNodeColumns(evaluated_nodes_[k], a, [&](int column, double) {
           pattern.rows.push_back(row);
           pattern.cols.push_back(column);
         });
@@ -375,22 +221,18 @@ bool CollocationProgram::EvaluateResiduals(std::span<const double> x, Workspace&
                                            std::span<double> r,
                                            std::span<double> values) const {
   Prepare(x, false, work);
-  const std::vector<double>& y = work.point;
   const int m = problem().running_residuals();
   int row = 0, value = 0;
   for (size_t n = 0; n < residual_nodes_.size(); ++n) {
     const int j = evaluated_nodes_[residual_nodes_[n]];
-    std::copy_n(y.begin() + layout_.state_column(j), nx_, work.z.begin());
-    std::copy_n(y.begin() + layout_.control_column(j), nu_, work.z.begin() + nx_);
-    std::copy_n(y.begin() + layout_.parameter_column(), np_, work.z.begin() + nx_ + nu_);
-    work.z[point_size_ - 1] = NodeTime(j, work);
+    GatherPoint(j, work);
     problem().RunningResidualJacobian(work.z, work.rho, work.rho_jacobian);
     const double weight = residual_weights_[n];
     for (int i = 0; i < m; ++i, ++row) {
       if (!r.empty()) r[row] = weight * work.rho[i];
       if (values.empty()) continue;
       for (int a = 0; a < point_size_; ++a) {
-        ForPointColumns(j, a, [&](int column, double coefficient) {
+        ForNodeColumns(j, a, [&](int column, double coefficient) {
           values[value++] = weight * work.rho_jacobian[i * point_size_ + a] * coefficient *
                             layout_.scale()[column];
         });
@@ -410,48 +252,29 @@ bool CollocationProgram::DoResidualJacobianValues(std::span<const double> x, Nlp
   return EvaluateResiduals(x, static_cast<Workspace&>(base), {}, values);
 }
 
-bool CollocationProgram::DoObjective(std::span<const double> x, NlpWorkspace& base,
-                                     double& f) const {
-  auto& work = static_cast<Workspace&>(base);
-  Prepare(x, false, work);
+double CollocationProgram::RunningCostIntegral(const PhaseWorkspace& work) const {
   double integral = 0.0;
-  for (size_t k = 0; k < evaluated_nodes_.size(); ++k) {
-    integral += scheme_.quadrature[evaluated_nodes_[k]] * work.values[k * point_outputs_ + nx_];
-  }
-  f = (work.boundary_values[0] + Duration(work) * integral) / objective_scale_;
-  return true;
+  for (const int j : evaluated_nodes_) integral += scheme_.quadrature[j] * ValuesAt(j, work)[nx_];
+  return Duration(work) * integral;
 }
 
-bool CollocationProgram::DoGradient(std::span<const double> x, NlpWorkspace& base,
-                                    std::span<double> gradient) const {
-  auto& work = static_cast<Workspace&>(base);
-  Prepare(x, true, work);
-  std::fill(gradient.begin(), gradient.end(), 0.0);
+void CollocationProgram::AddIntegralGradient(const PhaseWorkspace& work,
+                                             std::span<double> gradient) const {
   const double duration = Duration(work);
-  for (const int a : problem().boundary_pattern().JacobianRow(0)) {
-    layout_.ForBoundaryColumn(a, [&](int column) { gradient[column] += work.boundary_jacobian[a]; });
-  }
-  for (size_t k = 0; k < evaluated_nodes_.size(); ++k) {
-    const int j = evaluated_nodes_[k];
+  for (const int j : evaluated_nodes_) {
     const double q = scheme_.quadrature[j];
     if (q == 0.0) continue;
-    const double* dl = work.jacobians.data() + (k * point_outputs_ + nx_) * point_size_;
+    const double* dl = JacobianAt(j, work) + nx_ * point_size_;
     for (const int a : problem().point_pattern().JacobianRow(nx_)) {
-      ForPointColumns(j, a, [&](int column, double m) { gradient[column] += duration * q * dl[a] * m; });
+      ForNodeColumns(j, a, [&](int column, double m) { gradient[column] += duration * q * dl[a] * m; });
     }
-    const double l = work.values[k * point_outputs_ + nx_];
+    const double l = ValuesAt(j, work)[nx_];
     if (layout_.t0_column() >= 0) gradient[layout_.t0_column()] -= q * l;
     if (layout_.tf_column() >= 0) gradient[layout_.tf_column()] += q * l;
   }
-  for (int c = 0; c < num_variables(); ++c) gradient[c] *= layout_.scale()[c] / objective_scale_;
-  return true;
 }
 
-bool CollocationProgram::DoConstraints(std::span<const double> x, NlpWorkspace& base,
-                                       std::span<double> c) const {
-  auto& work = static_cast<Workspace&>(base);
-  Prepare(x, false, work);
-  std::fill(c.begin(), c.end(), 0.0);
+void CollocationProgram::AddDefects(const PhaseWorkspace& work, std::span<double> c) const {
   const double duration = Duration(work);
   // sum_j A_rj x_j from the states less their offsets: every row of A sums to zero (a
   // constant has no derivative), so the value is the same and the cancellation smaller.
@@ -463,28 +286,9 @@ bool CollocationProgram::DoConstraints(std::span<const double> x, NlpWorkspace& 
     }
   }
   for (const auto& coefficient : scheme_.rate_coefficients) {
-    const double* f = work.values.data() + evaluated_index_[coefficient.node] * point_outputs_;
+    const double* f = ValuesAt(coefficient.node, work);
     for (int i = 0; i < nx_; ++i) c[coefficient.row * nx_ + i] -= duration * coefficient.value * f[i];
   }
-  for (int j = 0; j < scheme_.num_nodes(); ++j) {
-    if (path_row_[j] < 0) continue;
-    const double* g = work.values.data() + evaluated_index_[j] * point_outputs_ + nx_ + 1;
-    std::copy_n(g, ng_, c.begin() + path_row_[j]);
-  }
-  std::copy_n(work.boundary_values.begin() + 1, nb_, c.begin() + boundary_row_);
-  for (int r = 0; r < num_constraints(); ++r) c[r] *= constraint_scale_[r];
-  return true;
-}
-
-bool CollocationProgram::DoJacobianValues(std::span<const double> x, NlpWorkspace& base,
-                                          std::span<double> values) const {
-  auto& work = static_cast<Workspace&>(base);
-  Prepare(x, true, work);
-  ValueAccumulator sink(jacobian_slots_, values);
-  EmitJacobian(work, sink);
-  sink.Finish();
-  for (int k = 0; k < jacobian_pattern_.nonzeros(); ++k) values[k] *= jacobian_factor_[k];
-  return true;
 }
 
 bool CollocationProgram::DoHessianValues(std::span<const double> x, double sigma,
@@ -512,18 +316,13 @@ Trajectory CollocationProgram::Recover(std::span<const double> x,
   for (int j = 0; j < n; ++j) {
     solution.times.push_back(NodeTime(j, work));
     for (int i = 0; i < nx_; ++i) solution.states(j, i) = work.point[layout_.state_column(j) + i];
-    const int k = evaluated_index_[j];
-    if (k < 0) continue;
+    if (evaluated_index_[j] < 0) continue;
     for (int i = 0; i < nu_; ++i) solution.controls(j, i) = work.point[layout_.control_column(j) + i];
-    for (int i = 0; i < nx_; ++i) solution.rates(j, i) = work.values[k * point_outputs_ + i];
+    for (int i = 0; i < nx_; ++i) solution.rates(j, i) = ValuesAt(j, work)[i];
   }
-  Trajectory trajectory;
+  Trajectory trajectory = StartTrajectory(work);
   trajectory.t0 = solution.times.front();
   trajectory.tf = solution.times.back();
-  trajectory.state = PiecewisePolynomial(nx_);
-  trajectory.control = PiecewisePolynomial(nu_);
-  trajectory.parameters.assign(work.point.begin() + layout_.parameter_column(),
-                               work.point.begin() + layout_.parameter_column() + np_);
   trajectory.nodes.times = solution.times;
   trajectory.nodes.states = solution.states;
   trajectory.nodes.controls = solution.controls;

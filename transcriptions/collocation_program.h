@@ -2,8 +2,8 @@
 //
 // Variables, in order: for each node j the state x_j and, at evaluated nodes, the control
 // u_j; then the parameters p; then t0 and tf where they are free.  Each variable is divided
-// by its characteristic scale (PhaseSetup::scales); transcriptions/variable_layout.h holds this
-// layout, shared with multiple shooting.
+// by its characteristic scale (PhaseSetup::scales); transcriptions/phase_program.h holds what
+// this program shares with multiple shooting: the layout, the path and boundary rows, the cache.
 // Constraints: the defects (row r * nx + i for state component i, divided by the state
 // scale), then g at the path nodes, then b.
 // Objective: (Phi(t0, x_0, tf, x_N, p) + (tf - t0) sum_j q_j L(z_j)) / objective scale.
@@ -39,89 +39,60 @@
 
 #include "ocplab/core/problem.h"
 #include "ocplab/transcriptions/collocation_scheme.h"
-#include "ocplab/transcriptions/transcription.h"
-#include "ocplab/transcriptions/variable_layout.h"
+#include "ocplab/transcriptions/phase_program.h"
 
 namespace ocplab::transcriptions {
 
-class CollocationProgram final : public TranscribedNlp {
+class CollocationProgram final : public PhaseProgram {
  public:
   CollocationProgram(const Problem& problem, CollocationScheme scheme);
 
   Trajectory Recover(std::span<const double> x,
                      std::span<const double> multipliers = {}) const override;
   std::unique_ptr<NlpWorkspace> MakeWorkspace() const override;
-  const Eigen::VectorXd& variable_scales() const override { return layout_.scale(); }
-  const Eigen::VectorXd& constraint_scales() const override { return constraint_scale_; }
 
   const CollocationScheme& scheme() const { return scheme_; }
-  const VariableLayout& layout() const override { return layout_; }
 
  private:
   class Workspace;
 
-  bool DoObjective(std::span<const double> x, NlpWorkspace& work, double& f) const override;
-  bool DoGradient(std::span<const double> x, NlpWorkspace& work,
-                  std::span<double> gradient) const override;
-  bool DoConstraints(std::span<const double> x, NlpWorkspace& work,
-                     std::span<double> c) const override;
-  bool DoJacobianValues(std::span<const double> x, NlpWorkspace& work,
-                        std::span<double> values) const override;
+  /// (tf - t0) sum_j q_j L(z_j) and its gradient.
+  double RunningCostIntegral(const PhaseWorkspace& work) const override;
+  void AddIntegralGradient(const PhaseWorkspace& work, std::span<double> gradient) const override;
+  /// sum_j A_rj x_j - (tf - t0) sum_j B_rj f(z_j).
+  void AddDefects(const PhaseWorkspace& work, std::span<double> c) const override;
+  template <typename Sink>
+  void EmitJacobian(const PhaseWorkspace& work, Sink& sink) const;
+  void EmitJacobianValues(const PhaseWorkspace& work, ValueAccumulator& sink) const override;
+
   bool DoHessianValues(std::span<const double> x, double sigma, std::span<const double> lambda,
                        NlpWorkspace& work, std::span<double> values) const override;
-
-  bool DoResiduals(std::span<const double> x, NlpWorkspace& work,
-                   std::span<double> r) const override;
-  bool DoResidualJacobianValues(std::span<const double> x, NlpWorkspace& work,
-                                std::span<double> values) const override;
-
-  void BuildLayout();
-  void BuildBounds();
-  Eigen::VectorXd InitialPointFrom(const InitialGuess& guess) const override;
+  template <typename Sink>
+  void EmitHessian(Workspace& work, double sigma, bool structural, Sink& sink) const;
+  /// Records the Jacobian's and the Hessian's patterns.
   void BuildPatterns();
+
   /// Sets num_residuals_ and residual_pattern_ when the objective has the residual form.
   void BuildResiduals();
   /// r (if non-empty) and the values of dr/dx (if non-empty) at x.
   bool EvaluateResiduals(std::span<const double> x, Workspace& work, std::span<double> r,
                          std::span<double> values) const;
-
-  /// Unscales x and evaluates the point and boundary functions (with Jacobians on request).
-  void Prepare(std::span<const double> x, bool jacobians, Workspace& work) const;
-  double Duration(const Workspace& work) const;
-  double NodeTime(int node, const Workspace& work) const;
-
-  /// Calls visit(column, coefficient) for the NLP columns of entry a of z_j.
-  template <typename Visit>
-  void ForPointColumns(int node, int a, Visit&& visit) const;
-
-  template <typename Sink>
-  void EmitJacobian(const Workspace& work, Sink& sink) const;
-  template <typename Sink>
-  void EmitHessian(Workspace& work, double sigma, bool structural, Sink& sink) const;
+  bool DoResiduals(std::span<const double> x, NlpWorkspace& work,
+                   std::span<double> r) const override;
+  bool DoResidualJacobianValues(std::span<const double> x, NlpWorkspace& work,
+                                std::span<double> values) const override;
 
   CollocationScheme scheme_;
-  int nx_, nu_, np_, ng_, nb_;
-  int point_size_, point_outputs_, boundary_size_, boundary_outputs_;
-
-  /// Columns, scales and variable bounds; controls at the evaluated nodes.
-  VariableLayout layout_;
-  std::vector<int> evaluated_index_; ///< Per node; -1 where not evaluated.
-  std::vector<int> evaluated_nodes_; ///< The evaluated nodes in order.
-  std::vector<int> path_row_;        ///< First constraint row of g at each node; -1 if none.
-  int boundary_row_ = 0;
   /// Rate coefficients grouped by node: (defect row, B).
   std::vector<std::vector<std::pair<int, double>>> rates_by_node_;
   /// Entries of z that f or L depend on (the support of grad phi).
   std::vector<int> phi_inputs_;
 
-  Eigen::VectorXd constraint_scale_; ///< NLP row = scale * physical row.
-  double objective_scale_ = 1.0;
-
   std::vector<int> residual_nodes_;       ///< Evaluated-node indices k with q_j > 0.
   std::vector<double> residual_weights_;  ///< sqrt(T q_j / s_f) per residual node.
 
-  std::vector<int> jacobian_slots_, hessian_slots_;
-  Eigen::VectorXd jacobian_factor_, hessian_factor_;
+  std::vector<int> hessian_slots_;
+  Eigen::VectorXd hessian_factor_;
 };
 
 }  // namespace ocplab::transcriptions

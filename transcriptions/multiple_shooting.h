@@ -5,10 +5,11 @@
 // The mesh 0 = tau_0 < ... < tau_K = 1 (t = t0 + tau (tf - t0)) has K shooting intervals.
 // Variables, in order: x_0, u_0, x_1, u_1, ..., x_{K-1}, u_{K-1}, x_K, then u_K for a
 // piecewise-linear control, then p, then t0 and tf where they are free; each divided by its
-// characteristic scale (PhaseSetup::scales); the layout is transcriptions/variable_layout.h,
-// shared with CollocationProgram.  The control on
-// interval k is u_k (piecewise constant) or (1 - sigma) u_k + sigma u_{k+1} (piecewise linear,
-// continuous at the nodes), sigma = (tau - tau_k) / (tau_{k+1} - tau_k) in [0, 1].
+// characteristic scale (PhaseSetup::scales); the layout, the path and boundary rows and the
+// cache of the evaluations are transcriptions/phase_program.h, shared with CollocationProgram.
+// The control on interval k is u_k (piecewise constant) or (1 - sigma) u_k + sigma u_{k+1}
+// (piecewise linear, continuous at the nodes), sigma = (tau - tau_k) / (tau_{k+1} - tau_k) in
+// [0, 1].
 //
 // Interval map.  In the interval's own time sigma the augmented state s = [x; q] obeys
 //   ds/dsigma = T F(x, U(sigma), p, t(sigma)),   F = [f; L],   T = (tau_{k+1} - tau_k)(tf - t0),
@@ -57,8 +58,8 @@
 #include <vector>
 
 #include "ocplab/core/problem.h"
+#include "ocplab/transcriptions/phase_program.h"
 #include "ocplab/transcriptions/transcription.h"
-#include "ocplab/transcriptions/variable_layout.h"
 
 namespace ocplab::transcriptions {
 
@@ -85,7 +86,7 @@ struct MultipleShootingOptions {
 };
 
 /// The NLP of multiple shooting applied to a Problem (see the header comment).
-class MultipleShootingProgram final : public TranscribedNlp {
+class MultipleShootingProgram final : public PhaseProgram {
  public:
   MultipleShootingProgram(const Problem& problem, const Mesh& mesh,
                           MultipleShootingOptions options = {});
@@ -94,34 +95,25 @@ class MultipleShootingProgram final : public TranscribedNlp {
   Trajectory Recover(std::span<const double> x,
                      std::span<const double> multipliers = {}) const override;
   std::unique_ptr<NlpWorkspace> MakeWorkspace() const override;
-  const Eigen::VectorXd& variable_scales() const override { return layout_.scale(); }
-  const Eigen::VectorXd& constraint_scales() const override { return constraint_scale_; }
 
-  int intervals() const { return static_cast<int>(tau_.size()) - 1; }
-  const VariableLayout& layout() const override { return layout_; }
+  int intervals() const { return num_nodes() - 1; }
   const MultipleShootingOptions& options() const { return options_; }
 
  private:
   class Workspace;
 
-  bool DoObjective(std::span<const double> x, NlpWorkspace& work, double& f) const override;
-  bool DoGradient(std::span<const double> x, NlpWorkspace& work,
-                  std::span<double> gradient) const override;
-  bool DoConstraints(std::span<const double> x, NlpWorkspace& work,
-                     std::span<double> c) const override;
-  bool DoJacobianValues(std::span<const double> x, NlpWorkspace& work,
-                        std::span<double> values) const override;
+  /// Integrates every interval (with sensitivities on request).
+  void PrepareMethod(bool jacobians, PhaseWorkspace& work) const override;
+  /// sum_k Q_k and its gradient, from the sensitivities.
+  double RunningCostIntegral(const PhaseWorkspace& work) const override;
+  void AddIntegralGradient(const PhaseWorkspace& work, std::span<double> gradient) const override;
+  /// x_{k+1} - Phi_k.
+  void AddDefects(const PhaseWorkspace& work, std::span<double> c) const override;
+  void EmitJacobianValues(const PhaseWorkspace& work, ValueAccumulator& sink) const override;
 
-  void BuildLayout();
-  void BuildBounds();
-  Eigen::VectorXd InitialPointFrom(const InitialGuess& guess) const override;
   /// flow_inputs_: which entries of y_k each end state Phi_k,i can depend on.
   void BuildFlowPattern();
-  void BuildPattern();
 
-  /// Unscales x, integrates every interval (with sensitivities on request) and evaluates the
-  /// path and boundary functions (with Jacobians on request).
-  void Prepare(std::span<const double> x, bool jacobians, Workspace& work) const;
   /// Integrates interval k from the physical point in `work`; writes s(t_{k+1}) and, with
   /// `sensitivities`, d s(t_{k+1}) / d y_k.  With `samples`, also appends the augmented state
   /// at the M + 1 sub-step points (nx + 1 values each).
@@ -129,40 +121,20 @@ class MultipleShootingProgram final : public TranscribedNlp {
                  std::vector<double>* samples = nullptr) const;
   /// The control at fraction sigma of interval k, into work.z.
   void SetControl(int k, double sigma, Workspace& work) const;
-  /// Index of the control column block used at node `node` by the path constraints.
-  int NodeControl(int node) const;
   bool linear_control() const { return options_.control == ShootingControl::kPiecewiseLinear; }
-  double T0(const Workspace& work) const;
-  double Tf(const Workspace& work) const;
 
   /// Calls visit(column) for the NLP column of entry a of y_k = [x_k, u_k, (u_{k+1}), p, t0, tf].
   template <typename Visit>
   void ForIntervalColumn(int k, int a, Visit&& visit) const;
-  /// Calls visit(column, coefficient) for the NLP columns of entry a of z at node k.
-  template <typename Visit>
-  void ForNodeColumns(int node, int a, Visit&& visit) const;
   template <typename Sink>
-  void EmitJacobian(const Workspace& work, Sink& sink) const;
+  void EmitJacobian(const PhaseWorkspace& work, Sink& sink) const;
 
-  std::vector<double> tau_;  ///< Mesh breaks.
   MultipleShootingOptions options_;
-  int nx_, nu_, np_, ng_, nb_;
-  int point_size_, point_outputs_, boundary_size_, boundary_outputs_;
   int ny_;  ///< Size of y_k = [x_k, u_k, (u_{k+1}), p, t0, tf].
   int y_parameter_;  ///< Offset of p in y_k.
 
-  /// Columns, scales and variable bounds; the control of interval k is at node k (and k + 1).
-  VariableLayout layout_;
-  std::vector<int> path_row_;        ///< First row of g at each node; -1 if none.
-  int boundary_row_ = 0;
-
-  Eigen::VectorXd constraint_scale_;  ///< NLP row = scale * physical row.
-  double objective_scale_ = 1.0;
-
   /// Per state i, the entries a of y_k with d Phi_k,i / d y_k,a possibly non-zero.
   std::vector<std::vector<int>> flow_inputs_;
-  std::vector<int> jacobian_slots_;
-  Eigen::VectorXd jacobian_factor_;
 };
 
 /// `multiple-shooting`: K uniform shooting intervals, M steps of the chosen stepper
