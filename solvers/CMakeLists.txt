@@ -12,4 +12,5 @@ ocplab_library(solvers
   PUBLIC ocplab::core
   PRIVATE PkgConfig::IPOPT Ceres::ceres ${NLOPT_LIBRARIES} ${OCPLAB_DMUMPS_SEQ})
 ocplab_install_headers(
-  INTERNAL bound_distance.h ceres_linear_solver.h mumps_mutex.h)
+  INTERNAL bound_distance.h ceres_evaluation_callback.h ceres_linear_solver.h ceres_row_blocks.h
+           mumps_mutex.h)

@@ -6,9 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <exception>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,7 +14,9 @@
 #include "ocplab/core/error.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/solvers/bound_distance.h"
+#include "ocplab/solvers/ceres_evaluation_callback.h"
 #include "ocplab/solvers/ceres_linear_solver.h"
+#include "ocplab/solvers/ceres_row_blocks.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -32,15 +32,14 @@ constexpr const char* kFeasibilityMode = "ceres: feasibility mode (objective ign
 /// Ceres successfully once P(x) is feasible to `tolerance` (checked when sqrt(2 cost) >= max |r| is
 /// within it), and aborts it once an evaluation has thrown; RethrowFailure() rethrows after Ceres
 /// returns.
-class FeasibilityCallbacks final : public ceres::EvaluationCallback,
+class FeasibilityCallbacks final : public GuardedEvaluationCallback,
                                    public ceres::IterationCallback {
  public:
   FeasibilityCallbacks(NlpEvaluator& evaluator, const std::vector<double>& x, double tolerance,
                        Clock::time_point start)
-      : evaluator_(evaluator),
+      : GuardedEvaluationCallback(evaluator, start),
         x_(x),
         tolerance_(tolerance),
-        start_(start),
         c_(evaluator.nlp().num_constraints()),
         jacobian_(evaluator.nlp().jacobian_pattern().nonzeros()),
         projected_(x.size()) {}
@@ -64,24 +63,17 @@ class FeasibilityCallbacks final : public ceres::EvaluationCallback,
   }
 
   void PrepareForEvaluation(bool evaluate_jacobians, bool) override {
-    if (!setup_seconds_) setup_seconds_ = SecondsSince(start_) - evaluator_.seconds();
-    try {
-      if (!failure_ && !Evaluate(evaluate_jacobians)) ++failed_evaluations_;
-    } catch (...) {
-      failure_ = std::current_exception();
-    }
-    if (failure_) c_valid_ = jacobian_valid_ = false;
+    Guard([&] { return failed() || Evaluate(evaluate_jacobians); });
+    if (failed()) c_valid_ = jacobian_valid_ = false;
   }
 
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& iteration) override {
-    if (!failure_ && std::sqrt(2.0 * iteration.cost) <= tolerance_) {
-      try {
-        if (ProjectedViolation() <= tolerance_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-      } catch (...) {
-        failure_ = std::current_exception();
-      }
+    if (!failed() && std::sqrt(2.0 * iteration.cost) <= tolerance_) {
+      bool feasible = false;
+      Catch([&] { feasible = ProjectedViolation() <= tolerance_; });
+      if (feasible) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
-    return failure_ ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    return failed() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
   /// Projects x onto the variable bounds (projected()) and returns the NLP's maximum violation
@@ -100,48 +92,27 @@ class FeasibilityCallbacks final : public ceres::EvaluationCallback,
   const double* c() const { return c_valid_ ? c_.data() : nullptr; }
   /// Jacobian values at the current point, or nullptr when they could not be evaluated.
   const double* jacobian() const { return jacobian_valid_ ? jacobian_.data() : nullptr; }
-  int failed_evaluations() const { return failed_evaluations_; }
-  /// Seconds from `start` to Ceres' first evaluation, less the evaluations before it.
-  std::optional<double> setup_seconds() const { return setup_seconds_; }
-
-  void RethrowFailure() const {
-    if (failure_) std::rethrow_exception(failure_);
-  }
 
  private:
-  NlpEvaluator& evaluator_;
   const std::vector<double>& x_;
   const double tolerance_;
-  const Clock::time_point start_;
   std::vector<double> point_, c_, jacobian_, projected_;
   bool has_c_ = false, has_jacobian_ = false;
   bool c_valid_ = false, jacobian_valid_ = false;
-  int failed_evaluations_ = 0;
-  std::optional<double> setup_seconds_;
-  std::exception_ptr failure_;
 };
 
 /// r = d(c_row(x), [c_L, c_U]), with the Jacobian row of c while the bound is active and zero
 /// inside.  One parameter block per variable of the row; `terms` add the Jacobian values into
 /// them (a column listed twice adds up, as in the NLP's triplets).
-class ConstraintResidual final : public ceres::CostFunction {
+class ConstraintResidual final : public RowCostFunction {
  public:
-  struct Term {
-    int value;  ///< Index into the Jacobian values.
-    int block;  ///< Parameter block of the value's column.
-  };
-
   ConstraintResidual(const FeasibilityCallbacks& callbacks, int row, double lower, double upper,
-                     int blocks, std::vector<Term> terms)
-      : callbacks_(callbacks),
+                     int blocks, std::vector<RowTerm> terms)
+      : RowCostFunction(blocks, std::move(terms)),
+        callbacks_(callbacks),
         row_(row),
-        blocks_(blocks),
         lower_(lower),
-        upper_(upper),
-        terms_(std::move(terms)) {
-    set_num_residuals(1);
-    mutable_parameter_block_sizes()->assign(blocks, 1);
-  }
+        upper_(upper) {}
 
   bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
     const double* c = callbacks_.c();
@@ -151,22 +122,14 @@ class ConstraintResidual final : public ceres::CostFunction {
     if (jacobians == nullptr) return true;
     const double* values = callbacks_.jacobian();
     if (values == nullptr) return false;
-    for (int block = 0; block < blocks_; ++block) {
-      if (jacobians[block]) jacobians[block][0] = 0.0;
-    }
-    if (!active) return true;
-    for (const Term& term : terms_) {
-      if (jacobians[term.block]) jacobians[term.block][0] += values[term.value];
-    }
+    SetJacobian(active, 1.0, values, jacobians);
     return true;
   }
 
  private:
   const FeasibilityCallbacks& callbacks_;
   const int row_;
-  const int blocks_;
   const double lower_, upper_;
-  const std::vector<Term> terms_;
 };
 
 /// r = d(x_j, [x_L,j, x_U,j]) over the one-value block x_j.
@@ -202,13 +165,6 @@ SolverStatus FeasibilityStatus(ceres::TerminationType termination, bool feasible
 
 }  // namespace
 
-SolverCapabilities CeresFeasibilitySolver::capabilities() const {
-  SolverCapabilities can;
-  can.exact_hessian = false;
-  can.minimises_objective = false;
-  return can;
-}
-
 SolverResult CeresFeasibilitySolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
                                   NlpEvaluator& evaluator) const {
   const Clock::time_point start = Clock::now();
@@ -221,12 +177,6 @@ SolverResult CeresFeasibilitySolver::DoSolve(const Nlp& nlp, const SolverOptions
   OCPLAB_ASSERT((nlp.constraint_lower().array() <= nlp.constraint_upper().array()).all());
   OCPLAB_ASSERT(pattern.rows.size() == pattern.cols.size());
 
-  std::vector<std::vector<int>> values_of_row(m);
-  for (int k = 0; k < pattern.nonzeros(); ++k) {
-    OCPLAB_ASSERT(pattern.rows[k] >= 0 && pattern.rows[k] < m);
-    OCPLAB_ASSERT(pattern.cols[k] >= 0 && pattern.cols[k] < n);
-    values_of_row[pattern.rows[k]].push_back(k);
-  }
   std::vector<double> x(n);
   for (int j = 0; j < n; ++j) {
     x[j] = std::clamp(nlp.initial_point()[j], nlp.variable_lower()[j], nlp.variable_upper()[j]);
@@ -242,43 +192,19 @@ SolverResult CeresFeasibilitySolver::DoSolve(const Nlp& nlp, const SolverOptions
     return result;
   }
   std::vector<std::unique_ptr<ceres::CostFunction>> residuals;  // outlive the problem
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.evaluation_callback = &callbacks;
-  ceres::Problem problem(problem_options);
-
-  std::vector<int> block_of_column(n, -1);
-  for (int i = 0; i < m; ++i) {
-    const double lower = nlp.constraint_lower()[i];
-    const double upper = nlp.constraint_upper()[i];
-    if (!std::isfinite(lower) && !std::isfinite(upper)) continue;  // no bound
-    std::vector<double*> blocks;
-    std::vector<ConstraintResidual::Term> terms;
-    for (const int k : values_of_row[i]) {
-      int& block = block_of_column[pattern.cols[k]];
-      if (block < 0) {
-        block = static_cast<int>(blocks.size());
-        blocks.push_back(&x[pattern.cols[k]]);
-      }
-      terms.push_back({k, block});
-    }
-    for (const int k : values_of_row[i]) block_of_column[pattern.cols[k]] = -1;
-    if (blocks.empty()) continue;  // a constant row: nothing can change it
-    residuals.push_back(std::make_unique<ConstraintResidual>(
-        callbacks, i, lower, upper, static_cast<int>(blocks.size()), std::move(terms)));
-    problem.AddResidualBlock(residuals.back().get(), nullptr, blocks);
-  }
-  for (int j = 0; j < n; ++j) {
-    if (!problem.HasParameterBlock(&x[j])) continue;  // in no constraint: stays at x0
-    const double lower = nlp.variable_lower()[j];
-    const double upper = nlp.variable_upper()[j];
-    if (lower == upper) {
-      problem.SetParameterBlockConstant(&x[j]);
-    } else if (std::isfinite(lower) || std::isfinite(upper)) {
-      residuals.push_back(std::make_unique<BoundResidual>(lower, upper));
-      problem.AddResidualBlock(residuals.back().get(), nullptr, &x[j]);
-    }
-  }
+  ceres::Problem problem(callbacks.ProblemOptions());
+  // A row without a finite bound is left out, as is a constant row (nothing can change it).
+  const Eigen::VectorXd &cl = nlp.constraint_lower(), &cu = nlp.constraint_upper();
+  AddRowBlocks(
+      pattern, m, x, problem, residuals,
+      [&](int row) { return std::isfinite(cl[row]) || std::isfinite(cu[row]); },
+      [&](int row, int blocks, std::vector<RowTerm> terms) {
+        return std::make_unique<ConstraintResidual>(callbacks, row, cl[row], cu[row], blocks,
+                                                    std::move(terms));
+      });
+  AddBoundBlocks(nlp, x, problem, residuals, [](int, double lower, double upper) {
+    return std::make_unique<BoundResidual>(lower, upper);
+  });
 
   ceres::Solver::Options solver_options;
   ChooseLinearSolver(solver_options);

@@ -51,7 +51,9 @@ namespace ocplab::solvers {
 class CeresFeasibilitySolver final : public Solver {
  public:
   std::string_view name() const override { return "ceres-feasibility"; }
-  SolverCapabilities capabilities() const override;
+  SolverCapabilities capabilities() const override {
+    return {.exact_hessian = false, .minimises_objective = false};
+  }
 
  private:
   SolverResult DoSolve(const Nlp& nlp, const SolverOptions& options,

@@ -5,16 +5,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "ocplab/core/error.h"
 #include "ocplab/core/seconds_since.h"
 #include "ocplab/solvers/bound_distance.h"
+#include "ocplab/solvers/ceres_evaluation_callback.h"
 #include "ocplab/solvers/ceres_linear_solver.h"
+#include "ocplab/solvers/ceres_row_blocks.h"
 
 namespace ocplab::solvers {
 namespace {
@@ -37,77 +37,53 @@ struct Multipliers {
 /// r, dr/dx, c and dc/dx at the point Ceres is about to evaluate, once for all residual
 /// blocks; a failed evaluation fails every block so that Ceres shortens its step; an
 /// exception is kept and rethrown after Ceres returns.
-class LeastSquaresCallback final : public ceres::EvaluationCallback {
+class LeastSquaresCallback final : public GuardedEvaluationCallback {
  public:
   LeastSquaresCallback(NlpEvaluator& evaluator, const std::vector<double>& x,
                        Clock::time_point start)
-      : evaluator_(evaluator),
+      : GuardedEvaluationCallback(evaluator, start),
         x_(x),
-        start_(start),
         r_(evaluator.nlp().num_residuals()),
         r_jacobian_(evaluator.nlp().residual_pattern().nonzeros()),
         c_(evaluator.nlp().num_constraints()),
         c_jacobian_(evaluator.nlp().jacobian_pattern().nonzeros()) {}
 
   void PrepareForEvaluation(bool jacobians, bool) override {
-    if (!setup_seconds_) setup_seconds_ = SecondsSince(start_) - evaluator_.seconds();
-    try {
-      valid_ = !failure_ && evaluator_.Residuals(x_, r_) && evaluator_.Constraints(x_, c_);
+    Guard([&] {
+      valid_ = !failed() && evaluator_.Residuals(x_, r_) && evaluator_.Constraints(x_, c_);
       jacobians_valid_ = valid_ && jacobians && evaluator_.ResidualJacobianValues(x_, r_jacobian_) &&
                          evaluator_.JacobianValues(x_, c_jacobian_);
-      if (!valid_ || (jacobians && !jacobians_valid_)) ++failed_evaluations_;
-    } catch (...) {
-      failure_ = std::current_exception();
-      valid_ = jacobians_valid_ = false;
-    }
+      return valid_ && (!jacobians || jacobians_valid_);
+    });
+    if (failed()) valid_ = jacobians_valid_ = false;
   }
 
   const double* r() const { return valid_ ? r_.data() : nullptr; }
   const double* c() const { return valid_ ? c_.data() : nullptr; }
   const double* r_jacobian() const { return jacobians_valid_ ? r_jacobian_.data() : nullptr; }
   const double* c_jacobian() const { return jacobians_valid_ ? c_jacobian_.data() : nullptr; }
-  int failed_evaluations() const { return failed_evaluations_; }
-  std::optional<double> setup_seconds() const { return setup_seconds_; }
-  void RethrowFailure() const {
-    if (failure_) std::rethrow_exception(failure_);
-  }
 
  private:
-  NlpEvaluator& evaluator_;
   const std::vector<double>& x_;
-  const Clock::time_point start_;
   std::vector<double> r_, r_jacobian_, c_, c_jacobian_;
   bool valid_ = false, jacobians_valid_ = false;
-  int failed_evaluations_ = 0;
-  std::optional<double> setup_seconds_;
-  std::exception_ptr failure_;
-};
-
-/// A Jacobian value of a row and the parameter block of its column.
-struct Term {
-  int value;
-  int block;
 };
 
 /// Row `row` of r (kind kObjective) or sqrt(mu) d(c_row + lambda_row/mu, [lower, upper])
-/// (kConstraint), over one-value parameter blocks; repeated columns add up.
-class RowResidual final : public ceres::CostFunction {
+/// (kConstraint).
+class RowResidual final : public RowCostFunction {
  public:
   enum Kind { kObjective, kConstraint };
 
   RowResidual(const LeastSquaresCallback& callback, const Multipliers& multipliers, Kind kind,
-              int row, double lower, double upper, int blocks, std::vector<Term> terms)
-      : callback_(callback),
+              int row, double lower, double upper, int blocks, std::vector<RowTerm> terms)
+      : RowCostFunction(blocks, std::move(terms)),
+        callback_(callback),
         multipliers_(multipliers),
         kind_(kind),
         row_(row),
         lower_(lower),
-        upper_(upper),
-        blocks_(blocks),
-        terms_(std::move(terms)) {
-    set_num_residuals(1);
-    mutable_parameter_block_sizes()->assign(blocks, 1);
-  }
+        upper_(upper) {}
 
   bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
     const double* values = kind_ == kObjective ? callback_.r() : callback_.c();
@@ -126,13 +102,7 @@ class RowResidual final : public ceres::CostFunction {
     const double* derivatives =
         kind_ == kObjective ? callback_.r_jacobian() : callback_.c_jacobian();
     if (derivatives == nullptr) return false;
-    for (int block = 0; block < blocks_; ++block) {
-      if (jacobians[block]) jacobians[block][0] = 0.0;
-    }
-    if (!active) return true;
-    for (const Term& term : terms_) {
-      if (jacobians[term.block]) jacobians[term.block][0] += factor * derivatives[term.value];
-    }
+    SetJacobian(active, factor, derivatives, jacobians);
     return true;
   }
 
@@ -142,8 +112,6 @@ class RowResidual final : public ceres::CostFunction {
   const Kind kind_;
   const int row_;
   const double lower_, upper_;
-  const int blocks_;
-  const std::vector<Term> terms_;
 };
 
 /// sqrt(mu) d(x_j + nu_j/mu, [lower, upper]) over the block x_j.
@@ -168,42 +136,7 @@ class PenalisedBoundResidual final : public ceres::SizedCostFunction<1, 1> {
   const double lower_, upper_;
 };
 
-/// Adds one residual block per row of `pattern` (rows < `rows`) that has a column and passes
-/// `keep`, built by `make(row, blocks, terms)`.
-template <typename Keep, typename Make>
-void AddRowBlocks(const SparsityPattern& pattern, int rows, std::vector<double>& x,
-                  ceres::Problem& problem,
-                  std::vector<std::unique_ptr<ceres::CostFunction>>& residuals, Keep&& keep,
-                  Make&& make) {
-  std::vector<std::vector<int>> values_of_row(rows);
-  for (int k = 0; k < pattern.nonzeros(); ++k) values_of_row[pattern.rows[k]].push_back(k);
-  std::vector<int> block_of_column(x.size(), -1);
-  for (int row = 0; row < rows; ++row) {
-    if (!keep(row) || values_of_row[row].empty()) continue;
-    std::vector<double*> blocks;
-    std::vector<Term> terms;
-    for (const int k : values_of_row[row]) {
-      int& block = block_of_column[pattern.cols[k]];
-      if (block < 0) {
-        block = static_cast<int>(blocks.size());
-        blocks.push_back(&x[pattern.cols[k]]);
-      }
-      terms.push_back({k, block});
-    }
-    for (const int k : values_of_row[row]) block_of_column[pattern.cols[k]] = -1;
-    residuals.push_back(make(row, static_cast<int>(blocks.size()), std::move(terms)));
-    problem.AddResidualBlock(residuals.back().get(), nullptr, blocks);
-  }
-}
-
 }  // namespace
-
-SolverCapabilities CeresLeastSquaresSolver::capabilities() const {
-  SolverCapabilities can;
-  can.exact_hessian = false;
-  can.needs_residual_objective = true;
-  return can;
-}
 
 SolverResult CeresLeastSquaresSolver::DoSolve(const Nlp& nlp, const SolverOptions& options,
                                               NlpEvaluator& evaluator) const {
@@ -219,12 +152,9 @@ SolverResult CeresLeastSquaresSolver::DoSolve(const Nlp& nlp, const SolverOption
   multipliers.nu.assign(n, 0.0);
   LeastSquaresCallback callback(evaluator, x, start);
   std::vector<std::unique_ptr<ceres::CostFunction>> residuals;  // outlive the problem
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.evaluation_callback = &callback;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem(callback.ProblemOptions());
   AddRowBlocks(nlp.residual_pattern(), nlp.num_residuals(), x, problem, residuals,
-               [](int) { return true; }, [&](int row, int blocks, std::vector<Term> terms) {
+               [](int) { return true; }, [&](int row, int blocks, std::vector<RowTerm> terms) {
                  return std::make_unique<RowResidual>(callback, multipliers,
                                                       RowResidual::kObjective, row, 0.0, 0.0,
                                                       blocks, std::move(terms));
@@ -232,19 +162,13 @@ SolverResult CeresLeastSquaresSolver::DoSolve(const Nlp& nlp, const SolverOption
   AddRowBlocks(
       nlp.jacobian_pattern(), m, x, problem, residuals,
       [&](int row) { return std::isfinite(cl[row]) || std::isfinite(cu[row]); },
-      [&](int row, int blocks, std::vector<Term> terms) {
+      [&](int row, int blocks, std::vector<RowTerm> terms) {
         return std::make_unique<RowResidual>(callback, multipliers, RowResidual::kConstraint,
                                              row, cl[row], cu[row], blocks, std::move(terms));
       });
-  for (int j = 0; j < n; ++j) {
-    if (!problem.HasParameterBlock(&x[j])) continue;  // in no residual: stays at x0
-    if (xl[j] == xu[j]) {
-      problem.SetParameterBlockConstant(&x[j]);
-    } else if (std::isfinite(xl[j]) || std::isfinite(xu[j])) {
-      residuals.push_back(std::make_unique<PenalisedBoundResidual>(multipliers, j, xl[j], xu[j]));
-      problem.AddResidualBlock(residuals.back().get(), nullptr, &x[j]);
-    }
-  }
+  AddBoundBlocks(nlp, x, problem, residuals, [&](int j, double lower, double upper) {
+    return std::make_unique<PenalisedBoundResidual>(multipliers, j, lower, upper);
+  });
 
   ceres::Solver::Options solver_options;
   ChooseLinearSolver(solver_options);

@@ -48,7 +48,9 @@ namespace ocplab::solvers {
 class CeresLeastSquaresSolver final : public Solver {
  public:
   std::string_view name() const override { return "ceres-least-squares"; }
-  SolverCapabilities capabilities() const override;
+  SolverCapabilities capabilities() const override {
+    return {.exact_hessian = false, .needs_residual_objective = true};
+  }
 
  private:
   SolverResult DoSolve(const Nlp& nlp, const SolverOptions& options,
