@@ -375,6 +375,30 @@ MeshRefinementOptions& Refinement(SolveOptions& options) {
   return *options.refinement;
 }
 
+/// A field of a struct that is a member of another, e.g. SolverOptions::tolerance of
+/// SolveOptions::solver_options: its Python property's name and doc.
+template <typename Member, typename Value>
+struct MemberField {
+  const char* name;
+  Value Member::*field;
+  const char* doc;
+};
+
+template <typename Member, typename Value>
+MemberField<Member, Value> Field(const char* name, Value Member::*field, const char* doc) {
+  return {name, field, doc};
+}
+
+/// Adds a read-write property to `cls` per field of `fields`, each a field of T's `member`.
+template <typename T, typename Member, typename... Values>
+void DefMemberFields(py::class_<T>& cls, Member T::*member,
+                     const MemberField<Member, Values>&... fields) {
+  (cls.def_property(
+       fields.name, [member, field = fields.field](const T& o) { return o.*member.*field; },
+       [member, field = fields.field](T& o, Values v) { o.*member.*field = v; }, fields.doc),
+   ...);
+}
+
 void BindOptions(py::module_& module) {
   py::class_<PhaseSolveOptions>(module, "PhaseOptions",
                                 "One phase's own method and mesh (SolveOptions.phases); unset "
@@ -395,10 +419,11 @@ void BindOptions(py::module_& module) {
                " points_per_interval=" + std::to_string(o.points_per_interval) + ">";
       });
 
-  py::class_<SolveOptions>(module, "SolveOptions",
-                           "What a solve is asked to do (solve/solve_options.h): the method and "
-                           "its mesh, the solver and its options, mesh refinement, the verdict.")
-      .def(py::init<>())
+  py::class_<SolveOptions> options(module, "SolveOptions",
+                                   "What a solve is asked to do (solve/solve_options.h): the "
+                                   "method and its mesh, the solver and its options, mesh "
+                                   "refinement, the verdict.");
+  options.def(py::init<>())
       .def("__copy__", [](const SolveOptions& o) { return SolveOptions(o); })
       .def_property(
           "transcription", [](const SolveOptions& o) { return Specification(o.transcription); },
@@ -415,19 +440,18 @@ void BindOptions(py::module_& module) {
       .def_property(
           "solver", [](const SolveOptions& o) { return std::string(o.solver->name()); },
           [](SolveOptions& o, const std::string& name) { o.solver = solvers::MakeSolver(name); },
-          "The NLP solver, e.g. 'ipopt' or 'nlopt-slsqp'.")
-      .def_property(
-          "tolerance", [](const SolveOptions& o) { return o.solver_options.tolerance; },
-          [](SolveOptions& o, double v) { o.solver_options.tolerance = v; },
-          "Optimality tolerance of the solver, in (0, 1).")
-      .def_property(
-          "max_iterations", [](const SolveOptions& o) { return o.solver_options.max_iterations; },
-          [](SolveOptions& o, int v) { o.solver_options.max_iterations = v; },
-          "The solver's iteration limit.")
-      .def_property(
-          "max_seconds", [](const SolveOptions& o) { return o.solver_options.max_seconds; },
-          [](SolveOptions& o, double v) { o.solver_options.max_seconds = v; },
-          "Time limit of the whole solve [s].")
+          "The NLP solver, e.g. 'ipopt' or 'nlopt-slsqp'.");
+  DefMemberFields(
+      options, &SolveOptions::solver_options,
+      Field("tolerance", &solvers::SolverOptions::tolerance,
+            "Optimality tolerance of the solver, in (0, 1)."),
+      Field("max_iterations", &solvers::SolverOptions::max_iterations,
+            "The solver's iteration limit."),
+      Field("max_seconds", &solvers::SolverOptions::max_seconds,
+            "Time limit of the whole solve [s]."),
+      Field("verbosity", &solvers::SolverOptions::verbosity,
+            "The solver's log level on stderr, 0 to 12."));
+  options
       .def_property(
           "hessian",
           [](const SolveOptions& o) {
@@ -441,10 +465,6 @@ void BindOptions(py::module_& module) {
             o.solver_options.exact_hessian = kind == "exact";
           },
           "'exact' or 'limited-memory' (quasi-Newton).")
-      .def_property(
-          "verbosity", [](const SolveOptions& o) { return o.solver_options.verbosity; },
-          [](SolveOptions& o, int v) { o.solver_options.verbosity = v; },
-          "The solver's log level on stderr, 0 to 12.")
       .def_property(
           "solver_options",
           [](const SolveOptions& o) {
@@ -480,14 +500,6 @@ void BindOptions(py::module_& module) {
           },
           [](SolveOptions& o, int v) { Refinement(o).max_iterations = v; },
           "Most mesh refinements (setting it turns refinement on).")
-      .def_property(
-          "verify_tolerance", [](const SolveOptions& o) { return o.verdict.tolerance; },
-          [](SolveOptions& o, double v) { o.verdict.tolerance = v; },
-          "The verdict's tolerance (relative state error, violations).")
-      .def_property(
-          "accept_acceptable", [](const SolveOptions& o) { return o.verdict.accept_acceptable; },
-          [](SolveOptions& o, bool v) { o.verdict.accept_acceptable = v; },
-          "Count Ipopt's acceptable stop as converged when the solution verifies.")
       .def_readwrite("memory_limit_bytes", &SolveOptions::memory_limit_bytes,
                      "Most memory an NLP may need by its size estimate; 0: the machine's.")
       .def("__repr__", [](const SolveOptions& o) {
@@ -496,6 +508,12 @@ void BindOptions(py::module_& module) {
                std::to_string(o.points_per_interval) + " solver=" + std::string(o.solver->name()) +
                ">";
       });
+  DefMemberFields(
+      options, &SolveOptions::verdict,
+      Field("verify_tolerance", &VerdictOptions::tolerance,
+            "The verdict's tolerance (relative state error, violations)."),
+      Field("accept_acceptable", &VerdictOptions::accept_acceptable,
+            "Count Ipopt's acceptable stop as converged when the solution verifies."));
 }
 
 void BindResults(py::module_& module) {
