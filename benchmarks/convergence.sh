@@ -3,12 +3,8 @@
 # lq-scalar (smooth), bryson-denham (state constraint: a kink in the control) and
 # orbit-raising, plus Bryson-Denham with mesh refinement.  Writes
 # benchmarks/results/convergence.csv and, with gnuplot, convergence.png.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-out=benchmarks/results
-mkdir -p "$out"
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
 csv="$out/convergence.csv"
 echo "problem,transcription,nodes,segments,nlp_variables,status,objective,abs_error,verification_error,time_s" > "$csv"
 

@@ -3,11 +3,8 @@
 # solvers on the same NLP (ipopt, nlopt-slsqp, ceres in least-squares mode, nlopt-auglag), from
 # `ocplab reproduce formation-keeping --json`, and how far each lands from the analytic root.
 # Writes benchmarks/results/formation_impulse.md.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-mkdir -p benchmarks/results
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
 "$ocplab" reproduce formation-keeping --json 2>/dev/null | python3 -c '
 import json, sys, datetime, os
 d = json.load(sys.stdin)

@@ -1,11 +1,8 @@
 #!/usr/bin/env bash
 # Foundation benchmark: Bryson-Denham with Hermite-Simpson at 100 and 1000 intervals, time by
 # phase, median of 7 runs; the same with trapezoidal.  Writes benchmarks/results/foundation.md.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-mkdir -p benchmarks/results
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
 {
   echo "# Foundation benchmark ($(date -u +%Y-%m-%d), $(nproc) cores)"
   echo

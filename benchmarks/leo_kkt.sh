@@ -3,11 +3,9 @@
 # meshes): Ipopt's time per iteration beside one MUMPS factorisation of the KKT matrix at the
 # solution, medians of 5 runs (papers/leo_kkt_benchmark.cc).  Writes
 # benchmarks/results/leo_kkt.md.
-set -euo pipefail
-cd "$(dirname "$0")/.."
+. "$(dirname "$0")/common.sh"
 program=build/papers/leo_kkt_benchmark
-[ -x "$program" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-mkdir -p benchmarks/results
+require_built "$program"
 {
   echo "# LEO cycle: Ipopt iteration against one KKT factorisation ($(date -u +%Y-%m-%d), $(nproc) cores)"
   echo

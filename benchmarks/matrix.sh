@@ -5,10 +5,8 @@
 # as refused.  Writes benchmarks/results/matrix/ (report.md with machine, compiler and library
 # versions, results.csv, results.json, error-versus-time plots, performance profile).
 # Usage: benchmarks/matrix.sh [extra `ocplab bench` options, e.g. --repeat 7]
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
 out=benchmarks/results/matrix
 rm -rf "$out"
 status=0

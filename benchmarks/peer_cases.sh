@@ -8,17 +8,12 @@
 # benchmarks/results/peer_cases.md and .csv.
 #
 #   benchmarks/peer_cases.sh [REPEATS]
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
 [ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package time)" >&2; exit 2; }
 repeats=${1:-5}
 [[ "$repeats" =~ ^[1-9][0-9]?$ ]] || { echo "error: REPEATS: invalid value '$repeats' (allowed: 1-99)" >&2; exit 2; }
-out=benchmarks/results
-mkdir -p "$out"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+make_work_directory
 
 leo=(leo-altitude --set altitude_km=450 --set f107=250 --set ap=25 --set period_days=1)
 # name | PSOPT CPU seconds (low, high; README) | ocplab arguments

@@ -4,10 +4,8 @@
 # its own, as ocplab.solve() inside a running interpreter, and as a fresh interpreter that
 # imports ocplab and solves; medians of 21 runs (11 for the fresh interpreters), with the
 # solve's own time_s.total beside them.  Writes benchmarks/results/python_overhead.md.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-[ -x build/app/ocplab ] && [ -d build/python/ocplab ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-mkdir -p benchmarks/results
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab" build/python/ocplab
 PYTHONPATH=build/python /usr/bin/python3 - <<'PYTHON' | tee benchmarks/results/python_overhead.md
 import json, os, statistics, subprocess, sys, time
 import ocplab

@@ -9,14 +9,9 @@
 # the junctions", explains the rows.  Writes benchmarks/results/refinement_accuracy.csv, .md.
 #
 #   benchmarks/refinement_accuracy.sh
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-out=benchmarks/results
-mkdir -p "$out"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
+make_work_directory
 
 cases=(
   "bryson-denham|4|1|100|--set l=0.1111111111111111"

@@ -11,14 +11,9 @@
 # Writes benchmarks/results/spectral_convergence.csv and .md (docs/performance.md).
 #
 #   benchmarks/spectral_convergence.sh
-set -euo pipefail
-cd "$(dirname "$0")/.."
-ocplab=build/app/ocplab
-[ -x "$ocplab" ] || { echo "build first: scripts/test.sh" >&2; exit 2; }
-out=benchmarks/results
-mkdir -p "$out"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/common.sh"
+require_built "$ocplab"
+make_work_directory
 
 solve() {  # transcription nodes segments -> JSON file path on stdout
   local file="$work/$1-$2-$3.json"
