@@ -13,6 +13,7 @@
 #include "ocplab/core/integral_constraints.h"
 #include "ocplab/core/linkage.h"
 #include "ocplab/core/multiphase_problem.h"
+#include "tests/support/integrator.h"
 #include "tests/support/model_setups.h"
 
 namespace ocplab {
@@ -25,14 +26,8 @@ PhaseSetup IntegratorSetup() {
 
 /// x' = u, L = u^2 / 2 const, beside a non-const overload L = 100 u that a const model never
 /// calls: an overload set with the expected signature is accepted.
-struct ConstBesideNonConstCost {
-  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
+struct ConstBesideNonConstCost : test::IntegratorDynamics {
   PhaseSetup Setup() const { return IntegratorSetup(); }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
   template <typename T>
   T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
     return 0.5 * u[0] * u[0];
@@ -44,24 +39,8 @@ struct ConstBesideNonConstCost {
 };
 
 /// x' = u and nothing else.
-struct DynamicsOnly {
-  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
+struct DynamicsOnly : test::IntegratorDynamics {
   PhaseSetup Setup() const { return IntegratorSetup(); }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
-};
-
-/// h = x: the area under x as an integral constraint.
-struct AreaUnderX {
-  static constexpr int kIntegrals = 1;
-  template <typename T>
-  void Integrands(const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
-                  std::span<T> h) const {
-    h[0] = x[0];
-  }
 };
 
 // The kinds of declaration that count as a member named RunningCost or Derived.
@@ -121,7 +100,7 @@ TEST_CASE("model_checks: a const member beside a non-const overload is the one e
 }
 
 TEST_CASE("model_checks: members a wrapper's requires-clauses leave out count as absent") {
-  using Wrapped = WithIntegrals<DynamicsOnly, AreaUnderX>;
+  using Wrapped = WithIntegrals<DynamicsOnly, test::AreaUnderX>;
   using namespace model_checks;
   STATIC_REQUIRE_FALSE(NamesRunningCost<Wrapped>);
   STATIC_REQUIRE_FALSE(NamesPathConstraints<Wrapped>);
@@ -130,7 +109,7 @@ TEST_CASE("model_checks: members a wrapper's requires-clauses leave out count as
   STATIC_REQUIRE_FALSE(NamesDerived<Wrapped>);
   STATIC_REQUIRE(CheckModel<Wrapped>());
   const AutoDiffProblem<Wrapped> problem(
-      "area", Wrapped(DynamicsOnly{}, AreaUnderX{}, Bounds::Fixed({0.5})), ParameterValues({}));
+      "area", Wrapped(DynamicsOnly{}, test::AreaUnderX{}, Bounds::Fixed({0.5})), ParameterValues({}));
   CHECK_FALSE(problem.has_running_cost());
   CHECK_FALSE(problem.has_terminal_cost());
   const std::vector<double> z{0.5, 0.0, 3.0, 0.25};  // x, q, u, t

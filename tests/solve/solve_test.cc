@@ -23,6 +23,7 @@
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
+#include "tests/support/integrator.h"
 
 namespace ocplab {
 namespace {
@@ -61,9 +62,8 @@ double RelativeError(const SolveResult& result) {
 }
 
 /// min 1/2 integral_0^1 u^2, x' = u, x(0) = 0, x(1) free, subject to integral_0^1 x dt = A.
-class IntegralExample {
+class IntegralExample : public test::IntegratorDynamics, public test::EnergyCost {
  public:
-  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
   PhaseSetup Setup() const {
     PhaseSetup setup;
     setup.state_names = {"x"};
@@ -73,24 +73,6 @@ class IntegralExample {
     setup.control = Bounds::Free(1);
     setup.guess = InitialGuess::Linear(0.0, 1.0, {0.0}, {0.0}, {0.0}, {0.0});
     return setup;
-  }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
-  template <typename T>
-  T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
-    return 0.5 * u[0] * u[0];
-  }
-};
-/// h = x.
-struct AreaUnderX {
-  static constexpr int kIntegrals = 1;
-  template <typename T>
-  void Integrands(const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
-                  std::span<T> h) const {
-    h[0] = x[0];
   }
 };
 
@@ -301,7 +283,8 @@ TEST_CASE("solve: an integral constraint without a state of the user's") {
   // min 1/2 int u^2, x' = u, x(0) = 0, int_0^1 x dt = A: u = -nu (1 - t), nu = -3 A, so
   // J = nu^2 / 6 = 3 A^2 / 2 (0.06 for A = 0.2); x quadratic, its integral cubic: exact for
   // Hermite-Simpson.
-  const WithIntegrals<IntegralExample, AreaUnderX> model(IntegralExample{}, AreaUnderX{},
+  const WithIntegrals<IntegralExample, test::AreaUnderX> model(IntegralExample{},
+                                                              test::AreaUnderX{},
                                                           Bounds::Fixed({0.2}), {"area"});
   const SolveResult single = Solve(model, Options("hermite-simpson", 4));
   REQUIRE(solvers::IsSuccess(single.status()));
@@ -315,8 +298,8 @@ TEST_CASE("solve: an integral constraint without a state of the user's") {
       Solve(std::make_shared<MultiPhaseProblem>(std::move(problem)), Options("lgr", 1, 5));
   CHECK(multi.objective() == Approx(0.06).epsilon(1e-10));
   // Bounds of the wrong size are refused.
-  using Model = WithIntegrals<IntegralExample, AreaUnderX>;
-  CHECK_THROWS_AS(Model(IntegralExample{}, AreaUnderX{}, Bounds::Fixed({0.2, 0.3})), InvalidInput);
+  using Model = WithIntegrals<IntegralExample, test::AreaUnderX>;
+  CHECK_THROWS_AS(Model(IntegralExample{}, test::AreaUnderX{}, Bounds::Fixed({0.2, 0.3})), InvalidInput);
 }
 
 TEST_CASE("solve: the verification replays the jumps between the phases") {

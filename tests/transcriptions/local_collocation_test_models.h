@@ -22,6 +22,7 @@
 #include "ocplab/core/verification.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/transcription.h"
+#include "tests/support/integrator.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
 
@@ -30,8 +31,7 @@ namespace ocplab::test {
 inline constexpr double kT0 = 0.5, kTf = 2.5, kStateScale = 2.0, kControlScale = 3.0;
 
 /// x' = u on [kT0, kTf], L = u; scales kStateScale and kControlScale.
-struct Ramp {
-  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
+struct Ramp : IntegratorDynamics {
   static std::vector<ParameterSpec> Parameters() { return {}; }
   explicit Ramp(const ParameterValues&) {}
   PhaseSetup Setup() const {
@@ -40,11 +40,6 @@ struct Ramp {
     setup.scales.states = {kStateScale};
     setup.scales.controls = {kControlScale};
     return setup;
-  }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
   }
   template <typename T>
   T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {

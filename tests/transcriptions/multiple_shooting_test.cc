@@ -14,6 +14,7 @@
 #include "ocplab/core/verification.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
+#include "tests/support/model_setups.h"
 
 namespace ocplab::transcriptions {
 namespace {
@@ -22,20 +23,17 @@ namespace {
 // control u on an interval starting at (t_a, x_a): x(t) = u + (x_a - u) exp(-(t - t_a)) and
 // integral_{t_a}^{t} x = u (t - t_a) + (x_a - u)(1 - exp(-(t - t_a))).
 // State scale 2 and control scale 3, so that the NLP's scaling is part of every check.
+constexpr double kT0 = 0.5, kTf = 2.5, kStateScale = 2.0, kControlScale = 3.0;
+
 struct Decay {
   static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
   static std::vector<ParameterSpec> Parameters() { return {}; }
   explicit Decay(const ParameterValues&) {}
   PhaseSetup Setup() const {
-    PhaseSetup setup;
-    setup.state_names = {"x"};
-    setup.control_names = {"u"};
-    setup.time = {0.5, 0.5, 2.5, 2.5};
-    setup.state = Bounds::Free(1);
-    setup.control = Bounds::Free(1);
-    setup.guess = InitialGuess::Linear(0.5, 2.5, {0.0}, {1.0}, {0.0}, {0.0});
-    setup.scales.states = {2.0};
-    setup.scales.controls = {3.0};
+    PhaseSetup setup = test::FreeSetup({"x"}, {"u"}, {kT0, kT0, kTf, kTf},
+                                       InitialGuess::Linear(kT0, kTf, {0.0}, {1.0}, {0.0}, {0.0}));
+    setup.scales.states = {kStateScale};
+    setup.scales.controls = {kControlScale};
     return setup;
   }
   template <typename T>
@@ -49,7 +47,10 @@ struct Decay {
   }
 };
 
-constexpr double kT0 = 0.5, kTf = 2.5, kStateScale = 2.0, kControlScale = 3.0;
+AutoDiffProblem<Decay> DecayProblem() {
+  const ParameterValues values({});
+  return AutoDiffProblem<Decay>("decay", Decay(values), values);
+}
 
 std::unique_ptr<Problem> Make(const std::string& name) {
   return problems::validation::ValidationProblems().Find(name).MakePhase();
@@ -77,9 +78,16 @@ Exact DecayExact(const Mesh& mesh, const std::vector<double>& controls, double x
   return exact;
 }
 
+/// Decay on an uneven mesh with a different constant control per interval, and its exact
+/// solution from x(t0) = 0.75: the case whose defects are the stepper's error.
+struct UnevenCase {
+  AutoDiffProblem<Decay> problem = DecayProblem();
+  Mesh mesh{{0.0, 0.1, 0.35, 0.6, 1.0}, {}};
+  Exact exact = DecayExact(mesh, {1.5, -0.5, 2.0, 0.25}, 0.75);
+};
+
 TEST_CASE("MultipleShooting: layout, registry name and option validation") {
-  const ParameterValues values({});
-  const AutoDiffProblem<Decay> problem("decay", Decay(values), values);
+  const AutoDiffProblem<Decay> problem = DecayProblem();
   const auto nlp = MultipleShooting().Transcribe(problem, Mesh::Uniform(5));
   CHECK(nlp->num_variables() == 11);
   CHECK(nlp->num_constraints() == 5);
@@ -93,11 +101,8 @@ TEST_CASE("MultipleShooting: the defects of the exact solution are RK4's error")
   // Uneven mesh, a different constant control per interval.  RK4's global error on
   // x' = -x + u is O(h^4): measured max defects 2.42e-7, 1.45e-8, 9.1e-10 and cost errors
   // 2.31e-7, 1.38e-8, 8.3e-10 at M = 8, 16, 32 (h <= 0.1 at M = 8): order 4 in M.
-  const ParameterValues values({});
-  const AutoDiffProblem<Decay> problem("decay", Decay(values), values);
-  const Mesh mesh{{0.0, 0.1, 0.35, 0.6, 1.0}, {}};
-  const std::vector<double> controls{1.5, -0.5, 2.0, 0.25};
-  const Exact exact = DecayExact(mesh, controls, 0.75);
+  const UnevenCase uneven;
+  const auto& [problem, mesh, exact] = uneven;
   std::vector<double> defect_norms, cost_errors;
   for (const int substeps : {8, 16, 32}) {
     const auto nlp = MultipleShooting(MultipleShootingOptions{.substeps = substeps})
@@ -142,8 +147,7 @@ void CheckDerivatives(const Problem& problem, int intervals, double tolerance,
 }
 
 TEST_CASE("MultipleShooting: Jacobian and gradient agree with finite differences") {
-  const ParameterValues values({});
-  const AutoDiffProblem<Decay> decay("decay", Decay(values), values);
+  const AutoDiffProblem<Decay> decay = DecayProblem();
   CheckDerivatives(decay, 4, 1e-8);
   CheckDerivatives(*Make("lq-scalar"), 6, 1e-8);
   CheckDerivatives(*Make("brachistochrone"), 6, 1e-7);  // Free tf.
@@ -156,8 +160,7 @@ TEST_CASE("MultipleShooting: RKF78 and linear-control derivatives agree with fin
   const MultipleShootingOptions both{.stepper = ShootingStepper::kRkf78,
                                      .substeps = 2,
                                      .control = ShootingControl::kPiecewiseLinear};
-  const ParameterValues values({});
-  const AutoDiffProblem<Decay> decay("decay", Decay(values), values);
+  const AutoDiffProblem<Decay> decay = DecayProblem();
   for (const MultipleShootingOptions& options : {rkf78, linear, both}) {
     CheckDerivatives(decay, 4, 1e-8, options);
     CheckDerivatives(*Make("brachistochrone"), 6, 1e-7, options);  // Free tf.
@@ -169,11 +172,8 @@ TEST_CASE("MultipleShooting: the defects of the exact solution are RKF78's order
   // The mesh and controls of the RK4 case above.  Measured max defects 3.99e-8 and 1.04e-10
   // at M = 1 and 2 steps per interval (h up to 0.8): log2 ratio 8.58, between the global
   // order 8 and the local order 9 that dominates with so few steps (M = 4 reaches round-off).
-  const ParameterValues values({});
-  const AutoDiffProblem<Decay> problem("decay", Decay(values), values);
-  const Mesh mesh{{0.0, 0.1, 0.35, 0.6, 1.0}, {}};
-  const std::vector<double> controls{1.5, -0.5, 2.0, 0.25};
-  const Exact exact = DecayExact(mesh, controls, 0.75);
+  const UnevenCase uneven;
+  const auto& [problem, mesh, exact] = uneven;
   std::vector<double> defect_norms;
   for (const int substeps : {1, 2}) {
     const auto nlp = MultipleShooting(MultipleShootingOptions{.stepper = ShootingStepper::kRkf78,
