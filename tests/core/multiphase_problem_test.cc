@@ -16,9 +16,13 @@
 #include "ocplab/problems/validation/launch_ascent.h"
 #include "ocplab/problems/validation/validation_problems.h"
 #include "tests/support/derivative_checks.h"
+#include "tests/support/refusal.h"
 
 namespace ocplab {
 namespace {
+
+using test::CheckNamesOnOneLine;
+using test::Refusal;
 
 /// x' = u on [0, 1] with nx states.
 template <int Nx>
@@ -74,24 +78,6 @@ MultiPhaseProblem TwoPhases() {
   return problem;
 }
 
-/// The message of the InvalidInput `f` throws; fails when it throws nothing else.
-template <typename F>
-std::string Refusal(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  FAIL("no InvalidInput thrown");
-  return "";
-}
-
-void RequireNames(const std::string& message, const std::vector<std::string>& words) {
-  INFO(message);
-  CHECK(message.find('\n') == std::string::npos);
-  for (const auto& word : words) CHECK(message.find(word) != std::string::npos);
-}
-
 /// Jacobian and Hessian of weights . c of an endpoint function against central differences
 /// (step 1e-6 max(1, |w|), and second differences of the Jacobian for the Hessian).
 void CheckDerivatives(const EndpointFunction& f, const std::vector<double>& w, double tolerance) {
@@ -132,64 +118,64 @@ void CheckDerivatives(const EndpointFunction& f, const std::vector<double>& w, d
 
 TEST_CASE("multiphase_problem: a linkage naming a phase that does not exist is refused") {
   MultiPhaseProblem problem = TwoPhases();
-  RequireNames(Refusal([&] { problem.Link("first", "third"); }),
+  CheckNamesOnOneLine(Refusal([&] { problem.Link("first", "third"); }),
                {"linkage to", "'third'", "first, second, wide"});
-  RequireNames(Refusal([&] { problem.Link(0, 7); }), {"linkage to", "phase 7", "[0, 2]"});
-  RequireNames(Refusal([&] { problem.Link(-1, 1); }), {"linkage from", "phase -1"});
-  RequireNames(Refusal([&] { problem.AddEvent("none", PhaseEnd::kStart, OneStateEvent{},
+  CheckNamesOnOneLine(Refusal([&] { problem.Link(0, 7); }), {"linkage to", "phase 7", "[0, 2]"});
+  CheckNamesOnOneLine(Refusal([&] { problem.Link(-1, 1); }), {"linkage from", "phase -1"});
+  CheckNamesOnOneLine(Refusal([&] { problem.AddEvent("none", PhaseEnd::kStart, OneStateEvent{},
                                               Bounds::Fixed({0.0})); }),
                {"event", "'none'"});
-  RequireNames(Refusal([&] { problem.Link("first", "first"); }), {"itself"});
+  CheckNamesOnOneLine(Refusal([&] { problem.Link("first", "first"); }), {"itself"});
   CHECK(problem.linkages().empty());
 }
 
 TEST_CASE("multiphase_problem: inconsistent dimensions are refused") {
   MultiPhaseProblem problem = TwoPhases();
-  RequireNames(Refusal([&] { problem.Link("second", "wide"); }),
+  CheckNamesOnOneLine(Refusal([&] { problem.Link("second", "wide"); }),
                {"linkage second -> wide", "2 states -> 3 states"});
-  RequireNames(Refusal([&] {
+  CheckNamesOnOneLine(Refusal([&] {
                  problem.Link("first", "second", ThreeStateLinkage{}, Bounds::Fixed({0.0}), {},
                               {0});
                }),
                {"kDimensions states 3 -> 3", "2 -> 2"});
-  RequireNames(Refusal([&] {
+  CheckNamesOnOneLine(Refusal([&] {
                  problem.AddEvent("first", PhaseEnd::kEnd, OneStateEvent{}, Bounds::Fixed({0.0}));
                }),
                {"event at the end of first", "kDimensions states 1", "2 states"});
-  RequireNames(Refusal([&] {
+  CheckNamesOnOneLine(Refusal([&] {
                  problem.Link("first", "second", {Jump{.name = "dv", .components = {2}}});
                }),
                {"jump dv components", "2", "[0, 1]"});
-  RequireNames(Refusal([&] {
+  CheckNamesOnOneLine(Refusal([&] {
                  problem.Link("first", "second",
                               {Jump{.name = "dv", .components = {1}, .bounds = Bounds::Free(2)}});
                }),
                {"jump dv bounds", "2 entries", "1 entries"});
-  RequireNames(Refusal([&] { problem.Start("first", {0.0, 0.0, 0.0}, {}); }),
+  CheckNamesOnOneLine(Refusal([&] { problem.Start("first", {0.0, 0.0, 0.0}, {}); }),
                {"start of first state", "3 entries", "2"});
-  RequireNames(Refusal([&] { problem.BindParameter("first", 0, 0); }),
+  CheckNamesOnOneLine(Refusal([&] { problem.BindParameter("first", 0, 0); }),
                {"parameter binding of phase first", "it has none"});
-  RequireNames(Refusal([&] { problem.AddStatic({.name = "s", .lower = 2.0, .upper = 1.0}); }),
+  CheckNamesOnOneLine(Refusal([&] { problem.AddStatic({.name = "s", .lower = 2.0, .upper = 1.0}); }),
                {"static parameter s", "lower <= upper"});
-  RequireNames(Refusal([&] { problem.AddPhase("first", Integrator<1>{}); }),
+  CheckNamesOnOneLine(Refusal([&] { problem.AddPhase("first", Integrator<1>{}); }),
                {"phase name", "first"});
   // Counts that do not match what a linkage declares.
   MultiPhaseProblem wide;
   wide.AddPhase("a", Integrator<3>{});
   wide.AddPhase("b", Integrator<3>{});
-  RequireNames(Refusal([&] { wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0})); }),
+  CheckNamesOnOneLine(Refusal([&] { wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0})); }),
                {"statics", "0 indices", "1"});
   wide.AddStatic({.name = "gain", .guess = 1.0});
-  RequireNames(Refusal([&] {
+  CheckNamesOnOneLine(Refusal([&] {
                  wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0, 0.0}), {}, {0});
                }),
                {"bounds", "2 entries", "1 entries"});
-  RequireNames(Refusal([&] {
+  CheckNamesOnOneLine(Refusal([&] {
                  wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0}),
                            {Jump{.name = "dv", .components = {0}}}, {0});
                }),
                {"jumps", "1 components", "0"});
-  RequireNames(Refusal([&] { wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0}), {},
+  CheckNamesOnOneLine(Refusal([&] { wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0}), {},
                                        {3}); }),
                {"statics", "3", "[0, 0]"});
   CHECK_NOTHROW(wide.Link("a", "b", ThreeStateLinkage{}, Bounds::Fixed({0.0}), {}, {0}));
@@ -267,7 +253,7 @@ TEST_CASE("multiphase_problem: the registry builds multi-phase entries and tells
   CHECK(problem->phase_name(1) == "boundary-arc");
   // 4/(9 l), Bryson and Ho (1975), sec. 3.11.
   CHECK(problem->reference->objective == Approx(4.0 / 0.9));
-  RequireNames(Refusal([&] { three.MakePhase(); }), {"problem", "bryson-denham-3-phase"});
+  CheckNamesOnOneLine(Refusal([&] { three.MakePhase(); }), {"problem", "bryson-denham-3-phase"});
   // A single-phase entry is its one-phase problem: its name, parameters, reference and
   // objective scale.
   const auto single = registry.Find("bryson-denham").Make({"l=0.1"});
@@ -278,7 +264,7 @@ TEST_CASE("multiphase_problem: the registry builds multi-phase entries and tells
   CHECK(single->reference->objective == Approx(4.0 / 0.9));
   CHECK(single->objective_scale == single->phase(0).setup().scales.objective);
   CHECK(single->terms().empty());
-  RequireNames(Refusal([&] { three.Make({"l=0.5"}); }), {"parameter l", "0.5"});
+  CheckNamesOnOneLine(Refusal([&] { three.Make({"l=0.5"}); }), {"parameter l", "0.5"});
 }
 
 }  // namespace ocplab

@@ -7,28 +7,19 @@
 #include <vector>
 
 #include "ocplab/core/error.h"
+#include "tests/support/refusal.h"
 
 namespace ocplab {
 namespace {
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::Equals;
+using test::Refusal;
 
 std::vector<ParameterSpec> Specs() {
   return {ParameterSpec::Real("l", 1.0 / 9.0, 0.01, 1.0, "m", "upper bound on x"),
           ParameterSpec::Integer("n", 10, 1, 100, "number of items"),
           ParameterSpec::Choice("model", {"max", "mean", "min"}, "mean", "atmosphere model")};
-}
-
-/// The message of the InvalidInput thrown by f, or "nothing thrown".
-template <typename F>
-std::string MessageOf(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& error) {
-    return error.what();
-  }
-  return "nothing thrown";
 }
 
 TEST_CASE("Parameter specs describe their allowed values") {
@@ -76,7 +67,7 @@ TEST_CASE("Set accepts valid values, including the range ends") {
 
 TEST_CASE("Set with an unknown name names the field parameter and lists the allowed names") {
   ParameterValues values(Specs());
-  const std::string message = MessageOf([&] { values.Set("L", "0.5"); });
+  const std::string message = Refusal([&] { values.Set("L", "0.5"); });
   CHECK_THAT(message, Contains("parameter: ") && Contains("'L'") && Contains("l, n, model"));
   try {
     values.Set("length", "0.5");
@@ -84,7 +75,7 @@ TEST_CASE("Set with an unknown name names the field parameter and lists the allo
     CHECK(error.field() == "parameter");
   }
   ParameterValues none({});
-  CHECK_THAT(MessageOf([&] { none.Set("l", "1"); }),
+  CHECK_THAT(Refusal([&] { none.Set("l", "1"); }),
              Contains("parameter: ") && Contains("this problem has no parameters"));
 }
 
@@ -92,13 +83,13 @@ TEST_CASE("Set out of range names the field, the value and the range") {
   ParameterValues values(Specs());
   for (const std::string text : {"2", "-0.5", "0.00999", "1.0000001"}) {
     CAPTURE(text);
-    const std::string message = MessageOf([&] { values.Set("l", text); });
+    const std::string message = Refusal([&] { values.Set("l", text); });
     CHECK_THAT(message, Contains("parameter l:") && Contains("'" + text + "'") &&
                             Contains("[0.01, 1]") && Contains("(m)"));
   }
-  CHECK_THAT(MessageOf([&] { values.Set("n", "101"); }),
+  CHECK_THAT(Refusal([&] { values.Set("n", "101"); }),
              Contains("parameter n:") && Contains("'101'") && Contains("an integer in [1, 100]"));
-  CHECK_THAT(MessageOf([&] { values.Set("n", "0"); }), Contains("[1, 100]"));
+  CHECK_THAT(Refusal([&] { values.Set("n", "0"); }), Contains("[1, 100]"));
   // A rejected value leaves the previous one.
   CHECK(values.Real("l") == 1.0 / 9.0);
   CHECK(values.Integer("n") == 10);
@@ -110,7 +101,7 @@ TEST_CASE("Set rejects malformed numbers") {
   for (const std::string text : {"1.2.3", "", "nan", "inf", "-inf", "1e400", "abc", "0.5x",
                                  "0.5 ", "0,5"}) {
     CAPTURE(text);
-    const std::string message = MessageOf([&] { values.Set("l", text); });
+    const std::string message = Refusal([&] { values.Set("l", text); });
     CHECK_THAT(message, Contains("parameter l:") && Contains("'" + text + "'") &&
                             Contains("a number in [0.01, 1]"));
     CHECK(values.Real("l") == 1.0 / 9.0);
@@ -119,7 +110,7 @@ TEST_CASE("Set rejects malformed numbers") {
 
 TEST_CASE("An integer parameter rejects a fractional value") {
   ParameterValues values(Specs());
-  CHECK_THAT(MessageOf([&] { values.Set("n", "2.5"); }),
+  CHECK_THAT(Refusal([&] { values.Set("n", "2.5"); }),
              Contains("parameter n:") && Contains("'2.5'") && Contains("an integer in [1, 100]"));
   CHECK(values.Integer("n") == 10);
 }
@@ -130,7 +121,7 @@ TEST_CASE("A choice parameter accepts exactly its names") {
   CHECK(values.Choice("model") == "min");
   for (const std::string text : {"median", "MAX", "", "1"}) {
     CAPTURE(text);
-    const std::string message = MessageOf([&] { values.Set("model", text); });
+    const std::string message = Refusal([&] { values.Set("model", text); });
     CHECK_THAT(message, Contains("parameter model:") && Contains("'" + text + "'") &&
                             Contains("max") && Contains("mean") && Contains("min"));
   }
@@ -143,12 +134,12 @@ TEST_CASE("SetAssignment parses name=value") {
   CHECK(values.Real("l") == 0.25);
   values.SetAssignment("model=max");
   CHECK(values.Choice("model") == "max");
-  CHECK_THAT(MessageOf([&] { values.SetAssignment("l"); }),
+  CHECK_THAT(Refusal([&] { values.SetAssignment("l"); }),
              Contains("parameter: ") && Contains("'l'") && Contains("NAME=VALUE"));
-  CHECK_THAT(MessageOf([&] { values.SetAssignment("=0.5"); }), Contains("NAME=VALUE"));
-  CHECK_THAT(MessageOf([&] { values.SetAssignment("l="); }), Contains("parameter l:") && Contains("''"));
-  CHECK_THAT(MessageOf([&] { values.SetAssignment("l=0.5=3"); }), Contains("'0.5=3'"));
-  CHECK_THAT(MessageOf([&] { values.SetAssignment("x=1"); }), Contains("l, n, model"));
+  CHECK_THAT(Refusal([&] { values.SetAssignment("=0.5"); }), Contains("NAME=VALUE"));
+  CHECK_THAT(Refusal([&] { values.SetAssignment("l="); }), Contains("parameter l:") && Contains("''"));
+  CHECK_THAT(Refusal([&] { values.SetAssignment("l=0.5=3"); }), Contains("'0.5=3'"));
+  CHECK_THAT(Refusal([&] { values.SetAssignment("x=1"); }), Contains("l, n, model"));
   CHECK(values.Real("l") == 0.25);
 }
 

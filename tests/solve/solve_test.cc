@@ -24,6 +24,7 @@
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
 #include "tests/support/integrator.h"
+#include "tests/support/refusal.h"
 
 namespace ocplab {
 namespace {
@@ -379,17 +380,9 @@ TEST_CASE("solve: bad options are refused before any work") {
   const auto problem = Validation("bryson-denham-3-phase");
   SolveOptions options = Options("hermite-simpson", 4);
   options.phases.resize(2);
-  try {
-    Solve(problem, options);
-    FAIL("two phase options for three phases were accepted");
-  } catch (const InvalidInput& e) {
-    const std::string message = e.what();
-    INFO(message);
-    CHECK(message.find("SolveOptions::phases") != std::string::npos);
-    CHECK(message.find("2 entries") != std::string::npos);
-    CHECK(message.find("none or 3") != std::string::npos);
-    CHECK(message.find('\n') == std::string::npos);
-  }
+  test::CheckNamesOnOneLine(test::Refusal([&] { Solve(problem, options); },
+                                          "two phase options for three phases were accepted"),
+                            {"SolveOptions::phases", "2 entries", "none or 3"});
   options = Options("lgl", 1, 2);
   CHECK_THROWS_AS(Solve(problem, options), InvalidInput);  // LGL needs 3 nodes
   {
@@ -407,17 +400,10 @@ TEST_CASE("solve: bad options are refused before any work") {
     }
     REQUIRE(sum > 1.5 * largest);
     options.memory_limit_bytes = 1.5 * largest;
-    try {
-      Solve(problem, options);
-      FAIL("three phases that together exceed the memory limit were accepted");
-    } catch (const InvalidInput& e) {
-      const std::string message = e.what();
-      INFO(message);
-      CHECK(message.find("mesh") != std::string::npos);
-      CHECK(message.find("3 phases, 3000 intervals in all") != std::string::npos);
-      CHECK(message.find("an NLP that fits in") != std::string::npos);
-      CHECK(message.find('\n') == std::string::npos);
-    }
+    test::CheckNamesOnOneLine(
+        test::Refusal([&] { Solve(problem, options); },
+                      "three phases that together exceed the memory limit were accepted"),
+        {"mesh", "3 phases, 3000 intervals in all", "an NLP that fits in"});
     options.memory_limit_bytes = 1.01 * sum;
     CHECK_NOTHROW(options.Validate(*problem));
   }

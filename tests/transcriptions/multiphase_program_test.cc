@@ -18,6 +18,7 @@
 #include "ocplab/problems/validation/validation_problems.h"
 #include "ocplab/transcriptions/registry.h"
 #include "tests/support/derivative_checks.h"
+#include "tests/support/refusal.h"
 
 namespace ocplab::transcriptions {
 namespace {
@@ -194,31 +195,24 @@ TEST_CASE("multiphase_program: a linkage of two fixed times is checked once, wit
   };
   gap.AddPhase("second", Later{});
   gap.Link("first", "second");
-  try {
-    MultiPhaseProgram(gap, AllAlike(gap, "trapezoidal", 4, 1));
-    FAIL("the gap between the phases was not refused");
-  } catch (const InvalidInput& e) {
-    const std::string message = e.what();
-    INFO(message);
-    CHECK(message.find("linkage first -> second row 0") != std::string::npos);
-    CHECK(message.find("fixed values") != std::string::npos);
-  }
+  const std::string message =
+      test::Refusal([&] { MultiPhaseProgram(gap, AllAlike(gap, "trapezoidal", 4, 1)); },
+                    "the gap between the phases was not refused");
+  INFO(message);
+  CHECK(message.find("linkage first -> second row 0") != std::string::npos);
+  CHECK(message.find("fixed values") != std::string::npos);
 }
 
 TEST_CASE("multiphase_program: a count of transcriptions that does not match is refused") {
   const auto three = Validation("bryson-denham-3-phase");
   std::vector<PhaseTranscription> two = AllAlike(*three, "trapezoidal", 4, 1);
   two.pop_back();
-  try {
-    MultiPhaseProgram(*three, two);
-    FAIL("two transcriptions for three phases were accepted");
-  } catch (const InvalidInput& e) {
-    const std::string message = e.what();
-    INFO(message);
-    CHECK(message.find("phase transcriptions") != std::string::npos);
-    CHECK(message.find("'2'") != std::string::npos);
-    CHECK(message.find("3 (one per phase") != std::string::npos);
-  }
+  const std::string message = test::Refusal([&] { MultiPhaseProgram(*three, two); },
+                                             "two transcriptions for three phases were accepted");
+  INFO(message);
+  CHECK(message.find("phase transcriptions") != std::string::npos);
+  CHECK(message.find("'2'") != std::string::npos);
+  CHECK(message.find("3 (one per phase") != std::string::npos);
 }
 
 TEST_CASE("multiphase_program: a warm start sets the phases' points and the globals") {
