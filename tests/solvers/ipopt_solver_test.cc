@@ -338,31 +338,30 @@ TEST_CASE("ipopt_solver: Ipopt's own options are checked against its registry") 
   CHECK_NOTHROW(check("nlp_scaling_method", "none"));
   CHECK_NOTHROW(check("linear_solver", "mumps"));
   // Refused, each with a one-line message naming the option and what it takes.
-  const auto refused = [&](const std::string& name, const std::string& value,
+  const auto refused = [&](const std::string& name, const std::vector<std::string>& values,
                            const std::string& allowed) {
-    CAPTURE(name, value);
-    try {
-      check(name, value);
-      FAIL("accepted");
-    } catch (const InvalidInput& e) {
-      CHECK(e.field() == "SolverOptions::specific");
-      CHECK_THAT(e.what(), Catch::Contains(name + "=" + value) && Catch::Contains(allowed));
-      CHECK(std::string(e.what()).find('\n') == std::string::npos);
+    for (const std::string& value : values) {
+      CAPTURE(name, value);
+      try {
+        check(name, value);
+        FAIL("accepted");
+      } catch (const InvalidInput& e) {
+        CHECK(e.field() == "SolverOptions::specific");
+        CHECK_THAT(e.what(), Catch::Contains(name + "=" + value) && Catch::Contains(allowed));
+        CHECK(std::string(e.what()).find('\n') == std::string::npos);
+      }
     }
   };
-  refused("mumps_pivot_order", "8", "an integer in [0, 7]");
-  refused("mumps_pivot_order", "5.0", "an integer in [0, 7]");
-  refused("mumps_pivot_order", "five", "an integer");
-  refused("bound_push", "0", "a number > 0");
-  refused("bound_push", "inf", "a number > 0");
-  refused("bound_push", "1e-6x", "a number > 0");
-  refused("mu_strategy", "fast", "one of: monotone, adaptive");
-  refused("linear_solver", "ma27", "one of: mumps");
-  refused("no_such_option", "1", "Ipopt 3.11's options");
-  refused("tol", "1e-3", "use SolverOptions::tolerance");
-  refused("max_iter", "10", "use SolverOptions::max_iterations");
-  refused("print_level", "5", "use SolverOptions::verbosity");
-  refused("output_file", "ipopt.log", "writes no solver files");
+  refused("mumps_pivot_order", {"8", "5.0"}, "an integer in [0, 7]");
+  refused("mumps_pivot_order", {"five"}, "an integer");
+  refused("bound_push", {"0", "inf", "1e-6x"}, "a number > 0");
+  refused("mu_strategy", {"fast"}, "one of: monotone, adaptive");
+  refused("linear_solver", {"ma27"}, "one of: mumps");
+  refused("no_such_option", {"1"}, "Ipopt 3.11's options");
+  refused("tol", {"1e-3"}, "use SolverOptions::tolerance");
+  refused("max_iter", {"10"}, "use SolverOptions::max_iterations");
+  refused("print_level", {"5"}, "use SolverOptions::verbosity");
+  refused("output_file", {"ipopt.log"}, "writes no solver files");
 }
 
 TEST_CASE("ipopt_solver: Ipopt's own options are applied, in order") {

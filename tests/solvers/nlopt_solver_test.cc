@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,14 +26,23 @@ void CheckHs71Optimum(const SolverResult& result, double x_tolerance) {
   CHECK(result.max_constraint_violation <= 1e-8);
 }
 
-TEST_CASE("nlopt_solver: SLSQP reaches the HS71 optimum") {
-  const SolverResult result =
-      NloptSolver(NloptAlgorithm::kSlsqp).Solve(HockSchittkowski71(), SolverOptions{});
+/// HS71 solved by `algorithm` at the default options: converged with `message`, the optimum
+/// to `x_tolerance`, and the iterations NLopt reports are its objective evaluations.
+SolverResult SolvedHs71(NloptAlgorithm algorithm, const std::string& message,
+                        double x_tolerance) {
+  const SolverResult result = NloptSolver(algorithm).Solve(HockSchittkowski71(), SolverOptions{});
   REQUIRE(result.status == SolverStatus::kConverged);
-  CHECK(result.message == "NLopt LD_SLSQP: FTOL_REACHED");
-  CheckHs71Optimum(result, 1e-6);  // measured: |f - f*| 1.1e-8, |x - x*| 3.2e-7
+  CHECK(result.message == message);
+  CheckHs71Optimum(result, x_tolerance);
   CHECK(result.iterations == result.evaluations.objective);  // NLopt counts evaluations
-  CHECK(result.iterations < 20);                             // measured: 6
+  return result;
+}
+
+TEST_CASE("nlopt_solver: SLSQP reaches the HS71 optimum") {
+  // measured: |f - f*| 1.1e-8, |x - x*| 3.2e-7
+  const SolverResult result =
+      SolvedHs71(NloptAlgorithm::kSlsqp, "NLopt LD_SLSQP: FTOL_REACHED", 1e-6);
+  CHECK(result.iterations < 20);  // measured: 6
   CHECK(result.evaluations.hessian == 0);
   CHECK(result.constraint_multipliers.size() == 0);
   CHECK(result.times.setup > 0.0);
@@ -41,12 +51,9 @@ TEST_CASE("nlopt_solver: SLSQP reaches the HS71 optimum") {
 }
 
 TEST_CASE("nlopt_solver: AUGLAG over L-BFGS reaches the HS71 optimum") {
+  // measured: |f - f*| 5.3e-9, |x - x*| 3.4e-6
   const SolverResult result =
-      NloptSolver(NloptAlgorithm::kAuglag).Solve(HockSchittkowski71(), SolverOptions{});
-  REQUIRE(result.status == SolverStatus::kConverged);
-  CHECK(result.message == "NLopt AUGLAG: FTOL_REACHED");
-  CheckHs71Optimum(result, 1e-5);  // measured: |f - f*| 5.3e-9, |x - x*| 3.4e-6
-  CHECK(result.iterations == result.evaluations.objective);
+      SolvedHs71(NloptAlgorithm::kAuglag, "NLopt AUGLAG: FTOL_REACHED", 1e-5);
   CHECK(result.iterations < 300);  // measured: 137
 }
 

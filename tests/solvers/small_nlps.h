@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -25,7 +26,34 @@ class FirstOrderNlp : public Nlp {
   bool has_hessian() const override { return false; }
 };
 
-class HalfPlane final : public FirstOrderNlp {
+/// A first-order NLP with one constraint, c(x) = the sum of the variables its Jacobian pattern
+/// lists (a column listed twice counts twice), every Jacobian value 1.
+class SumConstraintNlp : public FirstOrderNlp {
+ protected:
+  bool DoConstraints(std::span<const double> x, NlpWorkspace&, std::span<double> c) const override {
+    c[0] = 0.0;
+    for (const int column : jacobian_pattern_.cols) c[0] += x[column];
+    return true;
+  }
+  bool DoJacobianValues(std::span<const double>, NlpWorkspace&,
+                        std::span<double> values) const override {
+    std::fill(values.begin(), values.end(), 1.0);
+    return true;
+  }
+};
+
+/// A first-order NLP without constraints.
+class UnconstrainedNlp : public FirstOrderNlp {
+ protected:
+  bool DoConstraints(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
+    return true;
+  }
+  bool DoJacobianValues(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
+    return true;
+  }
+};
+
+class HalfPlane final : public SumConstraintNlp {
  public:
   HalfPlane() {
     variable_lower_ = Eigen::Vector2d::Constant(-10.0);
@@ -44,15 +72,6 @@ class HalfPlane final : public FirstOrderNlp {
   bool DoGradient(std::span<const double> x, NlpWorkspace&, std::span<double> g) const override {
     g[0] = 2.0 * (x[0] - 1.0);
     g[1] = 2.0 * (x[1] - 2.0);
-    return true;
-  }
-  bool DoConstraints(std::span<const double> x, NlpWorkspace&, std::span<double> c) const override {
-    c[0] = x[0] + x[1];
-    return true;
-  }
-  bool DoJacobianValues(std::span<const double>, NlpWorkspace&,
-                        std::span<double> values) const override {
-    values[0] = values[1] = 1.0;
     return true;
   }
 };
@@ -94,7 +113,7 @@ class Infeasible final : public Nlp {
   }
 };
 
-class FailsBeyondTwo final : public FirstOrderNlp {
+class FailsBeyondTwo final : public UnconstrainedNlp {
  public:
   FailsBeyondTwo() {
     variable_lower_ = Eigen::VectorXd::Constant(1, 0.0);
@@ -111,15 +130,9 @@ class FailsBeyondTwo final : public FirstOrderNlp {
     g[0] = 2.0 * (x[0] - 3.0);
     return x[0] <= 2.0;
   }
-  bool DoConstraints(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
-    return true;
-  }
-  bool DoJacobianValues(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
-    return true;
-  }
 };
 
-class DuplicateEntries final : public FirstOrderNlp {
+class DuplicateEntries final : public SumConstraintNlp {
  public:
   DuplicateEntries() {
     variable_lower_ = Eigen::VectorXd::Constant(1, -10.0);
@@ -138,18 +151,9 @@ class DuplicateEntries final : public FirstOrderNlp {
     g[0] = 2.0 * (x[0] - 3.0);
     return true;
   }
-  bool DoConstraints(std::span<const double> x, NlpWorkspace&, std::span<double> c) const override {
-    c[0] = x[0] + x[0];
-    return true;
-  }
-  bool DoJacobianValues(std::span<const double>, NlpWorkspace&,
-                        std::span<double> values) const override {
-    values[0] = values[1] = 1.0;
-    return true;
-  }
 };
 
-class Box final : public FirstOrderNlp {
+class Box final : public UnconstrainedNlp {
  public:
   explicit Box(int n) {
     variable_lower_ = Eigen::VectorXd::Zero(n);
@@ -165,12 +169,6 @@ class Box final : public FirstOrderNlp {
   }
   bool DoGradient(std::span<const double> x, NlpWorkspace&, std::span<double> g) const override {
     for (std::size_t i = 0; i < x.size(); ++i) g[i] = 2.0 * (x[i] - 0.5);
-    return true;
-  }
-  bool DoConstraints(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
-    return true;
-  }
-  bool DoJacobianValues(std::span<const double>, NlpWorkspace&, std::span<double>) const override {
     return true;
   }
 };
