@@ -42,10 +42,9 @@ PhaseSetup Coast(TimeBounds time, InitialGuess guess, double length, double spee
   PhaseSetup setup;
   setup.state_names = {"xc",   "yc",   "zc",   "vxc",  "vyc",  "vzc",
                        "rhox", "rhoy", "rhoz", "rhovx", "rhovy", "rhovz"};
-  setup.boundary_names = {"duration"};
+  SetDurationBounds(setup);
   setup.time = time;
   setup.state = Bounds::Free(12);
-  setup.boundary = {{0.0}, {kInfinity}};
   setup.guess = std::move(guess);
   setup.scales.states = {length,  length,  length,  speed,       speed,       speed,
                          kOffset, kOffset, kOffset, kOffsetRate, kOffsetRate, kOffsetRate};

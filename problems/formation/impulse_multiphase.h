@@ -36,6 +36,7 @@
 #include <span>
 #include <vector>
 
+#include "ocplab/core/duration_boundary.h"
 #include "ocplab/core/linkage.h"
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
@@ -47,7 +48,7 @@ namespace ocplab::problems::formation {
 
 /// Chief and deputy under two-body gravity in x = [r_c, v_c, rho, rho'] (header comment), no
 /// control; one boundary constraint tf - t0 >= 0.
-class FormationCoast {
+class FormationCoast : public DurationBoundary {
  public:
   static constexpr Dimensions kDimensions{.states = 12, .boundary = 1};
 
@@ -70,12 +71,6 @@ class FormationCoast {
       xdot[6 + i] = x[9 + i];
       xdot[9 + i] = deputy * rd[i] - chief * x[i];
     }
-  }
-
-  template <typename T>
-  void BoundaryConstraints(const T& t0, std::span<const T>, const T& tf, std::span<const T>,
-                           std::span<const T>, std::span<T> b) const {
-    b[0] = tf - t0;
   }
 
  private:

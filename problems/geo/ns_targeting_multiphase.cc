@@ -24,11 +24,10 @@ PhaseSetup DriftSetup(TimeBounds time, Bounds duration, InitialGuess guess) {
   PhaseSetup setup;
   setup.state_names = {"y_c", "y_s"};
   setup.path_names = {"circle"};
-  setup.boundary_names = {"duration"};
+  SetDurationBounds(setup, std::move(duration));
   setup.time = time;
   setup.state = Bounds::Free(2);
   setup.path = {{-kInfinity}, {1.0}};
-  setup.boundary = std::move(duration);
   setup.guess = std::move(guess);
   return setup;
 }

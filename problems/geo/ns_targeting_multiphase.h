@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "ocplab/core/dual_numbers.h"
+#include "ocplab/core/duration_boundary.h"
 #include "ocplab/core/linkage.h"
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
@@ -85,7 +86,7 @@ class DriftRate {
 
 /// One phase of the targeting: y' = r(t); with `constrained`, |y|^2 <= 1 from `active_from`
 /// [days] on; tf - t0 within [duration_lower, duration_upper].
-class InclinationDriftPhase {
+class InclinationDriftPhase : public DurationBoundary {
  public:
   static constexpr Dimensions kDimensions{.states = 2, .path = 1, .boundary = 1};
 
@@ -105,12 +106,6 @@ class InclinationDriftPhase {
   void PathConstraints(const T& t, std::span<const T> y, std::span<const T>, std::span<const T>,
                        std::span<T> g) const {
     g[0] = constrained_ && ValueOf(t) >= active_from_ ? y[0] * y[0] + y[1] * y[1] : T{};
-  }
-
-  template <typename T>
-  void BoundaryConstraints(const T& t0, std::span<const T>, const T& tf, std::span<const T>,
-                           std::span<const T>, std::span<T> b) const {
-    b[0] = tf - t0;
   }
 
  private:

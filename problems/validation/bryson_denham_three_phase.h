@@ -26,13 +26,14 @@
 #include <span>
 #include <vector>
 
+#include "ocplab/core/duration_boundary.h"
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
 
 namespace ocplab::problems::validation {
 
 /// One arc of the three-phase problem: the double integrator with the data given.
-class BrysonDenhamArc {
+class BrysonDenhamArc : public DurationBoundary {
  public:
   static constexpr Dimensions kDimensions{.states = 2, .controls = 1, .boundary = 1};
 
@@ -50,13 +51,6 @@ class BrysonDenhamArc {
   template <typename T>
   T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
     return 0.5 * u[0] * u[0];
-  }
-
-  /// tf - t0 >= 0.
-  template <typename T>
-  void BoundaryConstraints(const T& t0, std::span<const T>, const T& tf, std::span<const T>,
-                           std::span<const T>, std::span<T> b) const {
-    b[0] = tf - t0;
   }
 
  private:
@@ -105,13 +99,12 @@ class BrysonDenhamThreePhase {
     PhaseSetup setup;
     setup.state_names = {"x", "v"};
     setup.control_names = {"u"};
-    setup.boundary_names = {"duration"};
     setup.time = time;
     setup.state = std::move(state);
     setup.initial_state = std::move(initial);
     setup.final_state = std::move(final);
     setup.control = Bounds::Free(1);
-    setup.boundary = {{0.0}, {kInfinity}};
+    SetDurationBounds(setup);
     setup.guess = std::move(guess);
     return setup;
   }

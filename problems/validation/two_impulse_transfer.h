@@ -26,6 +26,7 @@
 #include <span>
 #include <vector>
 
+#include "ocplab/core/duration_boundary.h"
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
 
@@ -46,8 +47,7 @@ class PlanarCoast {
       setup_.boundary_names = {"radius", "flight_path", "angular_momentum", "duration"};
       setup_.boundary = Bounds::Fixed({0.0, 0.0, 0.0, 1.0});
     } else {
-      setup_.boundary_names = {"duration"};
-      setup_.boundary = {{0.0}, {kInfinity}};
+      SetDurationBounds(setup_);
     }
   }
 
