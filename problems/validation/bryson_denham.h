@@ -10,10 +10,11 @@
 #include <vector>
 
 #include "ocplab/core/model.h"
+#include "ocplab/problems/validation/integrators.h"
 
 namespace ocplab::problems::validation {
 
-class BrysonDenham {
+class BrysonDenham : public DoubleIntegrator {
  public:
   static constexpr Dimensions kDimensions{.states = 2, .controls = 1};
 
@@ -41,13 +42,6 @@ class BrysonDenham {
                                              : 2.0;
     setup.reference = Reference{optimum, "Bryson and Ho (1975), sec. 3.11: 4/(9l), 8/(27l) or 2"};
     return setup;
-  }
-
-  template <typename T>
-  void Dynamics(const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = x[1];
-    xdot[1] = u[0];
   }
 
   /// L = 1/2 u^2 = 1/2 r_0^2 with r_0 = u.

@@ -29,24 +29,18 @@
 #include "ocplab/core/duration_boundary.h"
 #include "ocplab/core/model.h"
 #include "ocplab/core/multiphase_problem.h"
+#include "ocplab/problems/validation/integrators.h"
 
 namespace ocplab::problems::validation {
 
 /// One arc of the three-phase problem: the double integrator with the data given.
-class BrysonDenhamArc : public DurationBoundary {
+class BrysonDenhamArc : public DoubleIntegrator, public DurationBoundary {
  public:
   static constexpr Dimensions kDimensions{.states = 2, .controls = 1, .boundary = 1};
 
   explicit BrysonDenhamArc(PhaseSetup setup) : setup_(std::move(setup)) {}
 
   PhaseSetup Setup() const { return setup_; }
-
-  template <typename T>
-  void Dynamics(const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = x[1];
-    xdot[1] = u[0];
-  }
 
   template <typename T>
   T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {

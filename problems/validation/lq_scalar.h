@@ -10,10 +10,11 @@
 #include <vector>
 
 #include "ocplab/core/model.h"
+#include "ocplab/problems/validation/integrators.h"
 
 namespace ocplab::problems::validation {
 
-class LqScalar {
+class LqScalar : public SingleIntegrator {
  public:
   static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
 
@@ -45,12 +46,6 @@ class LqScalar {
   double OptimalState(double t) const { return x0_ * std::cosh(1.0 - t) / std::cosh(1.0); }
   double OptimalControl(double t) const { return -std::tanh(1.0 - t) * OptimalState(t); }
   double OptimalCostate(double t) const { return std::tanh(1.0 - t) * OptimalState(t); }
-
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
 
   /// L = 1/2 (x^2 + u^2) = 1/2 (r_0^2 + r_1^2) with r = (x, u).
   static constexpr int kRunningResiduals = 2;
