@@ -1,6 +1,7 @@
 #include "ocplab/core/trajectory.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ocplab/core/error.h"
 #include "ocplab/core/lagrange_interpolation.h"
@@ -53,6 +54,20 @@ void PiecewisePolynomial::EvaluatePiece(int k, double t, std::span<double> out) 
   }
   const Eigen::VectorXd basis = LagrangeBasis(piece.times, piece.weights, t);
   for (int i = 0; i < dimension_; ++i) out[i] = basis.dot(piece.values.col(i));
+}
+
+SampledStates SampleStates(const Trajectory& trajectory, std::span<const double> times,
+                           int num_states) {
+  SampledStates sampled{std::vector<std::vector<double>>(times.size(),
+                                                         std::vector<double>(num_states)),
+                        std::vector<double>(num_states, 0.0)};
+  for (size_t s = 0; s < times.size(); ++s) {
+    trajectory.State(times[s], sampled.states[s]);
+    for (int i = 0; i < num_states; ++i) {
+      sampled.magnitude[i] = std::max(sampled.magnitude[i], std::abs(sampled.states[s][i]));
+    }
+  }
+  return sampled;
 }
 
 }  // namespace ocplab

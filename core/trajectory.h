@@ -83,4 +83,14 @@ struct Trajectory {
   }
 };
 
+/// A trajectory's states at sample times, with each state's largest magnitude over them.
+struct SampledStates {
+  std::vector<std::vector<double>> states;  ///< x(t_s), one per time.
+  std::vector<double> magnitude;            ///< max_s |x_i(t_s)|, one per state i.
+};
+
+/// The `num_states` states of `trajectory` at each of `times`.
+SampledStates SampleStates(const Trajectory& trajectory, std::span<const double> times,
+                           int num_states);
+
 }  // namespace ocplab

@@ -68,14 +68,9 @@ VerificationReport Verify(const Problem& problem, const Trajectory& trajectory,
   const std::vector<double>& times = grid.times;
 
   // The reported trajectory on the grid, and the normalisers n_i.
-  std::vector<State> reported(times.size(), State(dims.states));
-  State magnitude(dims.states, 0.0);
-  for (size_t s = 0; s < times.size(); ++s) {
-    trajectory.State(times[s], reported[s]);
-    for (int i = 0; i < dims.states; ++i) {
-      magnitude[i] = std::max(magnitude[i], std::abs(reported[s][i]));
-    }
-  }
+  const SampledStates sampled = SampleStates(trajectory, times, dims.states);
+  const std::vector<State>& reported = sampled.states;
+  const State& magnitude = sampled.magnitude;
   const std::vector<double>& error_scales =
       setup.scales.state_errors.empty() ? setup.scales.states : setup.scales.state_errors;
   report.state_errors.resize(dims.states);

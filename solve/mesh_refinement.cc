@@ -57,14 +57,9 @@ std::vector<double> EstimateIntervalErrors(const Problem& problem, const Traject
     std::vector<double> times(parts + 1);
     for (int s = 0; s <= parts; ++s) times[s] = ta + h * s / parts;
     times.back() = tb;
-    std::vector<State> reported(times.size(), State(dims.states));
-    State magnitude(dims.states, 0.0);
-    for (size_t s = 0; s < times.size(); ++s) {
-      trajectory.State(times[s], reported[s]);
-      for (int i = 0; i < dims.states; ++i) {
-        magnitude[i] = std::max(magnitude[i], std::abs(reported[s][i]));
-      }
-    }
+    const SampledStates sampled = SampleStates(trajectory, times, dims.states);
+    const std::vector<State>& reported = sampled.states;
+    const State& magnitude = sampled.magnitude;
     // The interpolated state's excursion beyond its bounds inside the interval, where the
     // collocation does not impose them (the ends are nodes).
     double overshoot = 0.0;
