@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <span>
 #include <string>
 #include <utility>
@@ -90,26 +91,14 @@ class AutoDiffProblem final : public Problem {
 
   void PointJacobian(std::span<const double> z, std::span<double> values,
                      std::span<double> jacobian) const override {
-    using J = Dual<kPointSize>;
-    std::array<J, kPointSize> zj;
-    for (int j = 0; j < kPointSize; ++j) zj[j] = autodiff_internal::SeedFirst<kPointSize>(z[j], j);
-    std::array<J, kPointOutputs> out;
-    EvaluatePoint<J>(zj.data(), out.data());
-    Unpack(out, values, jacobian);
+    FirstOrder<kPointSize, kPointOutputs>(z, PointFunction(), values, jacobian);
   }
 
   OCPLAB_INLINE_WHOLE_PASS void PointHessian(std::span<const double> z,
                                              std::span<const double> weights,
                                              std::span<double> gradient,
                                              std::span<double> hessian) const override {
-    using J2 = Dual2<kPointSize>;
-    std::array<J2, kPointSize> zj;
-    for (int j = 0; j < kPointSize; ++j) {
-      zj[j] = autodiff_internal::SeedSecond<kPointSize>(z[j], j);
-    }
-    std::array<J2, kPointOutputs> out;
-    EvaluatePoint<J2>(zj.data(), out.data());
-    Contract(out, weights, gradient, hessian);
+    SecondOrder<kPointSize, kPointOutputs>(z, weights, PointFunction(), gradient, hessian);
   }
 
   void BoundaryValues(std::span<const double> w, std::span<double> values) const override {
@@ -118,26 +107,12 @@ class AutoDiffProblem final : public Problem {
 
   void BoundaryJacobian(std::span<const double> w, std::span<double> values,
                         std::span<double> jacobian) const override {
-    using J = Dual<kBoundarySize>;
-    std::array<J, kBoundarySize> wj;
-    for (int j = 0; j < kBoundarySize; ++j) {
-      wj[j] = autodiff_internal::SeedFirst<kBoundarySize>(w[j], j);
-    }
-    std::array<J, kBoundaryOutputs> out;
-    EvaluateBoundary<J>(wj.data(), out.data());
-    Unpack(out, values, jacobian);
+    FirstOrder<kBoundarySize, kBoundaryOutputs>(w, BoundaryFunction(), values, jacobian);
   }
 
   void BoundaryHessian(std::span<const double> w, std::span<const double> weights,
                        std::span<double> gradient, std::span<double> hessian) const override {
-    using J2 = Dual2<kBoundarySize>;
-    std::array<J2, kBoundarySize> wj;
-    for (int j = 0; j < kBoundarySize; ++j) {
-      wj[j] = autodiff_internal::SeedSecond<kBoundarySize>(w[j], j);
-    }
-    std::array<J2, kBoundaryOutputs> out;
-    EvaluateBoundary<J2>(wj.data(), out.data());
-    Contract(out, weights, gradient, hessian);
+    SecondOrder<kBoundarySize, kBoundaryOutputs>(w, weights, BoundaryFunction(), gradient, hessian);
   }
 
   int running_residuals() const override {
@@ -151,16 +126,13 @@ class AutoDiffProblem final : public Problem {
   void RunningResidualJacobian(std::span<const double> z, std::span<double> r,
                                std::span<double> jacobian) const override {
     if constexpr (HasRunningResiduals<M>) {
-      using J = Dual<kPointSize>;
-      std::array<J, kPointSize> zj;
-      for (int j = 0; j < kPointSize; ++j) {
-        zj[j] = autodiff_internal::SeedFirst<kPointSize>(z[j], j);
-      }
-      const std::span<const J> x(zj.data(), kNx), u(zj.data() + kNx, kNu),
-          p(zj.data() + kNx + kNu, kNp);
-      std::array<J, M::kRunningResiduals> out;
-      model_.RunningResiduals(zj[kPointSize - 1], x, u, p, std::span<J>(out));
-      Unpack(out, r, jacobian);
+      const auto residuals = [this](const auto* zj, auto* out) {
+        using J = std::remove_cvref_t<decltype(*zj)>;
+        const std::span<const J> x(zj, kNx), u(zj + kNx, kNu), p(zj + kNx + kNu, kNp);
+        model_.RunningResiduals(zj[kPointSize - 1], x, u, p,
+                                std::span<J>(out, M::kRunningResiduals));
+      };
+      FirstOrder<kPointSize, M::kRunningResiduals>(z, residuals, r, jacobian);
     } else {
       Problem::RunningResidualJacobian(z, r, jacobian);
     }
@@ -275,6 +247,40 @@ class AutoDiffProblem final : public Problem {
     if constexpr (HasBoundaryConstraints<M>) {
       model_.BoundaryConstraints(t0, x0, tf, xf, p, std::span<T>(out + 1, kDims.boundary));
     }
+  }
+
+  /// F and B as functions of an array of inputs of any scalar type, for FirstOrder and
+  /// SecondOrder.
+  auto PointFunction() const {
+    return [this](const auto* z, auto* out) { EvaluatePoint(z, out); };
+  }
+  auto BoundaryFunction() const {
+    return [this](const auto* w, auto* out) { EvaluateBoundary(w, out); };
+  }
+
+  /// The values and Jacobian of `evaluate` (Inputs -> Outputs) at x, by first-order duals.
+  template <int Inputs, int Outputs, typename Evaluate>
+  static void FirstOrder(std::span<const double> x, Evaluate&& evaluate,
+                         std::span<double> values, std::span<double> jacobian) {
+    using J = Dual<Inputs>;
+    std::array<J, Inputs> xj;
+    for (int j = 0; j < Inputs; ++j) xj[j] = autodiff_internal::SeedFirst<Inputs>(x[j], j);
+    std::array<J, Outputs> out;
+    evaluate(xj.data(), out.data());
+    Unpack(out, values, jacobian);
+  }
+
+  /// The gradient and Hessian of weights . evaluate at x, by second-order duals.
+  template <int Inputs, int Outputs, typename Evaluate>
+  static void SecondOrder(std::span<const double> x, std::span<const double> weights,
+                          Evaluate&& evaluate, std::span<double> gradient,
+                          std::span<double> hessian) {
+    using J2 = Dual2<Inputs>;
+    std::array<J2, Inputs> xj;
+    for (int j = 0; j < Inputs; ++j) xj[j] = autodiff_internal::SeedSecond<Inputs>(x[j], j);
+    std::array<J2, Outputs> out;
+    evaluate(xj.data(), out.data());
+    Contract(out, weights, gradient, hessian);
   }
 
   template <typename J, size_t Outputs>
