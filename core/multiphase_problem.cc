@@ -111,6 +111,18 @@ void MultiPhaseProblem::CheckBounds(const Bounds& bounds, int size, const std::s
   }
 }
 
+void MultiPhaseProblem::CheckEndpointTerm(const std::vector<int>& statics, int declared_statics,
+                                          const Bounds& bounds, std::vector<double>& row_scales,
+                                          int rows, const std::string& what) const {
+  CheckStatics(statics, declared_statics, what);
+  CheckBounds(bounds, rows, what);
+  if (row_scales.empty()) row_scales.assign(rows, 1.0);
+  if (static_cast<int>(row_scales.size()) != rows) {
+    throw InvalidInput(what + " row scales", std::to_string(row_scales.size()),
+                       std::to_string(rows) + " entries (or none)");
+  }
+}
+
 void MultiPhaseProblem::BindParameter(PhaseRef phase, int parameter, int static_index) {
   const int k = PhaseIndex(phase, "parameter binding");
   const std::string what = "parameter binding of phase " + phase_names_[k];
@@ -312,13 +324,7 @@ int MultiPhaseProblem::AddLinkage(const PhaseRef& from, const PhaseRef& to,
                                  std::to_string(d.states_after),
                        "the phases' sizes " + std::to_string(nxa) + " -> " + std::to_string(nxb));
   }
-  CheckStatics(statics, d.statics, what);
-  CheckBounds(bounds, d.constraints, what);
-  if (row_scales.empty()) row_scales.assign(d.constraints, 1.0);
-  if (static_cast<int>(row_scales.size()) != d.constraints) {
-    throw InvalidInput(what + " row scales", std::to_string(row_scales.size()),
-                       std::to_string(d.constraints) + " entries (or none)");
-  }
+  CheckEndpointTerm(statics, d.statics, bounds, row_scales, d.constraints, what);
   const int linkage = static_cast<int>(linkages_.size());
   const std::vector<int> jump_indices = AddJumps(std::move(jumps), linkage, b, what);
   int components = 0;
@@ -362,13 +368,7 @@ void MultiPhaseProblem::AddEventFunction(const PhaseRef& phase, PhaseEnd end,
     throw InvalidInput(what, "kDimensions states " + std::to_string(d.states),
                        "the phase's " + std::to_string(nx) + " states");
   }
-  CheckStatics(statics, d.statics, what);
-  CheckBounds(bounds, d.constraints, what);
-  if (row_scales.empty()) row_scales.assign(d.constraints, 1.0);
-  if (static_cast<int>(row_scales.size()) != d.constraints) {
-    throw InvalidInput(what + " row scales", std::to_string(row_scales.size()),
-                       std::to_string(d.constraints) + " entries (or none)");
-  }
+  CheckEndpointTerm(statics, d.statics, bounds, row_scales, d.constraints, what);
   EndpointTerm term;
   term.kind = EndpointTerm::Kind::kEvent;
   term.name = what;

@@ -214,6 +214,11 @@ class MultiPhaseProblem {
   std::vector<int> AddJumps(std::vector<Jump> jumps, int linkage, int to, const std::string& what);
   void CheckStatics(const std::vector<int>& statics, int declared, const std::string& what) const;
   static void CheckBounds(const Bounds& bounds, int size, const std::string& what);
+  /// Checks the statics, bounds and row scales of a linkage or event of `rows` rows (the row
+  /// scales all 1 when none are given).
+  void CheckEndpointTerm(const std::vector<int>& statics, int declared_statics,
+                         const Bounds& bounds, std::vector<double>& row_scales, int rows,
+                         const std::string& what) const;
   void AddJumpCosts(const std::vector<int>& jumps);
 
   std::string name_ = "model";
