@@ -20,6 +20,7 @@
 #include "ocplab/runs/case_pool.h"
 #include "ocplab/benchmarks/gnuplot.h"
 #include "ocplab/runs/mpi_world.h"
+#include "ocplab/runs/run_record.h"
 #include "ocplab/runs/sweep.h"
 #include "ocplab/runs/sweep_journal.h"
 #include "ocplab/core/error.h"
@@ -205,14 +206,10 @@ void OpenSweepDirectory(const ParsedArguments& arguments, const std::string& dir
   PrepareOutputDirectory("--out", directory);
   const fs::path manifest_path = fs::path(directory) / "sweep.json";
   if (arguments.Has("--resume")) {
-    std::ifstream in(manifest_path);
-    const nlohmann::json previous = nlohmann::json::parse(in, nullptr, false);
-    if (!in.is_open() || previous != manifest) {
-      throw InvalidInput("--resume", directory,
-                         in.is_open() ? "the directory of the same sweep (its sweep.json records "
-                                        "other cases or options)"
-                                      : "a directory holding a sweep (there is no sweep.json)");
-    }
+    runs::CheckResumedRecord(directory, manifest_path.string(), manifest,
+                             "the directory of the same sweep (its sweep.json records other "
+                             "cases or options)",
+                             "a directory holding a sweep (there is no sweep.json)");
     return;
   }
   if (fs::exists(manifest_path) || runs::HasJournal(directory)) {

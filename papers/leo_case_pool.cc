@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ocplab/runs/case_pool.h"
+#include "ocplab/runs/run_record.h"
 #include "ocplab/core/error.h"
 #include "ocplab/core/number_text.h"
 #include "ocplab/papers/leo_case_json.h"
@@ -80,14 +81,10 @@ json RunDescription(const std::vector<LeoTask>& tasks, const LeoReproductionOpti
 void OpenRun(const std::string& directory, bool resume, const json& description) {
   const fs::path path = fs::path(directory) / "tasks.json";
   if (resume) {
-    std::ifstream in(path);
-    const json previous = json::parse(in, nullptr, /*allow_exceptions=*/false);
-    if (!in.is_open() || previous != description) {
-      throw InvalidInput("--resume", directory,
-                         in.is_open() ? "the directory of the same run (its tasks.json records "
-                                        "other solves or options)"
-                                      : "a directory holding a run (it has no tasks.json)");
-    }
+    runs::CheckResumedRecord(directory, path.string(), description,
+                             "the directory of the same run (its tasks.json records other "
+                             "solves or options)",
+                             "a directory holding a run (it has no tasks.json)");
     return;
   }
   std::error_code error;

@@ -2,7 +2,7 @@
 # independent cases (Ipopt is not thread-safe: a process is the unit of parallelism), the MPI
 # world whose ranks share them, and the journal that lets a killed run resume.
 ocplab_library(runs
-  SOURCES sweep.cc sweep_journal.cc case_pool.cc mpi_world.cc
+  SOURCES sweep.cc sweep_journal.cc case_pool.cc mpi_world.cc run_record.cc
   PUBLIC ocplab::solve)
 # MPI is optional: without it `sweep` runs on worker processes only (its --help says which).
 find_package(MPI COMPONENTS CXX QUIET)
