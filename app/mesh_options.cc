@@ -144,4 +144,9 @@ std::vector<OptionSpec> MeshSizeOptionSpecs() {
           {"--segments", "K", "old name: the --intervals of lgl and lgr", false, ""}};
 }
 
+void InsertMeshSizeOptionSpecs(CommandSpec& spec, int after) {
+  const std::vector<OptionSpec> mesh = MeshSizeOptionSpecs();
+  spec.options.insert(spec.options.begin() + after + 1, mesh.begin(), mesh.end());
+}
+
 }  // namespace ocplab::cli

@@ -39,5 +39,8 @@ void ReadMethods(const ParsedArguments& arguments, int phases, SolveOptions& opt
 
 /// The help lines of the four mesh size options.
 std::vector<OptionSpec> MeshSizeOptionSpecs();
+/// Inserts MeshSizeOptionSpecs() into `spec` after its option `after` (the --transcription
+/// they size).
+void InsertMeshSizeOptionSpecs(CommandSpec& spec, int after);
 
 }  // namespace ocplab::cli

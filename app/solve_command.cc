@@ -96,8 +96,7 @@ CommandSpec SolveCommandSpec() {
        {"--json", "", "print one JSON object instead of the summary", false, ""},
        {"--out", "DIR", "write trajectory.csv and solution.json in DIR", false, ""},
        {"--quiet", "", "no progress lines on stderr", false, ""}}};
-  const std::vector<OptionSpec> mesh = MeshSizeOptionSpecs();
-  spec.options.insert(spec.options.begin() + 1, mesh.begin(), mesh.end());
+  InsertMeshSizeOptionSpecs(spec, 0);
   return spec;
 }
 

@@ -48,8 +48,7 @@ CommandSpec ValidateCommandSpec() {
                     {"--json", "", "print one JSON object instead of the table", false, ""},
                     {"--out", "DIR", "write each solution and the table in DIR", false, ""},
                     {"--quiet", "", "no progress lines on stderr", false, ""}}};
-  const std::vector<OptionSpec> mesh = MeshSizeOptionSpecs();
-  spec.options.insert(spec.options.begin() + 2, mesh.begin(), mesh.end());
+  InsertMeshSizeOptionSpecs(spec, 1);
   return spec;
 }
 
