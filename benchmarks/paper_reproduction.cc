@@ -95,6 +95,17 @@ std::string VerifiedText(const ReproductionRow& row) {
 }
 
 /// " (unverified)" after the verification error of a row whose solution is not verified.
+/// Calls begin_table(name) before the first row of each run of rows of one table, then
+/// write_row(row) for each row.
+template <typename BeginTable, typename WriteRow>
+void ForRowsByTable(const std::vector<ReproductionRow>& rows, BeginTable&& begin_table,
+                    WriteRow&& write_row) {
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (k == 0 || rows[k].table != rows[k - 1].table) begin_table(rows[k].table);
+    write_row(rows[k]);
+  }
+}
+
 std::string VerifiedMark(const ReproductionRow& row) {
   return row.verified && !*row.verified ? " (unverified)" : "";
 }
@@ -145,17 +156,13 @@ void PrintReproduction(const PaperReproduction& reproduction, std::ostream& out)
     quantity_width = std::max(quantity_width, row.quantity.size());
   }
   const int cw = static_cast<int>(case_width) + 2, qw = static_cast<int>(quantity_width) + 2;
-  std::string table;
-  bool first = true;
-  for (const auto& row : reproduction.rows) {
-    if (first || row.table != table) {
-      table = row.table;
-      first = false;
-      out << "\nTable " << table << "\n"
-          << std::left << std::setw(cw) << "case" << std::setw(qw) << "quantity" << std::right
-          << std::setw(13) << "paper" << std::setw(13) << "ours" << std::setw(10) << "diff"
-          << std::setw(11) << "verif" << "\n";
-    }
+  const auto begin_table = [&](const std::string& table) {
+    out << "\nTable " << table << "\n"
+        << std::left << std::setw(cw) << "case" << std::setw(qw) << "quantity" << std::right
+        << std::setw(13) << "paper" << std::setw(13) << "ours" << std::setw(10) << "diff"
+        << std::setw(11) << "verif" << "\n";
+  };
+  ForRowsByTable(reproduction.rows, begin_table, [&](const ReproductionRow& row) {
     out << std::left << std::setw(cw) << CaseLabel(row.case_of) << std::setw(qw) << row.quantity
         << std::right << std::setw(13) << Significant(row.paper) << std::setw(13)
         << Significant(row.ours) << std::setw(10) << Percent(row.rel_diff) << std::setw(11)
@@ -164,7 +171,7 @@ void PrintReproduction(const PaperReproduction& reproduction, std::ostream& out)
         << "\n";
     if (row.cause) out << "    cause: " << CauseText(row) << "\n";
     if (!row.note.empty()) out << "    note: " << row.note << "\n";
-  }
+  });
   if (!reproduction.extra_text.empty()) out << "\n" << reproduction.extra_text;
 }
 
@@ -212,10 +219,15 @@ int UnverifiedRows(const PaperReproduction& reproduction) {
       [](const ReproductionRow& row) { return row.verified.has_value() && !*row.verified; }));
 }
 
+std::filesystem::path CreateOutputDirectory(const std::string& directory) {
+  std::filesystem::create_directories(directory);
+  return directory;
+}
+
 void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,
                     const std::string& stem) {
   namespace fs = std::filesystem;
-  fs::create_directories(directory);
+  CreateOutputDirectory(directory);
   const std::vector<std::string> keys = CaseKeys(reproduction);
   auto case_value = [](const ReproductionRow& row, const std::string& key) {
     return row.case_of.contains(key) ? ValueText(row.case_of.at(key)) : std::string();
@@ -238,25 +250,21 @@ void WriteRowTables(const PaperReproduction& reproduction, const std::string& di
   }
   std::ofstream md(fs::path(directory) / (stem + ".md"));
   md << "# " << reproduction.paper << ": " << reproduction.citation << "\n";
-  std::string table;
-  bool first = true;
-  for (const auto& row : reproduction.rows) {
-    if (first || row.table != table) {
-      table = row.table;
-      first = false;
-      md << "\n## Table " << table << "\n\n|";
-      for (const auto& key : keys) md << " " << key << " |";
-      md << " quantity | paper | ours | diff | verification | kind | cause | note |\n|";
-      for (size_t k = 0; k < keys.size() + 8; ++k) md << "---|";
-      md << "\n";
-    }
+  const auto begin_table = [&](const std::string& table) {
+    md << "\n## Table " << table << "\n\n|";
+    for (const auto& key : keys) md << " " << key << " |";
+    md << " quantity | paper | ours | diff | verification | kind | cause | note |\n|";
+    for (size_t k = 0; k < keys.size() + 8; ++k) md << "---|";
+    md << "\n";
+  };
+  ForRowsByTable(reproduction.rows, begin_table, [&](const ReproductionRow& row) {
     md << "|";
     for (const auto& key : keys) md << " " << case_value(row, key) << " |";
     md << " " << row.quantity << " | " << Significant(row.paper) << " | "
        << Significant(row.ours) << " | " << Percent(row.rel_diff) << " | "
        << Significant(row.verification_error, 2) << VerifiedMark(row) << " | "
        << ToString(row.kind) << " | " << CauseText(row) << " | " << row.note << " |\n";
-  }
+  });
   md.flush();
   if (!md) throw OutputError(directory + "/" + stem + ".md: writing failed");
 }

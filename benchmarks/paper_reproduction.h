@@ -13,6 +13,7 @@
 #pragma once
 
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -99,6 +100,9 @@ std::string SummaryLine(const PaperReproduction& reproduction);
 
 /// Rows whose value comes from a solution that is not verified.
 int UnverifiedRows(const PaperReproduction& reproduction);
+
+/// `directory`, created with its parents, for a reproduction's tables and figures.
+std::filesystem::path CreateOutputDirectory(const std::string& directory);
 
 /// Writes DIRECTORY/<stem>.csv and DIRECTORY/<stem>.md (case keys as columns).
 void WriteRowTables(const PaperReproduction& reproduction, const std::string& directory,

@@ -240,9 +240,7 @@ void WriteFigures(const std::string& directory, const problems::formation::Scena
                   const problems::formation::ScenarioOneTrajectory& trajectory,
                   const problems::formation::ScenarioTwoResult& scenario_two,
                   const std::vector<problems::formation::ScenarioTwoResult>& weight_sweep) {
-  namespace fs = std::filesystem;
-  fs::create_directories(directory);
-  const fs::path dir(directory);
+  const std::filesystem::path dir = bench::CreateOutputDirectory(directory);
   {
     std::ofstream csv(dir / "scenario1_trajectory.csv");
     csv << "t_orbits,x_km,y_km,z_km,x_uncontrolled_km,y_uncontrolled_km,z_uncontrolled_km,"

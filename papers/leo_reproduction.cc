@@ -546,9 +546,7 @@ void WriteTrajectoryCsv(const LeoCaseResult& r, const std::string& path) {
 }  // namespace
 
 void WriteLeoReproduction(const LeoReproduction& reproduction, const std::string& directory) {
-  namespace fs = std::filesystem;
-  fs::create_directories(directory);
-  const fs::path dir(directory);
+  const std::filesystem::path dir = bench::CreateOutputDirectory(directory);
   {
     std::ofstream csv(dir / "leo_cases.csv");
     csv << "problem,altitude_km,solar,period_days,strategy,status,iterations,segments,nodes,"

@@ -154,9 +154,7 @@ RecoveryRun SolveRecovery(const std::string& transcription, int intervals, int p
 
 void WriteFigures(const std::vector<AllocatorRun>& runs, const std::vector<RecoveryRun>& recoveries,
                   const std::string& directory) {
-  namespace fs = std::filesystem;
-  fs::create_directories(directory);
-  const fs::path dir(directory);
+  const std::filesystem::path dir = bench::CreateOutputDirectory(directory);
   std::ofstream gp(dir / "thruster_attitude.gp");
   gp << "set datafile separator ','\nset terminal pngcairo size 900,900\n";
   for (const auto& run : runs) {
