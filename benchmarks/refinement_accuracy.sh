@@ -31,8 +31,10 @@ for entry in "${cases[@]}"; do
   files+=("$file|$problem|$reference|$segments x $nodes ${extra}")
 done
 
-python3 - "$out" "${files[@]}" <<'PY'
+python3 -B - "$out" "${files[@]}" <<'PY'
 import json, sys
+sys.path.insert(0, "benchmarks")
+from rows_csv import write_csv
 out, *entries = sys.argv[1:]
 rows = []
 for entry in entries:
@@ -47,10 +49,7 @@ for entry in entries:
                  "intervals": d["mesh"]["intervals"], "nodes": d["mesh"]["nodes"],
                  "verified": d["verdict"]["verified"],
                  "state_error": d["verification"]["max_relative_state_error"]})
-with open(f"{out}/refinement_accuracy.csv", "w") as csv:
-    csv.write(",".join(rows[0]) + "\n")
-    for r in rows:
-        csv.write(",".join(str(v) for v in r.values()) + "\n")
+write_csv(f"{out}/refinement_accuracy.csv", rows)
 with open(f"{out}/refinement_accuracy.md", "w") as md:
     md.write("# LGR with --mesh-tol 1e-7 from a coarse mesh\n\n")
     md.write("| problem | first mesh | J error there | J error refined | meshes (kept) | "

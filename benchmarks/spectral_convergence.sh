@@ -35,8 +35,10 @@ for n in 21 30 39 60 81; do
   files+=("$(solve lgr $((n / 3)) 3)")
 done
 
-python3 - "$out" "$reference" "$check" "${files[@]}" <<'PY'
+python3 -B - "$out" "$reference" "$check" "${files[@]}" <<'PY'
 import json, sys
+sys.path.insert(0, "benchmarks")
+from rows_csv import write_csv
 out, reference_path, check_path, *paths = sys.argv[1:]
 reference = json.load(open(reference_path))
 check = json.load(open(check_path))
@@ -50,10 +52,7 @@ for path in paths:
                  "objective": d["objective"],
                  "relative_error": abs(d["objective"] - j_star) / abs(j_star),
                  "state_error": d["verification"]["max_relative_state_error"]})
-with open(f"{out}/spectral_convergence.csv", "w") as csv:
-    csv.write(",".join(rows[0]) + "\n")
-    for r in rows:
-        csv.write(",".join(str(v) for v in r.values()) + "\n")
+write_csv(f"{out}/spectral_convergence.csv", rows)
 with open(f"{out}/spectral_convergence.md", "w") as md:
     md.write("# orbit-raising: one pseudospectral interval against two and three\n\n")
     md.write(f"J* = {j_star:.13f} (LGR 32 x 10); Hermite-Simpson 1000 differs by "
