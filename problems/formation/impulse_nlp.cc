@@ -15,6 +15,15 @@ T Squared(const T& x) {
   return x * x;
 }
 
+/// The derivatives of the scalar f(u) at x, by first-order dual numbers.
+template <typename F>
+void Derivative(std::span<const double> x, F&& f, std::span<double> derivative) {
+  Dual<kN> u[kN];
+  for (int j = 0; j < kN; ++j) u[j] = Dual<kN>(x[j], j);
+  const Dual<kN> value = f(u);
+  for (int j = 0; j < kN; ++j) derivative[j] = value.v[j];
+}
+
 }  // namespace
 
 ImpulseNlp::ImpulseNlp(const ImpulseProblem& problem, EnergyConstraint form)
@@ -92,10 +101,7 @@ bool ImpulseNlp::DoObjective(std::span<const double> x, NlpWorkspace&, double& f
 
 bool ImpulseNlp::DoGradient(std::span<const double> x, NlpWorkspace&,
                             std::span<double> gradient) const {
-  Dual<kN> u[kN];
-  for (int j = 0; j < kN; ++j) u[j] = Dual<kN>(x[j], j);
-  const Dual<kN> f = Cost(u);
-  for (int j = 0; j < kN; ++j) gradient[j] = f.v[j];
+  Derivative(x, [this](const auto* u) { return Cost(u); }, gradient);
   return true;
 }
 
@@ -107,10 +113,7 @@ bool ImpulseNlp::DoConstraints(std::span<const double> x, NlpWorkspace&,
 
 bool ImpulseNlp::DoJacobianValues(std::span<const double> x, NlpWorkspace&,
                                   std::span<double> values) const {
-  Dual<kN> u[kN];
-  for (int j = 0; j < kN; ++j) u[j] = Dual<kN>(x[j], j);
-  const Dual<kN> c = Condition(u);
-  for (int j = 0; j < kN; ++j) values[j] = c.v[j];
+  Derivative(x, [this](const auto* u) { return Condition(u); }, values);
   return true;
 }
 
