@@ -75,23 +75,26 @@ Mat3<T> DcmFromEuler213(const Vec3<T>& theta) {
   return c;
 }
 
+/// (cos theta1, sin theta1, cos theta3, sin theta3): what B(theta) of the 2-1-3 sequence and
+/// its inverse depend on.
+template <typename T>
+std::array<T, 4> RollYawCosSin(const Vec3<T>& theta) {
+  using std::cos;
+  using std::sin;
+  return {cos(theta[0]), sin(theta[0]), cos(theta[2]), sin(theta[2])};
+}
+
 /// B(theta) of omega_rel = B thetadot for the 2-1-3 sequence.
 template <typename T>
 Mat3<T> EulerRateMatrix213(const Vec3<T>& theta) {
-  using std::cos;
-  using std::sin;
-  const T c1 = cos(theta[0]), s1 = sin(theta[0]);
-  const T c3 = cos(theta[2]), s3 = sin(theta[2]);
+  const auto [c1, s1, c3, s3] = RollYawCosSin(theta);
   return {{{c3, s3 * c1, T{}}, {-s3, c3 * c1, T{}}, {T{}, -s1, T{} + 1.0}}};
 }
 
 /// thetadot = B^-1(theta) omega_rel [rad/s]; singular at cos(theta1) = 0.
 template <typename T>
 Vec3<T> EulerRates213(const Vec3<T>& theta, const Vec3<T>& omega_rel) {
-  using std::cos;
-  using std::sin;
-  const T c1 = cos(theta[0]), s1 = sin(theta[0]);
-  const T c3 = cos(theta[2]), s3 = sin(theta[2]);
+  const auto [c1, s1, c3, s3] = RollYawCosSin(theta);
   const T pitch_rate = (s3 * omega_rel[0] + c3 * omega_rel[1]) / c1;
   return {c3 * omega_rel[0] - s3 * omega_rel[1], pitch_rate, omega_rel[2] + s1 * pitch_rate};
 }
@@ -99,10 +102,7 @@ Vec3<T> EulerRates213(const Vec3<T>& theta, const Vec3<T>& omega_rel) {
 /// B^-T(theta) v, the map of the Euler-angle gradient to body torque in the control law.
 template <typename T>
 Vec3<T> InverseTransposeRateMatrix213(const Vec3<T>& theta, const Vec3<T>& v) {
-  using std::cos;
-  using std::sin;
-  const T c1 = cos(theta[0]), s1 = sin(theta[0]);
-  const T c3 = cos(theta[2]), s3 = sin(theta[2]);
+  const auto [c1, s1, c3, s3] = RollYawCosSin(theta);
   // B^-1 = [ c3  -s3  0 ;  s3/c1  c3/c1  0 ;  s1 s3/c1  s1 c3/c1  1 ]; transpose times v.
   const T w = (v[1] + s1 * v[2]) / c1;
   return {c3 * v[0] + s3 * w, -s3 * v[0] + c3 * w, v[2]};
