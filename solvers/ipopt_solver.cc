@@ -165,19 +165,13 @@ void CheckIpoptOption(const SolverOption& option) {
   switch (registered->Type()) {
     case Ipopt::OT_Number: {
       double value = 0.0;
-      if (!ParseNumber(option.value, value) || !registered->IsValidNumberSetting(value)) {
-        throw InvalidInput(field, option.ToString(),
-                           option.name + " takes " + RangeText(*registered));
-      }
-      return;
+      if (ParseNumber(option.value, value) && registered->IsValidNumberSetting(value)) return;
+      break;
     }
     case Ipopt::OT_Integer: {
       int value = 0;
-      if (!ParseInteger(option.value, value) || !registered->IsValidIntegerSetting(value)) {
-        throw InvalidInput(field, option.ToString(),
-                           option.name + " takes " + RangeText(*registered));
-      }
-      return;
+      if (ParseInteger(option.value, value) && registered->IsValidIntegerSetting(value)) return;
+      break;
     }
     case Ipopt::OT_String: {
       // This Ipopt is built with MUMPS only: the HSL, Pardiso and WSMP names are registered
@@ -196,6 +190,8 @@ void CheckIpoptOption(const SolverOption& option) {
     default:
       throw InvalidInput(field, option.ToString(), "an option of known type");
   }
+  // A number or an integer that does not parse or is out of its range.
+  throw InvalidInput(field, option.ToString(), option.name + " takes " + RangeText(*registered));
 }
 
 /// Sets a validated option on Ipopt's options list.
