@@ -1,5 +1,9 @@
 #include "ocplab/transcriptions/registry.h"
 
+#include <initializer_list>
+#include <string_view>
+#include <utility>
+
 #include "ocplab/core/error.h"
 #include "ocplab/core/number_text.h"
 #include "ocplab/transcriptions/hermite_simpson.h"
@@ -21,6 +25,18 @@ std::vector<std::string> SplitSpecification(const std::string& specification) {
     if (colon == std::string::npos) return parts;
     start = colon + 1;
   }
+}
+
+/// The choice named `value`; throws InvalidInput naming `field` and the names otherwise.
+template <typename T>
+T ParseChoice(const std::string& field, const std::string& value,
+              std::initializer_list<std::pair<std::string_view, T>> choices) {
+  std::string names;
+  for (const auto& [name, choice] : choices) {
+    if (value == name) return choice;
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  throw InvalidInput(field, value, "one of: " + names);
 }
 
 int ParseSubsteps(const std::string& value) {
@@ -72,23 +88,16 @@ std::unique_ptr<Transcription> MakeTranscription(const std::string& specificatio
     const std::string key = parts[i].substr(0, equals);
     const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
     if (key == "stepper") {
-      if (value == "rk4") {
-        options.stepper = ShootingStepper::kRk4;
-      } else if (value == "rkf78") {
-        options.stepper = ShootingStepper::kRkf78;
-      } else {
-        throw InvalidInput("multiple-shooting stepper", value, "one of: rk4, rkf78");
-      }
+      options.stepper = ParseChoice<ShootingStepper>(
+          "multiple-shooting stepper", value,
+          {{"rk4", ShootingStepper::kRk4}, {"rkf78", ShootingStepper::kRkf78}});
     } else if (key == "substeps") {
       options.substeps = ParseSubsteps(value);
     } else if (key == "control") {
-      if (value == "constant") {
-        options.control = ShootingControl::kPiecewiseConstant;
-      } else if (value == "linear") {
-        options.control = ShootingControl::kPiecewiseLinear;
-      } else {
-        throw InvalidInput("multiple-shooting control", value, "one of: constant, linear");
-      }
+      options.control = ParseChoice<ShootingControl>(
+          "multiple-shooting control", value,
+          {{"constant", ShootingControl::kPiecewiseConstant},
+           {"linear", ShootingControl::kPiecewiseLinear}});
     } else {
       throw InvalidInput("multiple-shooting option", parts[i],
                          "stepper=rk4|rkf78, substeps=N, control=constant|linear");
