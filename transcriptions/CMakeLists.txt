@@ -6,4 +6,4 @@ ocplab_library(transcriptions
           phase_program.cc registry.cc transcription.cc trapezoidal.cc variable_layout.cc
   PUBLIC ocplab::core)
 ocplab_install_headers(
-  INTERNAL collocation_program.h)
+  INTERNAL collocation_program.h pseudospectral_shape.h)

@@ -5,6 +5,7 @@
 #include "ocplab/core/lagrange_interpolation.h"
 #include "ocplab/core/nlp.h"  // AsSpan
 #include "ocplab/transcriptions/legendre_points.h"
+#include "ocplab/transcriptions/pseudospectral_shape.h"
 
 namespace ocplab::transcriptions {
 namespace {
@@ -54,17 +55,14 @@ CollocationScheme LobattoPseudospectral::Scheme(const Mesh& mesh) const {
 }
 
 SchemeShape LobattoPseudospectral::Shape(const Mesh& mesh) const {
-  SchemeShape shape;
-  shape.nodes = 1;
-  for (const int degree : mesh.degrees) {
-    const double n = degree;
-    shape.nodes += n - 1;
-    shape.defect_rows += n;
-    shape.state_coefficients += n * n;
-    shape.rate_coefficients += n;
-    shape.largest_interval = std::max(shape.largest_interval, n);
-    shape.block_sum_squares += n * n;
-  }
+  SchemeShape shape = PseudospectralShape(mesh, [](SchemeShape& s, double n) {
+    s.nodes += n - 1;
+    s.defect_rows += n;
+    s.state_coefficients += n * n;
+    s.rate_coefficients += n;
+    s.largest_interval = std::max(s.largest_interval, n);
+    s.block_sum_squares += n * n;
+  });
   shape.evaluated = shape.nodes;
   return shape;
 }

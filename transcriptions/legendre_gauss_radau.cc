@@ -6,6 +6,7 @@
 
 #include "ocplab/core/lagrange_interpolation.h"
 #include "ocplab/transcriptions/legendre_points.h"
+#include "ocplab/transcriptions/pseudospectral_shape.h"
 
 namespace ocplab::transcriptions {
 namespace {
@@ -60,19 +61,15 @@ CollocationScheme RadauPseudospectral::Scheme(const Mesh& mesh) const {
 }
 
 SchemeShape RadauPseudospectral::Shape(const Mesh& mesh) const {
-  SchemeShape shape;
-  shape.nodes = 1;
-  for (const int degree : mesh.degrees) {
-    const double n = degree;
-    shape.nodes += n;
-    shape.evaluated += n;
-    shape.defect_rows += n;
-    shape.state_coefficients += n * (n + 1);
-    shape.rate_coefficients += n;
-    shape.largest_interval = std::max(shape.largest_interval, n + 1);
-    shape.block_sum_squares += (n + 1) * (n + 1);
-  }
-  return shape;
+  return PseudospectralShape(mesh, [](SchemeShape& s, double n) {
+    s.nodes += n;
+    s.evaluated += n;
+    s.defect_rows += n;
+    s.state_coefficients += n * (n + 1);
+    s.rate_coefficients += n;
+    s.largest_interval = std::max(s.largest_interval, n + 1);
+    s.block_sum_squares += (n + 1) * (n + 1);
+  });
 }
 
 }  // namespace ocplab::transcriptions
