@@ -39,14 +39,14 @@ struct BenchRequest {
   std::string warm_start;  ///< "ceres": SolveOptions::feasibility_warm_start for every cell.
   int repeats = 7;  ///< Timed runs per cell, after one untimed warm-up.
   /// Non-empty: write results.csv, results.json, report.md and the plots here.
-  std::string out_directory;
+  std::string out_directory{};
   bool json = false;  ///< Print results.json's content instead of report.md's.
   /// More than 1 job: the cells run in worker processes at once (runs/case_pool.h),
   /// whose timings include the contention for the cores (report.md says so).
-  runs::WorkerProcesses workers;
+  runs::WorkerProcesses workers{};
   /// Under mpirun the ranks share the cells (cell k to rank k mod N, in each rank's
   /// process) through out_directory/cells, and rank 0 writes and prints the results.
-  runs::MpiWorld world;
+  runs::MpiWorld world{};
 
   /// Throws InvalidInput for an unknown name, a parameter a problem does not have, nodes
   /// outside [1, 100000], repeats outside [1, 1000], an unknown warm start or invalid solver

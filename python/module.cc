@@ -232,39 +232,43 @@ py::list BenchRows(const std::vector<std::string>& problems,
                    const std::vector<std::pair<std::string, std::string>>& params,
                    const SolveOptions& options) {
   const ProblemRegistry registry = Catalogue();
-  bench::BenchRequest request;
-  request.problems = problems;
-  request.transcriptions = transcriptions;
-  request.solvers = solvers;
-  request.nodes = nodes;
-  request.segments = segments;
-  request.repeats = repeats;
-  request.assignments = Assignments(params);
-  request.options = options.solver_options;
-  request.warm_start = options.feasibility_warm_start ? "ceres" : "";
+  const bench::BenchRequest request{
+      .problems = problems,
+      .transcriptions = transcriptions,
+      .solvers = solvers,
+      .nodes = nodes,
+      .segments = segments,
+      .assignments = Assignments(params),
+      .options = options.solver_options,
+      .warm_start = options.feasibility_warm_start ? "ceres" : "",
+      .repeats = repeats};
   std::vector<bench::BenchCell> cells;
   {
     const SolveLock lock;
     std::ostream no_progress(nullptr);
     cells = bench::RunBenchMatrix(registry, request, no_progress);
   }
+  // Each cell as a dict with the keys in the order of the other rows, which come from JSON
+  // objects (sorted).
   py::list list;
   for (const bench::BenchCell& cell : cells) {
-    nlohmann::json row = {{"problem", cell.problem},
-                          {"transcription", cell.transcription},
-                          {"solver", cell.solver},
-                          {"nodes", cell.nodes},
-                          {"refused", cell.refused},
-                          {"succeeded", cell.succeeded},
-                          {"reason", cell.reason},
-                          {"median_time_s",
-                           {{"total", cell.median_total},
-                            {"setup", cell.median_setup},
-                            {"evaluation", cell.median_evaluation},
-                            {"solver", cell.median_solver},
-                            {"verification", cell.median_verification}}},
-                          {"runs", cell.runs}};
-    list.append(ToPython(row));
+    py::dict medians;
+    medians["evaluation"] = cell.median_evaluation;
+    medians["setup"] = cell.median_setup;
+    medians["solver"] = cell.median_solver;
+    medians["total"] = cell.median_total;
+    medians["verification"] = cell.median_verification;
+    py::dict row;
+    row["median_time_s"] = medians;
+    row["nodes"] = cell.nodes;
+    row["problem"] = cell.problem;
+    row["reason"] = cell.reason;
+    row["refused"] = cell.refused;
+    row["runs"] = ToPython(nlohmann::json(cell.runs));
+    row["solver"] = cell.solver;
+    row["succeeded"] = cell.succeeded;
+    row["transcription"] = cell.transcription;
+    list.append(row);
   }
   return list;
 }
