@@ -4,12 +4,16 @@
 // entrywise, so independent of the matrix size; s >= 1 is the magnitude of the differenced
 // function, which sets the rounding error of its differences (s = 1: relative to max(1, |B_ij|)).
 // At the NLP level, the gradient of f, the Jacobian of c and the Hessian of the Lagrangian
-// L = sigma f + lambda^T c side by side with their finite-difference estimates.
+// L = sigma f + lambda^T c side by side with their finite-difference estimates, at a point
+// near the NLP's start (PerturbedInitialPoint).
 #pragma once
 
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <random>
 #include <span>
 #include <vector>
 
@@ -31,6 +35,19 @@ inline double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 inline Eigen::MatrixXd AsMatrix(const std::vector<double>& v, int rows, int cols) {
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<const RowMajor>(v.data(), rows, cols);
+}
+
+/// The NLP's initial point with each x_i moved by up to `fraction` of max(1, |x_i|) (uniform
+/// draws of a generator seeded with `seed`) and put back inside its bounds.
+inline Eigen::VectorXd PerturbedInitialPoint(const Nlp& nlp, unsigned seed, double fraction) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd x = nlp.initial_point();
+  for (int i = 0; i < x.size(); ++i) {
+    x[i] += fraction * std::max(1.0, std::abs(x[i])) * unit(rng);
+    x[i] = std::clamp(x[i], nlp.variable_lower()[i], nlp.variable_upper()[i]);
+  }
+  return x;
 }
 
 /// An NLP's derivatives at one point, each next to its finite-difference estimate (dense).

@@ -33,14 +33,7 @@ std::vector<PhaseTranscription> AllAlike(const MultiPhaseProblem& problem,
 
 /// The initial point moved by up to 2% of max(1, |x_i|), inside the bounds.
 Eigen::VectorXd Perturbed(const Nlp& nlp, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Eigen::VectorXd x = nlp.initial_point();
-  for (int i = 0; i < x.size(); ++i) {
-    x[i] += 0.02 * std::max(1.0, std::abs(x[i])) * unit(rng);
-    x[i] = std::clamp(x[i], nlp.variable_lower()[i], nlp.variable_upper()[i]);
-  }
-  return x;
+  return test::PerturbedInitialPoint(nlp, seed, 0.02);
 }
 
 struct Errors {
