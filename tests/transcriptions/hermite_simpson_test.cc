@@ -37,13 +37,11 @@ double QuadraticControl(double t) { return 2 + 6 * t - 3 * t * t; }
 
 TEST_CASE("Hermite-Simpson: zero defects and exact quadrature on a cubic state") {
   // x cubic, u = x' quadratic: the Hermite cubic is x itself and Simpson's rule is exact.
-  const auto problem = test::RampProblem();
-  const Mesh mesh = test::UnevenMesh();
-  const auto nlp = HermiteSimpson().Transcribe(problem, mesh);
-  REQUIRE(nlp->num_variables() == 18);
-  REQUIRE(nlp->num_constraints() == 8);
+  const test::RampOnUnevenMesh ramp{HermiteSimpson()};
+  REQUIRE(ramp.nlp->num_variables() == 18);
+  REQUIRE(ramp.nlp->num_constraints() == 8);
   const test::Evaluated e =
-      test::Evaluate(*nlp, PointFrom(*nlp, mesh, CubicState, QuadraticControl));
+      test::Evaluate(*ramp.nlp, PointFrom(*ramp.nlp, ramp.mesh, CubicState, QuadraticControl));
   CHECK(e.defects.cwiseAbs().maxCoeff() < 1e-14);
   CHECK(e.objective == Approx(CubicState(kTf) - CubicState(kT0)).epsilon(1e-15));
 }
@@ -51,14 +49,12 @@ TEST_CASE("Hermite-Simpson: zero defects and exact quadrature on a cubic state")
 TEST_CASE("Hermite-Simpson: the defects of a quartic state are the methods' errors") {
   // x = t^4, u = 4t^3.  Simpson is exact for the cubic rate: Simpson rows 0.  The Hermite
   // cubic misses x at the midpoint by x''''/4! (h/2)^2 (h/2)^2 = h^4/16 (h in time units).
-  const auto problem = test::RampProblem();
-  const Mesh mesh = test::UnevenMesh();
-  const auto nlp = HermiteSimpson().Transcribe(problem, mesh);
+  const test::RampOnUnevenMesh ramp{HermiteSimpson()};
   const auto x = [](double t) { return t * t * t * t; };
   const auto u = [](double t) { return 4 * t * t * t; };
-  const test::Evaluated e = test::Evaluate(*nlp, PointFrom(*nlp, mesh, x, u));
-  for (int k = 0; k < mesh.intervals(); ++k) {
-    const double h = (mesh.breaks[k + 1] - mesh.breaks[k]) * (kTf - kT0);
+  const test::Evaluated e = test::Evaluate(*ramp.nlp, PointFrom(*ramp.nlp, ramp.mesh, x, u));
+  for (int k = 0; k < ramp.mesh.intervals(); ++k) {
+    const double h = (ramp.mesh.breaks[k + 1] - ramp.mesh.breaks[k]) * (kTf - kT0);
     CHECK(e.defects[2 * k] == Approx(h * h * h * h / 16).epsilon(1e-11));
     CHECK(std::abs(e.defects[2 * k + 1]) < 1e-13);
   }
@@ -66,18 +62,16 @@ TEST_CASE("Hermite-Simpson: the defects of a quartic state are the methods' erro
 }
 
 TEST_CASE("Hermite-Simpson: Recover gives the cubic state and quadratic control") {
-  const auto problem = test::RampProblem();
-  const Mesh mesh = test::UnevenMesh();
-  const auto nlp = HermiteSimpson().Transcribe(problem, mesh);
+  const test::RampOnUnevenMesh ramp{HermiteSimpson()};
   const Trajectory trajectory =
-      nlp->Recover(AsSpan(PointFrom(*nlp, mesh, CubicState, QuadraticControl)));
+      ramp.nlp->Recover(AsSpan(PointFrom(*ramp.nlp, ramp.mesh, CubicState, QuadraticControl)));
   CHECK(trajectory.t0 == kT0);
   CHECK(trajectory.tf == kTf);
   REQUIRE(trajectory.state.num_pieces() == 4);
   REQUIRE(trajectory.control.num_pieces() == 4);
   REQUIRE(trajectory.nodes.times.size() == 9);
-  CHECK(trajectory.nodes.times[3] == Approx(NodeTimes(mesh)[3]).epsilon(1e-15));
-  const std::vector<double> t = NodeTimes(mesh);
+  CHECK(trajectory.nodes.times[3] == Approx(NodeTimes(ramp.mesh)[3]).epsilon(1e-15));
+  const std::vector<double> t = NodeTimes(ramp.mesh);
   CHECK(trajectory.state.Breaks() == std::vector<double>{t[0], t[2], t[4], t[6], t[8]});
   CHECK(t[4] == Approx(1.2).epsilon(1e-15));
   test::CheckTrajectoryFollows(trajectory, CubicState, QuadraticControl);

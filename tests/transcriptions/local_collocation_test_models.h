@@ -47,14 +47,17 @@ struct Ramp : IntegratorDynamics {
   }
 };
 
-/// Ramp as a problem.
-inline AutoDiffProblem<Ramp> RampProblem() {
-  const ParameterValues values({});
-  return AutoDiffProblem<Ramp>("ramp", Ramp(values), values);
-}
+/// Ramp transcribed by a method on an uneven mesh of four intervals (built in place: the NLP
+/// refers to the problem).
+struct RampOnUnevenMesh {
+  explicit RampOnUnevenMesh(const transcriptions::Transcription& method)
+      : problem("ramp", Ramp(ParameterValues({})), ParameterValues({})),
+        nlp(method.Transcribe(problem, mesh)) {}
 
-/// An uneven mesh of four intervals.
-inline transcriptions::Mesh UnevenMesh() { return {{0.0, 0.1, 0.35, 0.6, 1.0}, {}}; }
+  const AutoDiffProblem<Ramp> problem;
+  const transcriptions::Mesh mesh{{0.0, 0.1, 0.35, 0.6, 1.0}, {}};
+  const std::unique_ptr<transcriptions::TranscribedNlp> nlp;
+};
 
 /// The scaled NLP point of Ramp with x_j = x(t_j), u_j = u(t_j) at the node times t_j.
 inline Eigen::VectorXd PointAt(const Nlp& nlp, const std::vector<double>& times,

@@ -25,14 +25,12 @@ Eigen::VectorXd PointFrom(const TranscribedNlp& nlp, const Mesh& mesh,
 
 TEST_CASE("Trapezoidal: zero defects and exact quadrature on a quadratic state") {
   // x = 1 + 2t + 3t^2, u = x' = 2 + 6t: the trapezoidal rule is exact for the linear rate.
-  const auto problem = test::RampProblem();
-  const Mesh mesh = test::UnevenMesh();
-  const auto nlp = Trapezoidal().Transcribe(problem, mesh);
-  REQUIRE(nlp->num_variables() == 10);
-  REQUIRE(nlp->num_constraints() == 4);
+  const test::RampOnUnevenMesh ramp{Trapezoidal()};
+  REQUIRE(ramp.nlp->num_variables() == 10);
+  REQUIRE(ramp.nlp->num_constraints() == 4);
   const auto x = [](double t) { return 1 + 2 * t + 3 * t * t; };
   const auto u = [](double t) { return 2 + 6 * t; };
-  const test::Evaluated e = test::Evaluate(*nlp, PointFrom(*nlp, mesh, x, u));
+  const test::Evaluated e = test::Evaluate(*ramp.nlp, PointFrom(*ramp.nlp, ramp.mesh, x, u));
   CHECK(e.defects.cwiseAbs().maxCoeff() < 1e-14);
   CHECK(e.objective == Approx(x(kTf) - x(kT0)).epsilon(1e-15));
 }
@@ -40,15 +38,13 @@ TEST_CASE("Trapezoidal: zero defects and exact quadrature on a quadratic state")
 TEST_CASE("Trapezoidal: the defect of a cubic state is the rule's error -h^3/2") {
   // x = t^3, u = 3t^2: x_{k+1} - x_k - h/2 (u_k + u_{k+1}) = -h^3/12 u'' = -h^3/2 per
   // interval (h in time units), and the quadrature overestimates integral u by sum h^3/2.
-  const auto problem = test::RampProblem();
-  const Mesh mesh = test::UnevenMesh();
-  const auto nlp = Trapezoidal().Transcribe(problem, mesh);
+  const test::RampOnUnevenMesh ramp{Trapezoidal()};
   const auto x = [](double t) { return t * t * t; };
   const auto u = [](double t) { return 3 * t * t; };
-  const test::Evaluated e = test::Evaluate(*nlp, PointFrom(*nlp, mesh, x, u));
+  const test::Evaluated e = test::Evaluate(*ramp.nlp, PointFrom(*ramp.nlp, ramp.mesh, x, u));
   double quadrature_error = 0.0;
-  for (int k = 0; k < mesh.intervals(); ++k) {
-    const double h = (mesh.breaks[k + 1] - mesh.breaks[k]) * (kTf - kT0);
+  for (int k = 0; k < ramp.mesh.intervals(); ++k) {
+    const double h = (ramp.mesh.breaks[k + 1] - ramp.mesh.breaks[k]) * (kTf - kT0);
     CHECK(e.defects[k] == Approx(-h * h * h / 2).epsilon(1e-12));
     quadrature_error += h * h * h / 2;
   }
@@ -56,12 +52,10 @@ TEST_CASE("Trapezoidal: the defect of a cubic state is the rule's error -h^3/2")
 }
 
 TEST_CASE("Trapezoidal: Recover gives the quadratic state and linear control") {
-  const auto problem = test::RampProblem();
-  const Mesh mesh = test::UnevenMesh();
-  const auto nlp = Trapezoidal().Transcribe(problem, mesh);
+  const test::RampOnUnevenMesh ramp{Trapezoidal()};
   const auto x = [](double t) { return 1 + 2 * t + 3 * t * t; };
   const auto u = [](double t) { return 2 + 6 * t; };
-  const Trajectory trajectory = nlp->Recover(AsSpan(PointFrom(*nlp, mesh, x, u)));
+  const Trajectory trajectory = ramp.nlp->Recover(AsSpan(PointFrom(*ramp.nlp, ramp.mesh, x, u)));
   CHECK(trajectory.t0 == kT0);
   CHECK(trajectory.tf == kTf);
   REQUIRE(trajectory.state.num_pieces() == 4);
