@@ -133,6 +133,21 @@ TEST_CASE("AutoDiffProblem traces the patterns of its model, derived by hand") {
   CHECK(problem.boundary_pattern().HessianEntries().empty());
 }
 
+/// The entries of a Jacobian (row-major, outputs x inputs) and a Hessian (inputs x inputs) that
+/// are non-zero outside `pattern`.
+int NonZerosOutside(const DerivativePattern& pattern, const std::vector<double>& jacobian,
+                    const std::vector<double>& hessian) {
+  const int m = pattern.outputs(), n = pattern.inputs();
+  int outside = 0;
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < n; ++j) outside += !pattern.jacobian(i, j) && jacobian[i * n + j] != 0.0;
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < n; ++k) outside += !pattern.hessian(j, k) && hessian[j * n + k] != 0.0;
+  }
+  return outside;
+}
+
 TEST_CASE("Every registered problem's derivatives vanish outside its traced patterns") {
   // At random points around the guess, the dense AD Jacobian of F and Hessian of w . F (random
   // w) are exactly zero outside the patterns: the patterns hold every entry that is non-zero.
@@ -172,12 +187,7 @@ TEST_CASE("Every registered problem's derivatives vanish outside its traced patt
       problem->PointJacobian(z, values, jacobian);
       for (double& w : weights) w = unit(rng);
       problem->PointHessian(z, weights, gradient, hessian);
-      for (int i = 0; i < m; ++i) {
-        for (int j = 0; j < n; ++j) outside += !point.jacobian(i, j) && jacobian[i * n + j] != 0.0;
-      }
-      for (int j = 0; j < n; ++j) {
-        for (int k = 0; k < n; ++k) outside += !point.hessian(j, k) && hessian[j * n + k] != 0.0;
-      }
+      outside += NonZerosOutside(point, jacobian, hessian);
       std::vector<double> w(nw), b(mb), bj(mb * nw), bw(mb), bg(nw), bh(nw * nw);
       for (double& v : w) v = unit(rng) + 1.5;
       w[0] = 0.1;
@@ -185,12 +195,7 @@ TEST_CASE("Every registered problem's derivatives vanish outside its traced patt
       problem->BoundaryJacobian(w, b, bj);
       for (double& v : bw) v = unit(rng);
       problem->BoundaryHessian(w, bw, bg, bh);
-      for (int i = 0; i < mb; ++i) {
-        for (int j = 0; j < nw; ++j) outside += !boundary.jacobian(i, j) && bj[i * nw + j] != 0.0;
-      }
-      for (int j = 0; j < nw; ++j) {
-        for (int k = 0; k < nw; ++k) outside += !boundary.hessian(j, k) && bh[j * nw + k] != 0.0;
-      }
+      outside += NonZerosOutside(boundary, bj, bh);
     }
     CHECK(outside == 0);
     // And the patterns are structural, not dense (every registered problem has some zero).

@@ -19,6 +19,8 @@
 namespace ocplab {
 namespace {
 
+using namespace model_checks;
+
 PhaseSetup IntegratorSetup() {
   return test::FreeSetup({"x"}, {"u"}, {0.0, 0.0, 1.0, 1.0},
                          InitialGuess::Linear(0.0, 1.0, {0.0}, {1.0}, {0.0}, {0.0}));
@@ -67,7 +69,6 @@ struct NonStaticParameters {
 };
 
 TEST_CASE("model_checks: a member of the name in any form counts as declared") {
-  using namespace model_checks;
   STATIC_REQUIRE(NamesRunningCost<NonConstTemplate>);
   STATIC_REQUIRE(NamesRunningCost<NonTemplate>);
   STATIC_REQUIRE(NamesRunningCost<GenericNonConst>);
@@ -101,7 +102,6 @@ TEST_CASE("model_checks: a const member beside a non-const overload is the one e
 
 TEST_CASE("model_checks: members a wrapper's requires-clauses leave out count as absent") {
   using Wrapped = WithIntegrals<DynamicsOnly, test::AreaUnderX>;
-  using namespace model_checks;
   STATIC_REQUIRE_FALSE(NamesRunningCost<Wrapped>);
   STATIC_REQUIRE_FALSE(NamesPathConstraints<Wrapped>);
   STATIC_REQUIRE_FALSE(NamesTerminalCost<Wrapped>);

@@ -26,13 +26,15 @@ class FirstOrderNlp : public Nlp {
   bool has_hessian() const override { return false; }
 };
 
-/// A first-order NLP with one constraint, c(x) = the sum of the variables its Jacobian pattern
-/// lists (a column listed twice counts twice), every Jacobian value 1.
-class SumConstraintNlp : public FirstOrderNlp {
+/// An NLP (first-order unless Base says otherwise) with one constraint, c(x) = the sum of the
+/// variables its Jacobian pattern lists (a column listed twice counts twice), every Jacobian
+/// value 1.
+template <typename Base = FirstOrderNlp>
+class SumConstraintNlp : public Base {
  protected:
   bool DoConstraints(std::span<const double> x, NlpWorkspace&, std::span<double> c) const override {
     c[0] = 0.0;
-    for (const int column : jacobian_pattern_.cols) c[0] += x[column];
+    for (const int column : this->jacobian_pattern_.cols) c[0] += x[column];
     return true;
   }
   bool DoJacobianValues(std::span<const double>, NlpWorkspace&,
@@ -53,7 +55,7 @@ class UnconstrainedNlp : public FirstOrderNlp {
   }
 };
 
-class HalfPlane final : public SumConstraintNlp {
+class HalfPlane final : public SumConstraintNlp<> {
  public:
   HalfPlane() {
     variable_lower_ = Eigen::Vector2d::Constant(-10.0);
@@ -76,7 +78,7 @@ class HalfPlane final : public SumConstraintNlp {
   }
 };
 
-class Infeasible final : public Nlp {
+class Infeasible final : public SumConstraintNlp<Nlp> {
  public:
   Infeasible() {
     variable_lower_ = Eigen::VectorXd::Constant(1, 0.0);
@@ -95,15 +97,6 @@ class Infeasible final : public Nlp {
   }
   bool DoGradient(std::span<const double> x, NlpWorkspace&, std::span<double> g) const override {
     g[0] = 2.0 * x[0];
-    return true;
-  }
-  bool DoConstraints(std::span<const double> x, NlpWorkspace&, std::span<double> c) const override {
-    c[0] = x[0];
-    return true;
-  }
-  bool DoJacobianValues(std::span<const double>, NlpWorkspace&,
-                        std::span<double> values) const override {
-    values[0] = 1.0;
     return true;
   }
   bool DoHessianValues(std::span<const double>, double sigma, std::span<const double>,
@@ -132,7 +125,7 @@ class FailsBeyondTwo final : public UnconstrainedNlp {
   }
 };
 
-class DuplicateEntries final : public SumConstraintNlp {
+class DuplicateEntries final : public SumConstraintNlp<> {
  public:
   DuplicateEntries() {
     variable_lower_ = Eigen::VectorXd::Constant(1, -10.0);

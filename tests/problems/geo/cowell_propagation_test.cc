@@ -10,18 +10,29 @@
 namespace ocplab::problems::geo {
 namespace {
 
+using problems::astro::Vector3;
+
+/// Checks that the acceleration a at r is the gradient of `potential` by central differences
+/// (step 1e-2 km), to a relative 1e-7 and an absolute `margin`.
+template <typename Potential>
+void CheckGradientOf(Potential&& potential, const Vector3<double>& r, const Vector3<double>& a,
+                     double margin) {
+  const double h = 1e-2;  // [km]
+  for (int k = 0; k < 3; ++k) {
+    Vector3<double> plus = r, minus = r;
+    plus[k] += h;
+    minus[k] -= h;
+    const double fd = (potential(plus) - potential(minus)) / (2.0 * h);
+    CHECK(a[k] == Approx(fd).epsilon(1e-7).margin(margin));
+  }
+}
+
 TEST_CASE("Sectorial acceleration is the gradient of U22 (central differences)") {
   const double jd = Table1JulianDate() + 0.3;
   const problems::astro::Vector3<double> r(30000.0, -28000.0, 900.0);
   const problems::astro::Vector3<double> a = SectorialAcceleration(r, jd);
-  const double h = 1e-2;  // [km]
-  for (int k = 0; k < 3; ++k) {
-    problems::astro::Vector3<double> plus = r, minus = r;
-    plus[k] += h;
-    minus[k] -= h;
-    const double fd = (SectorialPotential(plus, jd) - SectorialPotential(minus, jd)) / (2.0 * h);
-    CHECK(a[k] == Approx(fd).epsilon(1e-7).margin(1e-18));
-  }
+  CheckGradientOf([jd](const Vector3<double>& x) { return SectorialPotential(x, jd); }, r, a,
+                  1e-18);
 }
 
 TEST_CASE("Along-track sectorial acceleration matches the J22 drift of the mean model") {
@@ -47,15 +58,8 @@ TEST_CASE("Degree-3 tesseral acceleration is the gradient of U3 (central differe
   const double jd = Table1JulianDate() + 0.7;
   const problems::astro::Vector3<double> r(-31000.0, 27000.0, 6000.0);
   const problems::astro::Vector3<double> a = TesseralDegree3Acceleration(r, jd);
-  const double h = 1e-2;  // [km]
-  for (int k = 0; k < 3; ++k) {
-    problems::astro::Vector3<double> plus = r, minus = r;
-    plus[k] += h;
-    minus[k] -= h;
-    const double fd =
-        (TesseralDegree3Potential(plus, jd) - TesseralDegree3Potential(minus, jd)) / (2.0 * h);
-    CHECK(a[k] == Approx(fd).epsilon(1e-7).margin(1e-20));
-  }
+  CheckGradientOf([jd](const Vector3<double>& x) { return TesseralDegree3Potential(x, jd); }, r,
+                  a, 1e-20);
 }
 
 TEST_CASE("J22 and degree-3 tesseral field of the Cowell model against eq. 5 around the ring") {
