@@ -23,6 +23,8 @@
 #include "ocplab/solve/solve_report.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/registry.h"
+#include "tests/support/integrator.h"
+#include "tests/support/refusal.h"
 
 namespace ocplab {
 namespace {
@@ -61,9 +63,8 @@ double RelativeError(const SolveResult& result) {
 }
 
 /// min 1/2 integral_0^1 u^2, x' = u, x(0) = 0, x(1) free, subject to integral_0^1 x dt = A.
-class IntegralExample {
+class IntegralExample : public test::IntegratorDynamics, public test::EnergyCost {
  public:
-  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
   PhaseSetup Setup() const {
     PhaseSetup setup;
     setup.state_names = {"x"};
@@ -73,24 +74,6 @@ class IntegralExample {
     setup.control = Bounds::Free(1);
     setup.guess = InitialGuess::Linear(0.0, 1.0, {0.0}, {0.0}, {0.0}, {0.0});
     return setup;
-  }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
-  template <typename T>
-  T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
-    return 0.5 * u[0] * u[0];
-  }
-};
-/// h = x.
-struct AreaUnderX {
-  static constexpr int kIntegrals = 1;
-  template <typename T>
-  void Integrands(const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
-                  std::span<T> h) const {
-    h[0] = x[0];
   }
 };
 
@@ -301,7 +284,8 @@ TEST_CASE("solve: an integral constraint without a state of the user's") {
   // min 1/2 int u^2, x' = u, x(0) = 0, int_0^1 x dt = A: u = -nu (1 - t), nu = -3 A, so
   // J = nu^2 / 6 = 3 A^2 / 2 (0.06 for A = 0.2); x quadratic, its integral cubic: exact for
   // Hermite-Simpson.
-  const WithIntegrals<IntegralExample, AreaUnderX> model(IntegralExample{}, AreaUnderX{},
+  const WithIntegrals<IntegralExample, test::AreaUnderX> model(IntegralExample{},
+                                                              test::AreaUnderX{},
                                                           Bounds::Fixed({0.2}), {"area"});
   const SolveResult single = Solve(model, Options("hermite-simpson", 4));
   REQUIRE(solvers::IsSuccess(single.status()));
@@ -315,8 +299,8 @@ TEST_CASE("solve: an integral constraint without a state of the user's") {
       Solve(std::make_shared<MultiPhaseProblem>(std::move(problem)), Options("lgr", 1, 5));
   CHECK(multi.objective() == Approx(0.06).epsilon(1e-10));
   // Bounds of the wrong size are refused.
-  using Model = WithIntegrals<IntegralExample, AreaUnderX>;
-  CHECK_THROWS_AS(Model(IntegralExample{}, AreaUnderX{}, Bounds::Fixed({0.2, 0.3})), InvalidInput);
+  using Model = WithIntegrals<IntegralExample, test::AreaUnderX>;
+  CHECK_THROWS_AS(Model(IntegralExample{}, test::AreaUnderX{}, Bounds::Fixed({0.2, 0.3})), InvalidInput);
 }
 
 TEST_CASE("solve: the verification replays the jumps between the phases") {
@@ -396,17 +380,9 @@ TEST_CASE("solve: bad options are refused before any work") {
   const auto problem = Validation("bryson-denham-3-phase");
   SolveOptions options = Options("hermite-simpson", 4);
   options.phases.resize(2);
-  try {
-    Solve(problem, options);
-    FAIL("two phase options for three phases were accepted");
-  } catch (const InvalidInput& e) {
-    const std::string message = e.what();
-    INFO(message);
-    CHECK(message.find("SolveOptions::phases") != std::string::npos);
-    CHECK(message.find("2 entries") != std::string::npos);
-    CHECK(message.find("none or 3") != std::string::npos);
-    CHECK(message.find('\n') == std::string::npos);
-  }
+  test::CheckNamesOnOneLine(test::Refusal([&] { Solve(problem, options); },
+                                          "two phase options for three phases were accepted"),
+                            {"SolveOptions::phases", "2 entries", "none or 3"});
   options = Options("lgl", 1, 2);
   CHECK_THROWS_AS(Solve(problem, options), InvalidInput);  // LGL needs 3 nodes
   {
@@ -424,17 +400,10 @@ TEST_CASE("solve: bad options are refused before any work") {
     }
     REQUIRE(sum > 1.5 * largest);
     options.memory_limit_bytes = 1.5 * largest;
-    try {
-      Solve(problem, options);
-      FAIL("three phases that together exceed the memory limit were accepted");
-    } catch (const InvalidInput& e) {
-      const std::string message = e.what();
-      INFO(message);
-      CHECK(message.find("mesh") != std::string::npos);
-      CHECK(message.find("3 phases, 3000 intervals in all") != std::string::npos);
-      CHECK(message.find("an NLP that fits in") != std::string::npos);
-      CHECK(message.find('\n') == std::string::npos);
-    }
+    test::CheckNamesOnOneLine(
+        test::Refusal([&] { Solve(problem, options); },
+                      "three phases that together exceed the memory limit were accepted"),
+        {"mesh", "3 phases, 3000 intervals in all", "an NLP that fits in"});
     options.memory_limit_bytes = 1.01 * sum;
     CHECK_NOTHROW(options.Validate(*problem));
   }

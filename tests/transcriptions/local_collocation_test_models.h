@@ -22,6 +22,7 @@
 #include "ocplab/core/verification.h"
 #include "ocplab/solvers/registry.h"
 #include "ocplab/transcriptions/transcription.h"
+#include "tests/support/integrator.h"
 #include "tests/support/model_setups.h"
 #include "tests/support/registered_problems.h"
 
@@ -30,8 +31,7 @@ namespace ocplab::test {
 inline constexpr double kT0 = 0.5, kTf = 2.5, kStateScale = 2.0, kControlScale = 3.0;
 
 /// x' = u on [kT0, kTf], L = u; scales kStateScale and kControlScale.
-struct Ramp {
-  static constexpr Dimensions kDimensions{.states = 1, .controls = 1};
+struct Ramp : IntegratorDynamics {
   static std::vector<ParameterSpec> Parameters() { return {}; }
   explicit Ramp(const ParameterValues&) {}
   PhaseSetup Setup() const {
@@ -42,24 +42,22 @@ struct Ramp {
     return setup;
   }
   template <typename T>
-  void Dynamics(const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    xdot[0] = u[0];
-  }
-  template <typename T>
   T RunningCost(const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
     return u[0];
   }
 };
 
-/// Ramp as a problem.
-inline AutoDiffProblem<Ramp> RampProblem() {
-  const ParameterValues values({});
-  return AutoDiffProblem<Ramp>("ramp", Ramp(values), values);
-}
+/// Ramp transcribed by a method on an uneven mesh of four intervals (built in place: the NLP
+/// refers to the problem).
+struct RampOnUnevenMesh {
+  explicit RampOnUnevenMesh(const transcriptions::Transcription& method)
+      : problem("ramp", Ramp(ParameterValues({})), ParameterValues({})),
+        nlp(method.Transcribe(problem, mesh)) {}
 
-/// An uneven mesh of four intervals.
-inline transcriptions::Mesh UnevenMesh() { return {{0.0, 0.1, 0.35, 0.6, 1.0}, {}}; }
+  const AutoDiffProblem<Ramp> problem;
+  const transcriptions::Mesh mesh{{0.0, 0.1, 0.35, 0.6, 1.0}, {}};
+  const std::unique_ptr<transcriptions::TranscribedNlp> nlp;
+};
 
 /// The scaled NLP point of Ramp with x_j = x(t_j), u_j = u(t_j) at the node times t_j.
 inline Eigen::VectorXd PointAt(const Nlp& nlp, const std::vector<double>& times,
