@@ -10,6 +10,7 @@
 
 #include "ocplab/core/autodiff_problem.h"
 #include "ocplab/problems/leo/leo_altitude.h"
+#include "ocplab/problems/validation/brachistochrone.h"
 #include "tests/support/registered_problems.h"
 
 namespace ocplab {
@@ -58,14 +59,20 @@ Trajectory Build(double t0, double tf, int pieces, int samples, int nx, const Fu
   return trajectory;
 }
 
-/// A descent stated with lengths in units of `unit` metres (1: metres, 0.3048: feet): x and
-/// y in length units, v in length units per second, the angle theta in radians,
-///   x' = v sin(theta), y' = -v cos(theta), v' = g cos(theta),   g = 9.81 / unit,
-/// a speed limit v <= 6 m/s (a path constraint) and the end point (10 m, -5 m) as boundary
-/// constraints.  The same motion in two units is the same problem.
-struct Descent {
+/// The brachistochrone's descent (problems/validation/brachistochrone.h) stated with lengths
+/// in units of `unit` metres (1: metres, 0.3048: feet): x and y in length units, v in length
+/// units per second, g = 9.81 / unit, with a speed limit v <= 6 m/s (a path constraint) and
+/// the end point (10 m, -5 m) as boundary constraints.  The same motion in two units is the
+/// same problem.
+ParameterValues Gravity(double unit) {
+  ParameterValues values(problems::validation::Brachistochrone::Parameters());
+  values.Set("g", 9.81 / unit);
+  return values;
+}
+struct Descent : problems::validation::Brachistochrone {
   static constexpr Dimensions kDimensions{.states = 3, .controls = 1, .path = 1, .boundary = 2};
-  double unit = 1.0;
+  explicit Descent(double unit) : Brachistochrone(Gravity(unit)), unit(unit) {}
+  double unit;
   PhaseSetup Setup() const {
     PhaseSetup setup;
     setup.state_names = {"x", "y", "v"};
@@ -78,18 +85,9 @@ struct Descent {
     setup.control = {{0.0}, {3.2}};
     setup.path = {{-kInfinity}, {6.0 / unit}};
     setup.boundary = Bounds::Fixed({0.0, 0.0});
-    setup.guess = InitialGuess::Linear(0.0, 1.6, {0.0, 0.0, 0.0}, {10.0 / unit, -5.0 / unit, 14.0 / unit},
+    setup.guess = InitialGuess::Linear(0.0, 1.6, {0.0, 0.0, 0.0}, {10.0 / unit, -5.0 / unit, 6.0 / unit},
                                        {1.0}, {1.0});
     return setup;
-  }
-  template <typename T>
-  void Dynamics(const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
-                std::span<T> xdot) const {
-    using std::cos;
-    using std::sin;
-    xdot[0] = x[2] * sin(u[0]);
-    xdot[1] = -x[2] * cos(u[0]);
-    xdot[2] = (9.81 / unit) * cos(u[0]);
   }
   template <typename T>
   void PathConstraints(const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
@@ -290,7 +288,7 @@ TEST_CASE("Verify: a problem stated in feet and in metres gets the same figures"
   // divided by 0.3048.  The state errors are relative, and the violations are measured in the
   // problem's own scales (core/verification.h, item 2), so the figures agree to rounding.
   const auto in_units = [](double unit) {
-    return std::make_shared<AutoDiffProblem<Descent>>("descent", Descent{unit}, ParameterValues({}));
+    return std::make_shared<AutoDiffProblem<Descent>>("descent", Descent(unit), ParameterValues({}));
   };
   const auto motion = [](double unit) {
     return [unit](double t) {

@@ -7,24 +7,8 @@
 #
 # The installed Python package: tests/install/check_python.cmake.
 
-function(run output_variable code_variable)  # run(<output> <exit code> command args...)
-  execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE output ERROR_VARIABLE error
-                  RESULT_VARIABLE code)
-  set(${output_variable} "${output}" PARENT_SCOPE)
-  set(${output_variable}_error "${error}" PARENT_SCOPE)
-  set(${code_variable} "${code}" PARENT_SCOPE)
-endfunction()
-
-function(require message)  # require(<message> <condition>...)
-  if(NOT (${ARGN}))
-    message(FATAL_ERROR "${message}")
-  endif()
-endfunction()
-
-file(REMOVE_RECURSE ${WORK_DIR})
-set(prefix ${WORK_DIR}/prefix)
-run(out code ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-require("install failed: ${out_error}" code EQUAL 0)
+include(${CMAKE_CURRENT_LIST_DIR}/run_and_require.cmake)
+install_to_scratch_prefix()
 foreach(file lib/cmake/ocplab/ocplabConfig.cmake lib/cmake/ocplab/ocplabConfigVersion.cmake
              include/ocplab/core/model.h include/ocplab/solve/solve.h include/ocplab/app/cli.h
              bin/ocplab)

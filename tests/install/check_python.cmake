@@ -6,24 +6,8 @@
 #   cmake -DBUILD_DIR=<ocplab build> -DWORK_DIR=<scratch> -DPYTHON=<interpreter>
 #         -DPYTHON_SITE=<site directory under the prefix> -P ...
 
-function(run output_variable code_variable)  # run(<output> <exit code> command args...)
-  execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE output ERROR_VARIABLE error
-                  RESULT_VARIABLE code)
-  set(${output_variable} "${output}" PARENT_SCOPE)
-  set(${output_variable}_error "${error}" PARENT_SCOPE)
-  set(${code_variable} "${code}" PARENT_SCOPE)
-endfunction()
-
-function(require message)  # require(<message> <condition>...)
-  if(NOT (${ARGN}))
-    message(FATAL_ERROR "${message}")
-  endif()
-endfunction()
-
-file(REMOVE_RECURSE ${WORK_DIR})
-set(prefix ${WORK_DIR}/prefix)
-run(out code ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-require("install failed: ${out_error}" code EQUAL 0)
+include(${CMAKE_CURRENT_LIST_DIR}/run_and_require.cmake)
+install_to_scratch_prefix()
 
 # The Python package from the prefix (its module finds the installed libraries by its RPATH).
 set(ENV{PYTHONPATH} ${prefix}/${PYTHON_SITE})

@@ -175,18 +175,25 @@ TEST_CASE("README: the refinement, spectral and PSOPT figures are benchmarks/res
                Quoted("climb-coast guess, ([0-9.]+) s against"));
   CheckRounded(std::stod(ResultCell(peers, "", "leo lgl 16 x 8, climb-coast", "PSOPT (s)")),
                Quoted("climb-coast guess, [0-9.]+ s against ([0-9.]+) s"));
-  CHECK(Quoted("LEO LGL 1 x 80 in ([0-9]+) Ipopt iterations") ==
-        ResultCell(peers, "", "leo lgl 1 x 80", "iterations"));
-  CheckRounded(std::stod(ResultCell(peers, "", "leo lgl 1 x 80", "ocplab (s)")),
-               Quoted("LEO LGL 1 x 80 in [0-9]+ Ipopt iterations and ([0-9.]+) s"));
-  CheckRounded(std::stod(ResultCell(peers, "", "leo lgl 1 x 80", "PSOPT (s)")),
-               Quoted("against PSOPT's [0-9]+ and ([0-9.]+) s"));
-  CHECK(Quoted("LEO trapezoidal 320 optimal in ([0-9]+) iterations") ==
-        ResultCell(peers, "", "leo trapezoidal 320", "iterations"));
-  CheckRounded(std::stod(ResultCell(peers, "", "leo trapezoidal 320", "ocplab (s)")),
-               Quoted("LEO trapezoidal 320 optimal in [0-9]+ iterations and ([0-9.]+) s"));
-  CheckRounded(std::stod(ResultCell(peers, "", "leo trapezoidal 320", "PSOPT (s)")),
-               Quoted("\\(PSOPT: [0-9]+ and ([0-9.]+) s\\)"));
+  // Each row: its iterations, ocplab's and PSOPT's seconds, as the README quotes them.
+  struct PeerRow {
+    const char* row;
+    const char* iterations;
+    const char* ocplab;
+    const char* psopt;
+  };
+  for (const PeerRow& peer :
+       {PeerRow{"leo lgl 1 x 80", "LEO LGL 1 x 80 in ([0-9]+) Ipopt iterations",
+                "LEO LGL 1 x 80 in [0-9]+ Ipopt iterations and ([0-9.]+) s",
+                "against PSOPT's [0-9]+ and ([0-9.]+) s"},
+        PeerRow{"leo trapezoidal 320", "LEO trapezoidal 320 optimal in ([0-9]+) iterations",
+                "LEO trapezoidal 320 optimal in [0-9]+ iterations and ([0-9.]+) s",
+                "\\(PSOPT: [0-9]+ and ([0-9.]+) s\\)"}}) {
+    CAPTURE(peer.row);
+    CHECK(Quoted(peer.iterations) == ResultCell(peers, "", peer.row, "iterations"));
+    CheckRounded(std::stod(ResultCell(peers, "", peer.row, "ocplab (s)")), Quoted(peer.ocplab));
+    CheckRounded(std::stod(ResultCell(peers, "", peer.row, "PSOPT (s)")), Quoted(peer.psopt));
+  }
   const double trapezoidal =
       std::stod(ResultCell(peers, "", "leo trapezoidal 320", "objective"));
   const double lgr = std::stod(ResultCell(peers, "", "leo lgr 32 x 6", "objective"));
